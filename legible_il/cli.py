@@ -1,0 +1,55 @@
+"""The ``legible-il`` command: a thin ``main()`` over one plain function per subcommand.
+
+Only light modules are imported here, so ``legible-il --help`` answers at once; each command
+imports MuJoCo, torch or LeRobot when it runs.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Sequence
+from typing import Annotated, Any
+
+import tyro
+
+from legible_il.errors import UserError
+from legible_il.render import RenderConfig
+
+__all__ = ["main"]
+
+
+def _render(cfg: RenderConfig) -> dict[str, Any]:
+    from legible_il.render import render
+
+    return render(cfg)
+
+
+Command = Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
+
+_RUNNERS = {RenderConfig: _render}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Parse ``argv``, run the command, print its result as JSON; 2 on bad input."""
+    cfg = tyro.cli(
+        Command,  # type: ignore[arg-type]
+        args=argv,
+        prog="legible-il",
+        description="Viewpoint-aware legible motion for the xArm6: simulate, record, score.",
+        config=(tyro.conf.FlagConversionOff,),
+    )
+    try:
+        result = _RUNNERS[type(cfg)](cfg)
+    except UserError as err:
+        print(f"legible-il: error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("legible-il: interrupted", file=sys.stderr)
+        return 130
+    print(json.dumps(result, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""The legible-reach task: viewpoints, scene sampling, reward, MuJoCo scene and environment."""

@@ -1,0 +1,103 @@
+"""The command line as a user runs it: a real subprocess."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+CLI = [sys.executable, "-m", "legible_il.cli"]
+
+
+def run(*args: str, cwd=None) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [*CLI, *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=120,
+        env={**os.environ, "MUJOCO_GL": "egl"},
+    )
+
+
+def test_help_imports_nothing_heavy():
+    code = (
+        "import sys; from legible_il.cli import main\n"
+        "try: main(['--help'])\nexcept SystemExit: pass\n"
+        "heavy = [m for m in ('torch', 'mujoco', 'lerobot', 'matplotlib') if m in sys.modules]\n"
+        "print(heavy)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0
+    assert out.stdout.strip().endswith("[]")
+    assert "render" in out.stdout
+
+
+def test_render_command(tmp_path):
+    out = run(
+        "render",
+        "--viewpoint",
+        "top",
+        "--output",
+        str(tmp_path / "s.png"),
+        "--seed",
+        "2",
+        "--width",
+        "96",
+        "--height",
+        "72",
+    )
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["viewpoint"] == "top"
+    assert (tmp_path / "s.png").stat().st_size > 500
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["render", "--viewpoint", "front"], "unknown viewpoint 'front'"),
+        (["render", "--viewpoint", "10,95"], "elevation 95"),
+        (["render", "--seed", "x"], "seed"),
+    ],
+)
+def test_bad_input_exits_non_zero_without_traceback(args, message, tmp_path):
+    out = run(*args, cwd=tmp_path)
+    assert out.returncode != 0
+    assert message in out.stderr
+    assert "Traceback" not in out.stderr
+
+
+def test_score_command_with_repeated_viewpoints(tmp_path):
+    import numpy as np
+
+    t = np.linspace(0, 1, 40)[:, None]
+    path = np.array([0.207, 0, 0.112]) * (1 - t) + np.array([0.5, 0.1, 0.05]) * t
+    np.save(tmp_path / "p.npy", path)
+    out = run(
+        "score",
+        "--trajectory",
+        str(tmp_path / "p.npy"),
+        "--goal",
+        "0.5,0.1,0.05",
+        "--distractor",
+        "0.4,0,0.05",
+        "--viewpoint",
+        "top",
+        "--viewpoint",
+        "-45,30",
+    )
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)
+    assert list(result["viewpoints"]) == ["top", "az-45_el30"]
+    assert result["viewpoints"]["top"]["guess"] in ("goal", "distractor", None)
+    bad = run(
+        "score",
+        "--trajectory",
+        str(tmp_path / "p.npy"),
+        "--goal",
+        "0.5,0.1",
+        "--distractor",
+        "0.4,0,0.05",
+    )
+    assert bad.returncode != 0 and "X,Y,Z" in bad.stderr and "Traceback" not in bad.stderr
