@@ -14,6 +14,7 @@ from typing import Annotated, Any
 import tyro
 
 from legible_il.errors import UserError
+from legible_il.eval.score import ScoreConfig
 from legible_il.render import RenderConfig
 
 __all__ = ["main"]
@@ -25,9 +26,18 @@ def _render(cfg: RenderConfig) -> dict[str, Any]:
     return render(cfg)
 
 
-Command = Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
+def _score(cfg: ScoreConfig) -> dict[str, Any]:
+    from legible_il.eval.score import score
 
-_RUNNERS = {RenderConfig: _render}
+    return score(cfg)
+
+
+Command = (
+    Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
+    | Annotated[ScoreConfig, tyro.conf.subcommand("score", description=ScoreConfig.__doc__)]
+)
+
+_RUNNERS = {RenderConfig: _render, ScoreConfig: _score}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

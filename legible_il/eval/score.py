@@ -1,0 +1,357 @@
+"""The ``score`` command as a plain function: legibility of one recorded trajectory.
+
+:func:`score` reads a trajectory file, scores it from each requested viewpoint with
+:func:`legible_il.eval.legibility.score_trajectories` and returns a JSON-ready dict. Every
+problem with the input raises :class:`legible_il.errors.UserError` naming the file or field,
+what is wrong and how to fix it.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import pathlib
+from dataclasses import dataclass
+from typing import Annotated, Any
+
+import numpy as np
+import tyro
+from numpy.typing import NDArray
+
+from legible_il.errors import UserError
+from legible_il.eval.legibility import (
+    DEFAULT_BETA,
+    DEFAULT_CONFIDENCE,
+    DEFAULT_GOAL_RADIUS,
+    score_trajectories,
+)
+from legible_il.task.viewpoint import Viewpoint, ViewpointError
+
+__all__ = ["CSV_COLUMNS", "MAX_STEP_RATIO", "ScoreConfig", "load_trajectory", "score"]
+
+CSV_COLUMNS = ("t", "x", "y", "z")
+"""Columns a ``.csv`` trajectory must have (in any order; other columns are ignored)."""
+MAX_STEP_RATIO = 5.0
+"""Largest step between ``.csv`` times, as a multiple of the median step, that is resampled.
+
+Jitter and a few dropped frames are fine; a longer gap means the path across it is unknown,
+and straight-line interpolation would invent it.
+"""
+_UNIFORM_RTOL = 1e-6
+DEFAULT_VIEWPOINTS = ("top", "side")
+"""Viewpoints scored when none are given."""
+
+
+def _parse_point(args: list[str]) -> tuple[float, float, float]:
+    """``X,Y,Z`` as one command-line word."""
+    parts = args[0].split(",")
+    if len(parts) != 3:
+        raise ValueError(f"{args[0]!r}: give a point as X,Y,Z in metres, e.g. 0.5,0.1,0.05")
+    x, y, z = (float(p) for p in parts)
+    return (x, y, z)
+
+
+Point = Annotated[
+    tuple[float, float, float],
+    tyro.constructors.PrimitiveConstructorSpec(
+        nargs=1,
+        metavar="X,Y,Z",
+        instance_from_str=_parse_point,
+        is_instance=lambda v: isinstance(v, tuple) and len(v) == 3,
+        str_from_instance=lambda p: [",".join(f"{v:g}" for v in p)],
+    ),
+]
+"""A point in metres, written ``X,Y,Z`` on the command line."""
+
+
+@dataclass(frozen=True)
+class ScoreConfig:
+    """Score a recorded reach: how legible it is to observers at the given viewpoints."""
+
+    trajectory: pathlib.Path
+    """End-effector path: ``.npy`` of shape (T, 3) in metres, or ``.csv`` with header t,x,y,z."""
+    goal: Point
+    """Position (x, y, z) of the object the robot reaches for, metres."""
+    distractor: Point
+    """Position (x, y, z) of the other object, metres."""
+    viewpoints: Annotated[
+        tuple[str, ...], tyro.conf.arg(name="viewpoint"), tyro.conf.UseAppendAction
+    ] = ()
+    """Observer viewpoints, each 'top', 'side' or 'AZ,EL' in degrees (for example '-45,30');
+    repeat ``--viewpoint`` for several. None given: top and side."""
+    fps: float = 30.0
+    """Samples per second of a ``.npy`` trajectory (a ``.csv`` gives its own times in column t)."""
+    confidence: float = DEFAULT_CONFIDENCE
+    """Posterior the simulated observer needs, to the end of the path, before it guesses."""
+    beta: float = DEFAULT_BETA
+    """Observer rationality per metre of path seen: larger trusts the motion's direction more."""
+    goal_radius: float = DEFAULT_GOAL_RADIUS
+    """Distance to the goal, metres, at which the reach counts as arrived (for time_to_goal)."""
+
+
+# -- loading ---------------------------------------------------------------------------------
+
+
+def _load_npy(path: pathlib.Path, fps: float) -> tuple[NDArray[np.float64], float]:
+    try:
+        raw = np.load(path, allow_pickle=False)
+    except (OSError, ValueError, EOFError) as exc:
+        raise UserError(
+            f"trajectory {path}: cannot read it as a NumPy .npy file ({exc}); save the path with "
+            "numpy.save(path, positions) where positions has shape (T, 3)"
+        ) from None
+    if not isinstance(raw, np.ndarray):  # an .npz archive loads as a mapping
+        raw.close()
+        raise UserError(
+            f"trajectory {path}: holds an archive, not one array; save a single (T, 3) array "
+            "with numpy.save"
+        )
+    if not (np.issubdtype(raw.dtype, np.integer) or np.issubdtype(raw.dtype, np.floating)):
+        raise UserError(
+            f"trajectory {path}: has dtype {raw.dtype}, not numbers; save float positions in "
+            "metres, shape (T, 3)"
+        )
+    if raw.ndim != 2 or raw.shape[1] != 3:
+        raise UserError(
+            f"trajectory {path}: has shape {raw.shape}, expected (T, 3): one row (x, y, z) in "
+            "metres per sample"
+        )
+    return raw.astype(np.float64), 1.0 / fps
+
+
+def _parse_float(path: pathlib.Path, line: int, column: str, text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise UserError(
+            f"trajectory {path}, line {line}: column {column!r} is {text!r}, not a number; "
+            "every t, x, y, z cell must be a number"
+        ) from None
+
+
+def _load_csv(path: pathlib.Path) -> tuple[NDArray[np.float64], float]:
+    try:
+        # utf-8-sig: spreadsheets often start the file with a byte-order mark.
+        with path.open(newline="", encoding="utf-8-sig") as fh:
+            reader = csv.reader(fh)
+            # Keep each row's line number in the file, for messages that point at it.
+            rows = [(reader.line_num, r) for r in reader if any(cell.strip() for cell in r)]
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise UserError(
+            f"trajectory {path}: cannot read it as a UTF-8 CSV file ({exc}); write a text file "
+            "with a header line t,x,y,z and one row per sample"
+        ) from None
+    if not rows:
+        raise UserError(f"trajectory {path}: is empty; expected a header line t,x,y,z and rows")
+    header_line, header_row = rows[0]
+    header = [cell.strip().lower() for cell in header_row]
+    missing = [c for c in CSV_COLUMNS if c not in header]
+    if missing:
+        raise UserError(
+            f"trajectory {path}, line {header_line}: header {header_row} lacks column(s) "
+            f"{', '.join(missing)}; the first line must name the columns t,x,y,z (time in "
+            "seconds, position in metres)"
+        )
+    dupes = sorted({c for c in CSV_COLUMNS if header.count(c) > 1})
+    if dupes:
+        raise UserError(
+            f"trajectory {path}, line {header_line}: header {header_row} names column(s) "
+            f"{', '.join(dupes)} more than once; keep one of each of t,x,y,z"
+        )
+    index = [header.index(c) for c in CSV_COLUMNS]
+    lines = np.array([line for line, _ in rows[1:]], dtype=np.int64)
+    data = np.empty((len(rows) - 1, 4))
+    for i, (line, row) in enumerate(rows[1:]):
+        if len(row) != len(header):
+            raise UserError(
+                f"trajectory {path}, line {line}: has {len(row)} cell(s) but the header has "
+                f"{len(header)}; every row needs one value per column"
+            )
+        for j, (col, idx) in enumerate(zip(CSV_COLUMNS, index, strict=True)):
+            data[i, j] = _parse_float(path, line, col, row[idx])
+    bad = ~np.isfinite(data)
+    if bad.any():
+        r, c = (int(v) for v in np.argwhere(bad)[0])
+        raise UserError(
+            f"trajectory {path}, line {lines[r]}: {CSV_COLUMNS[c]} is {data[r, c]}; every time "
+            "and position must be a finite number (drop or fill in the missing samples)"
+        )
+    if len(data) < 2:
+        raise UserError(
+            f"trajectory {path}: has {len(data)} sample(s); a trajectory needs at least 2 rows"
+        )
+    return _uniform(path, data[:, 0], data[:, 1:], lines)
+
+
+def _uniform(
+    path: pathlib.Path, t: NDArray[np.float64], xyz: NDArray[np.float64], lines: NDArray[np.int64]
+) -> tuple[NDArray[np.float64], float]:
+    """Positions on a uniform time grid and its step; resampled when the times are not uniform."""
+    step = np.diff(t)
+    if (step <= 0).any():
+        i = int(np.argmax(step <= 0))
+        raise UserError(
+            f"trajectory {path}, line {lines[i + 1]}: time {t[i + 1]:g} s does not come after "
+            f"{t[i]:g} s on line {lines[i]}; times in column t must be strictly increasing "
+            "(sort the rows or remove duplicates)"
+        )
+    median = float(np.median(step))
+    if step.max() > MAX_STEP_RATIO * median:
+        i = int(np.argmax(step))
+        raise UserError(
+            f"trajectory {path}, line {lines[i + 1]}: a gap of {step[i]:g} s after time "
+            f"{t[i]:g} s, over {MAX_STEP_RATIO:g} times the median step of {median:g} s; the "
+            "times must be roughly uniform: record without dropouts or split the file at the gap"
+        )
+    if np.allclose(step, median, rtol=_UNIFORM_RTOL, atol=0.0):
+        return xyz, median
+    # Resample at about the median rate, keeping both ends: scores assume a uniform clock.
+    duration = float(t[-1] - t[0])
+    n = max(2, round(duration / median) + 1)  # <= MAX_STEP_RATIO * len(t): bounded
+    grid = np.linspace(t[0], t[-1], n)
+    out = np.stack([np.interp(grid, t, xyz[:, d]) for d in range(3)], axis=1)
+    return out, duration / (n - 1)
+
+
+def load_trajectory(path: pathlib.Path, fps: float = 30.0) -> tuple[NDArray[np.float64], float]:
+    """Read a ``.npy`` or ``.csv`` trajectory: (T, 3) positions on a uniform clock, and its dt.
+
+    ``.npy`` samples are ``1 / fps`` apart; ``.csv`` times come from column t and are resampled
+    onto a uniform grid (np.interp, at about the median rate) when not exactly uniform.
+
+    Raises:
+        UserError: naming the file, the problem and the fix.
+    """
+    path = pathlib.Path(path)
+    if not path.exists():
+        raise UserError(
+            f"trajectory {path}: no such file; give the path to a .npy (T, 3) or .csv "
+            "(t,x,y,z) trajectory"
+        )
+    if not path.is_file():
+        raise UserError(f"trajectory {path}: is not a file; give a .npy or .csv trajectory file")
+    suffix = path.suffix.lower()
+    if suffix == ".npy":
+        xyz, dt = _load_npy(path, fps)
+        bad = ~np.isfinite(xyz)
+        if bad.any():
+            r, c = (int(v) for v in np.argwhere(bad)[0])
+            raise UserError(
+                f"trajectory {path}: row {r} has {'xyz'[c]} = {xyz[r, c]}; every position must "
+                "be a finite number of metres (drop or fill in the missing samples)"
+            )
+        if len(xyz) < 2:
+            raise UserError(
+                f"trajectory {path}: has {len(xyz)} sample(s); a trajectory needs at least 2"
+            )
+        return xyz, dt
+    if suffix == ".csv":
+        return _load_csv(path)
+    raise UserError(
+        f"trajectory {path}: unknown file type {path.suffix or '(none)'!r}; use .npy (an array "
+        "of shape (T, 3)) or .csv (header t,x,y,z)"
+    )
+
+
+# -- configuration ---------------------------------------------------------------------------
+
+
+def _point(field: str, value: Any) -> NDArray[np.float64]:
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        arr = None
+    if arr is None or arr.shape != (3,) or not np.isfinite(arr).all():
+        raise UserError(f"{field} is {value!r}; give three finite numbers x y z in metres")
+    return arr
+
+
+def _positive(field: str, value: Any, fix: str) -> float:
+    try:
+        out = float(value)
+    except (TypeError, ValueError):
+        out = math.nan
+    if not (math.isfinite(out) and out > 0):
+        raise UserError(f"{field} is {value!r}; it must be a number > 0 ({fix})")
+    return out
+
+
+def _viewpoints(texts: tuple[str, ...]) -> list[Viewpoint]:
+    out: list[Viewpoint] = []
+    for text in texts:
+        if not isinstance(text, str):
+            raise UserError(f"viewpoints: {text!r} is not text; use 'top', 'side' or 'AZ,EL'")
+        try:
+            vp = Viewpoint.parse(text)
+        except ViewpointError as exc:
+            raise UserError(f"viewpoints: {exc}") from None
+        if any(v.label == vp.label for v in out):
+            raise UserError(f"viewpoints: {text!r} is given twice; list each viewpoint once")
+        out.append(vp)
+    return out
+
+
+def _optional(value: float) -> float | None:
+    return value if math.isfinite(value) else None
+
+
+# -- the command -----------------------------------------------------------------------------
+
+
+def score(cfg: ScoreConfig) -> dict[str, Any]:
+    """Score ``cfg.trajectory`` from each viewpoint; a JSON-ready dict (null, never NaN).
+
+    Returns ``{"trajectory", "n_samples", "duration_s", "viewpoints": {label: {...}}}``, where
+    ``n_samples`` counts the samples scored (after resampling a non-uniform ``.csv``) and
+    each viewpoint holds ``dragan_legibility``, ``observer_score``, ``t_pause`` (seconds or
+    None), ``guess`` ("goal", "distractor" or None), ``min_clearance`` (image plane, metres),
+    ``path_length`` (3D, metres) and ``time_to_goal`` (seconds or None).
+
+    Raises:
+        UserError: for a missing or malformed file or an invalid field, naming it and the fix.
+    """
+    fps = _positive("fps", cfg.fps, "samples per second of the .npy trajectory, e.g. 30")
+    beta = _positive("beta", cfg.beta, f"per metre; the default is {DEFAULT_BETA:g}")
+    radius = _positive("goal_radius", cfg.goal_radius, "metres, e.g. 0.03")
+    try:
+        confidence = float(cfg.confidence)
+    except (TypeError, ValueError):
+        confidence = math.nan
+    if not (math.isfinite(confidence) and 0 < confidence <= 1):
+        raise UserError(
+            f"confidence is {cfg.confidence!r}; it must lie in (0, 1], e.g. {DEFAULT_CONFIDENCE:g}"
+        )
+    goal = _point("goal", cfg.goal)
+    distractor = _point("distractor", cfg.distractor)
+    if np.linalg.norm(goal - distractor) < 1e-6:
+        raise UserError(
+            f"goal {cfg.goal} and distractor {cfg.distractor} are the same point; give the two "
+            "objects' distinct positions"
+        )
+    # One bare string is one viewpoint, not a sequence of one-letter ones.
+    texts = (cfg.viewpoints,) if isinstance(cfg.viewpoints, str) else tuple(cfg.viewpoints)
+    texts = texts or DEFAULT_VIEWPOINTS
+    viewpoints = _viewpoints(texts)
+    xyz, dt = load_trajectory(cfg.trajectory, fps)
+
+    goals = np.stack([goal, distractor])
+    names = {0: "goal", 1: "distractor"}
+    per_view: dict[str, dict[str, Any]] = {}
+    for vp in viewpoints:
+        r = score_trajectories(xyz, goals, vp, dt, beta=beta, confidence=confidence, radius=radius)
+        guess = int(r["guess"])
+        per_view[vp.label] = {
+            "dragan_legibility": float(r["dragan_legibility"]),
+            "observer_score": float(r["observer_score"]),
+            "t_pause": _optional(float(r["t_pause"])),
+            "guess": names.get(guess),
+            "min_clearance": float(r["min_clearance"]),
+            "path_length": float(r["path_length"]),
+            "time_to_goal": _optional(float(r["time_to_goal"])),
+        }
+    return {
+        "trajectory": str(cfg.trajectory),
+        "n_samples": len(xyz),
+        "duration_s": dt * (len(xyz) - 1),
+        "viewpoints": per_view,
+    }
