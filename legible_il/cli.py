@@ -13,6 +13,7 @@ from typing import Annotated, Any
 
 import tyro
 
+from legible_il.datasets.generate import GenerateConfig
 from legible_il.errors import UserError
 from legible_il.eval.score import ScoreConfig
 from legible_il.render import RenderConfig
@@ -26,6 +27,12 @@ def _render(cfg: RenderConfig) -> dict[str, Any]:
     return render(cfg)
 
 
+def _generate(cfg: GenerateConfig) -> dict[str, Any]:
+    from legible_il.datasets.generate import generate
+
+    return generate(cfg)
+
+
 def _score(cfg: ScoreConfig) -> dict[str, Any]:
     from legible_il.eval.score import score
 
@@ -35,9 +42,12 @@ def _score(cfg: ScoreConfig) -> dict[str, Any]:
 Command = (
     Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
     | Annotated[ScoreConfig, tyro.conf.subcommand("score", description=ScoreConfig.__doc__)]
+    | Annotated[
+        GenerateConfig, tyro.conf.subcommand("generate", description=GenerateConfig.__doc__)
+    ]
 )
 
-_RUNNERS = {RenderConfig: _render, ScoreConfig: _score}
+_RUNNERS = {RenderConfig: _render, ScoreConfig: _score, GenerateConfig: _generate}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -47,7 +57,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         args=argv,
         prog="legible-il",
         description="Viewpoint-aware legible motion for the xArm6: simulate, record, score.",
-        config=(tyro.conf.FlagConversionOff,),
     )
     try:
         result = _RUNNERS[type(cfg)](cfg)

@@ -192,6 +192,7 @@ class Simulation:
         if self.cfg.scene.fast_rendering:
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
+            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_HAZE] = 0
         return renderer.render()
 
     def close(self) -> None:

@@ -1,0 +1,1 @@
+"""Datasets: the legible-il LeRobotDataset schema, the durable recorder, generate."""

@@ -1,0 +1,148 @@
+"""``legible-il generate``: scripted legible demonstrations, recorded through the same recorder
+the browser panel uses."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from legible_il.errors import UserError
+
+__all__ = ["GenerateConfig", "episode_plan", "generate"]
+
+
+@dataclass(frozen=True)
+class GenerateConfig:
+    """Record scripted legible demonstrations into a LeRobotDataset."""
+
+    dataset: Path
+    """Dataset folder: created if missing, resumed if it is a legible-il dataset."""
+    episodes: int = 60
+    """Episodes to add, spread evenly over the viewpoints."""
+    viewpoints: tuple[str, ...] = ("top", "side")
+    """Observer viewpoints: each 'top', 'side' or 'AZ,EL' in degrees."""
+    seed: int = 0
+    """Seed of the scenes: episode k's scene comes from (seed, k); a resumed run continues."""
+    video: bool = True
+    """Record the observer's view as the video ``observation.images.observer``."""
+    width: int = 320
+    """Observer video width, pixels."""
+    height: int = 240
+    """Observer video height, pixels."""
+    fps: int = 30
+    """Control and recording rate."""
+    max_seconds: float = 12.0
+    """Time limit of an episode, s."""
+    progress: bool = True
+    """Show a progress bar."""
+
+
+def episode_plan(seed: int, index: int, viewpoints: list[Any]) -> tuple[Any, int]:
+    """Viewpoint and scene seed of episode ``index`` (round robin over the viewpoints)."""
+    scene_seed = int(np.random.SeedSequence([seed, index]).generate_state(1, dtype=np.uint32)[0])
+    return viewpoints[index % len(viewpoints)], scene_seed
+
+
+def _validate(cfg: GenerateConfig) -> list[Any]:
+    from legible_il.task.viewpoint import Viewpoint, ViewpointError
+
+    if cfg.episodes < 1:
+        raise UserError(f"--episodes {cfg.episodes}: record at least 1 episode")
+    if not cfg.viewpoints:
+        raise UserError("--viewpoints: give at least one of 'top', 'side' or 'AZ,EL'")
+    if not 1 <= cfg.fps <= 250:
+        raise UserError(f"--fps {cfg.fps}: it must lie in [1, 250]")
+    for name, value in (("width", cfg.width), ("height", cfg.height)):
+        if not 16 <= value <= 1920:
+            raise UserError(f"--{name} {value}: it must lie in [16, 1920] pixels")
+    try:
+        return [Viewpoint.parse(v) for v in cfg.viewpoints]
+    except ViewpointError as err:
+        raise UserError(f"--viewpoints: {err}") from None
+
+
+def generate(cfg: GenerateConfig) -> dict[str, Any]:
+    """Record ``cfg.episodes`` demonstrations; returns a summary (path, counts, timings)."""
+    viewpoints = _validate(cfg)
+    from tqdm import tqdm
+
+    from legible_il.datasets.recorder import Recorder, RecorderConfig
+    from legible_il.datasets.schema import EpisodeInfo, Source, as_point
+    from legible_il.robots.sim import SimCameraConfig, XArm6Sim, XArm6SimConfig
+    from legible_il.task.reward import success as reached
+    from legible_il.task.sampling import TaskConfig, sample_scene
+    from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
+
+    image_size = (cfg.height, cfg.width) if cfg.video else None
+    recorder = Recorder(RecorderConfig(root=cfg.dataset, fps=cfg.fps, image_size=image_size))
+    robot = XArm6Sim(XArm6SimConfig(control_hz=cfg.fps))
+    teleop = ScriptedDemonstrator(ScriptedDemonstratorConfig(control_hz=cfg.fps))
+    task = TaskConfig()
+    camera = SimCameraConfig(width=cfg.width, height=cfg.height)
+    max_steps = round(cfg.max_seconds * cfg.fps)
+    t0 = time.perf_counter()
+    successes, frames = 0, 0
+    with recorder:
+        robot.connect()
+        teleop.connect()
+        start = recorder.num_episodes
+        bar = tqdm(
+            range(start, start + cfg.episodes), desc="generate", unit="ep", disable=not cfg.progress
+        )
+        try:
+            for index in bar:
+                viewpoint, scene_seed = episode_plan(cfg.seed, index, viewpoints)
+                scene = sample_scene(task, viewpoint, scene_seed)
+                robot.reset()
+                robot.set_scene(scene.goal, scene.distractor)
+                obs = robot.get_observation()
+                teleop.start(scene, [obs[f"joint{i}.pos"] for i in range(1, 7)])
+                recorder.start_episode(
+                    EpisodeInfo(
+                        viewpoint=viewpoint,
+                        goal=as_point(scene.goal),
+                        distractor=as_point(scene.distractor),
+                        source=Source.SCRIPTED,
+                        scene_seed=scene_seed,
+                    )
+                )
+                for _ in range(max_steps):
+                    action = teleop.get_action()
+                    image = (
+                        robot.sim.render(viewpoint, camera.width, camera.height)
+                        if cfg.video
+                        else None
+                    )
+                    recorder.add_frame(obs, action, image)
+                    robot.send_action(action)
+                    obs = robot.get_observation()
+                    if teleop.done:
+                        break
+                ok = reached(robot.sim.ee_pos, scene.goal, task.success_radius)
+                frames += recorder.frames_in_episode
+                recorder.save_episode(success=ok, wait=False)
+                successes += ok
+                bar.set_postfix(success=f"{successes / (index - start + 1):.0%}")
+        finally:
+            bar.close()
+            teleop.disconnect()
+            robot.disconnect()
+        recorder.wait()
+        total = recorder.num_episodes
+        per_task = recorder.episodes_per_task
+    seconds = time.perf_counter() - t0
+    return {
+        "dataset": str(cfg.dataset),
+        "episodes_added": cfg.episodes,
+        "episodes_total": total,
+        "frames_added": frames,
+        "success_rate": successes / cfg.episodes,
+        "episodes_per_task": per_task,
+        "video": cfg.video,
+        "seconds": round(seconds, 2),
+        "episodes_per_second": round(cfg.episodes / seconds, 2),
+    }

@@ -1,0 +1,163 @@
+"""The legible-il dataset schema (LeRobotDataset v3.0), shared by every producer of
+demonstrations: the scripted demonstrator, the browser panel and the real arm.
+
+Per frame: the robot state, the goal and distractor, the viewpoint encoding, the action
+(joint position targets) and, optionally, the observer's video. Per episode (constant over its
+frames, so stock LeRobot tools can read them): the viewpoint's azimuth and elevation, the scene
+seed, success and the source. The task string names the viewpoint, so LeRobot's task
+conditioning sees it too. Pure Python: no LeRobot import.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import IntEnum
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.task.viewpoint import Viewpoint
+
+__all__ = [
+    "DEFAULT_FPS",
+    "OBSERVER_IMAGE",
+    "EpisodeInfo",
+    "Source",
+    "dataset_features",
+    "episode_columns",
+    "features_mismatch",
+    "frame_values",
+    "task_string",
+]
+
+DEFAULT_FPS = 30
+OBSERVER_IMAGE = "observation.images.observer"
+
+
+class Source(IntEnum):
+    """Who produced an episode (stored as ``episode.source``)."""
+
+    SCRIPTED = 0
+    HUMAN = 1
+    POLICY = 2
+
+
+_XYZ = ["x", "y", "z"]
+
+
+def dataset_features(image_size: tuple[int, int] | None = None) -> dict[str, dict[str, Any]]:
+    """LeRobot feature specs; ``image_size`` = (height, width) adds the observer video."""
+    feats: dict[str, dict[str, Any]] = {
+        "observation.state": {
+            "dtype": "float32",
+            "shape": (12,),
+            "names": [f"{j}.pos" for j in JOINT_NAMES] + [f"{j}.vel" for j in JOINT_NAMES],
+        },
+        "observation.ee_pos": {"dtype": "float32", "shape": (3,), "names": _XYZ},
+        "observation.goal": {"dtype": "float32", "shape": (3,), "names": _XYZ},
+        "observation.distractor": {"dtype": "float32", "shape": (3,), "names": _XYZ},
+        "observation.viewpoint": {
+            "dtype": "float32",
+            "shape": (3,),
+            "names": ["to_observer.x", "to_observer.y", "to_observer.z"],
+        },
+        "action": {"dtype": "float32", "shape": (6,), "names": [f"{j}.pos" for j in JOINT_NAMES]},
+        "episode.viewpoint": {
+            "dtype": "float32",
+            "shape": (2,),
+            "names": ["azimuth_deg", "elevation_deg"],
+        },
+        "episode.scene_seed": {"dtype": "int64", "shape": (1,), "names": None},
+        "episode.success": {"dtype": "bool", "shape": (1,), "names": None},
+        "episode.source": {
+            "dtype": "int64",
+            "shape": (1,),
+            "names": [",".join(f"{s.value}={s.name.lower()}" for s in Source)],
+        },
+    }
+    if image_size is not None:
+        h, w = image_size
+        feats[OBSERVER_IMAGE] = {
+            "dtype": "video",
+            "shape": (h, w, 3),
+            "names": ["height", "width", "channels"],
+        }
+    return feats
+
+
+def features_mismatch(existing: dict[str, Any], expected: dict[str, Any]) -> list[str]:
+    """What differs between a dataset's features (from its info.json) and ``expected``.
+
+    LeRobot adds its own bookkeeping columns (timestamp, frame_index, ...); those are ignored.
+    """
+    problems = []
+    for key, spec in expected.items():
+        if key not in existing:
+            problems.append(f"lacks feature {key!r}")
+            continue
+        have = existing[key]
+        if have.get("dtype") != spec["dtype"]:
+            problems.append(f"{key!r} has dtype {have.get('dtype')!r}, expected {spec['dtype']!r}")
+        if tuple(have.get("shape", ())) != tuple(spec["shape"]):
+            problems.append(
+                f"{key!r} has shape {tuple(have.get('shape', ()))}, expected {tuple(spec['shape'])}"
+            )
+    lerobot_own = {"timestamp", "frame_index", "episode_index", "index", "task_index"}
+    for key in existing:
+        if key not in expected and key not in lerobot_own:
+            problems.append(f"has feature {key!r}, which legible-il does not record")
+    return problems
+
+
+def task_string(viewpoint: Viewpoint) -> str:
+    """The LeRobot task of an episode: it names the viewpoint."""
+    return (
+        f"Reach the goal legibly for an observer at the {viewpoint} view "
+        f"(azimuth {viewpoint.azimuth:g} deg, elevation {viewpoint.elevation:g} deg)"
+    )
+
+
+@dataclass(frozen=True)
+class EpisodeInfo:
+    """Facts of one episode, stored in its frames."""
+
+    viewpoint: Viewpoint
+    goal: tuple[float, float, float]
+    distractor: tuple[float, float, float]
+    source: Source
+    scene_seed: int = -1
+    """Seed the scene was sampled from; -1 for a scene placed by hand."""
+
+
+def frame_values(
+    obs: dict[str, Any], action: dict[str, Any], info: EpisodeInfo
+) -> dict[str, np.ndarray]:
+    """One frame's per-step features from a robot observation and the action sent."""
+    q = [obs[f"{j}.pos"] for j in JOINT_NAMES]
+    dq = [obs.get(f"{j}.vel", 0.0) for j in JOINT_NAMES]
+    return {
+        "observation.state": np.asarray(q + dq, dtype=np.float32),
+        "observation.ee_pos": np.asarray([obs["ee.x"], obs["ee.y"], obs["ee.z"]], np.float32),
+        "observation.goal": np.asarray(info.goal, dtype=np.float32),
+        "observation.distractor": np.asarray(info.distractor, dtype=np.float32),
+        "observation.viewpoint": info.viewpoint.encoding(),
+        "action": np.asarray([action[f"{j}.pos"] for j in JOINT_NAMES], dtype=np.float32),
+    }
+
+
+def episode_columns(info: EpisodeInfo, success: bool) -> dict[str, np.ndarray]:
+    """The per-episode features, repeated on every frame."""
+    vp = info.viewpoint
+    return {
+        "episode.viewpoint": np.asarray([vp.azimuth, vp.elevation], dtype=np.float32),
+        "episode.scene_seed": np.asarray([info.scene_seed], dtype=np.int64),
+        "episode.success": np.asarray([success], dtype=bool),
+        "episode.source": np.asarray([int(info.source)], dtype=np.int64),
+    }
+
+
+def as_point(values: ArrayLike) -> tuple[float, float, float]:
+    x, y, z = (float(v) for v in np.asarray(values, dtype=float).reshape(3))
+    return (x, y, z)

@@ -1,0 +1,1 @@
+"""Teleoperators: the scripted legible demonstrator and (later) the browser panel."""

@@ -1,0 +1,186 @@
+"""Legible end-effector paths for an observer at a viewpoint (pure NumPy).
+
+A candidate path leaves the straight start-to-goal line by a bump that lies in the observer's
+image plane and points away from the distractor's projection:
+
+    p(s) = start + s (goal - start) + A * sin(pi * s**k) * n,   s in [0, 1]
+
+where ``n = n_u * right + n_v * up`` is the image-plane normal of the projected line, on the
+side away from the distractor, lifted back into the world. Seen from the side (image x-z) the
+bump is vertical: the arm rises over the distractor. Seen from the top (image x-y) it is
+horizontal: the arm curves around the distractor in the table plane. An oblique viewpoint gets
+a bump in between. Moving along the viewing direction would change nothing the observer sees,
+so the bump never does.
+
+Each candidate (amplitude ``A``, skew ``k``: below 1 the bump peaks early, where it matters
+most for legibility) is timed by a minimum-jerk profile along its arc length under a speed
+cap, scored with the observer model of :mod:`legible_il.eval.legibility` (Dragan
+legibility from that viewpoint), and the best one that keeps the constraints (height above
+the table, clearance from the distractor in the projection, reach) wins, minus a small cost
+per metre of detour.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from legible_il.eval.legibility import DEFAULT_BETA, dragan_legibility
+from legible_il.task.viewpoint import Viewpoint
+
+__all__ = ["LegiblePath", "PlannerConfig", "plan_legible_path"]
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """Constraints and search space of the legible path."""
+
+    max_speed: float = 0.25
+    """Peak end-effector speed, m/s (the minimum-jerk profile peaks at 1.875x its mean)."""
+    min_duration: float = 1.5
+    """Shortest reach, s."""
+    hold: float = 0.5
+    """Time spent still at the goal at the end, s."""
+    min_height: float = 0.045
+    """Least flange height above the table before the final approach, m (beta_2 is 0.03)."""
+    approach_height: float = 0.05
+    """The flange may go below ``min_height`` only within this distance of the goal, m."""
+    max_height: float = 0.45
+    """Highest the flange may go, m."""
+    clearance: float = 0.08
+    """Least projected distance to the distractor (beta_1), m; kept where reachable."""
+    amplitudes: tuple[float, ...] = tuple(np.round(np.linspace(0.0, 0.24, 25), 3).tolist())
+    """Bump amplitudes tried, m."""
+    skews: tuple[float, ...] = (0.6, 0.8, 1.0)
+    """Bump skews tried (exponent k)."""
+    detour_cost: float = 0.4
+    """Legibility given up per metre of extra path length."""
+    beta: float = DEFAULT_BETA
+    """Rationality of the observer model, per metre."""
+    max_reach: float = 0.68
+    """Farthest flange point from the shoulder (0, 0, 0.267), m."""
+
+
+@dataclass(frozen=True)
+class LegiblePath:
+    """A timed end-effector path."""
+
+    positions: NDArray[np.float64]
+    """(T, 3) flange positions at the control rate, hold at the goal included."""
+    dt: float
+    """Seconds between samples."""
+    amplitude: float
+    """Chosen bump amplitude, m."""
+    skew: float
+    """Chosen bump skew."""
+    normal: NDArray[np.float64]
+    """World direction of the bump."""
+    legibility: float
+    """Dragan legibility of the path from the viewpoint (before the hold)."""
+    clearance: float
+    """Least projected distance to the distractor, m."""
+
+
+_SHOULDER = np.array([0.0, 0.0, 0.267])
+
+
+def _bump_normal(
+    start: NDArray, goal: NDArray, distractor: NDArray, viewpoint: Viewpoint
+) -> NDArray[np.float64]:
+    s2, g2, d2 = (viewpoint.project(p) for p in (start, goal, distractor))
+    line = g2 - s2
+    length = float(np.linalg.norm(line))
+    if length < 1e-9:
+        raise ValueError("start and goal coincide in the observer's image; nothing to plan")
+    perp = np.array([-line[1], line[0]]) / length
+    side = float(np.dot(d2 - s2, perp))
+    # Away from the distractor; when it sits on the line, go up in the image (over it).
+    on_line = abs(side) < 1e-6
+    sign = (1.0 if perp[1] >= 0 else -1.0) if on_line else -math.copysign(1.0, side)
+    n2 = sign * perp
+    return n2[0] * viewpoint.right + n2[1] * viewpoint.up
+
+
+def _min_jerk(n: int) -> NDArray[np.float64]:
+    tau = np.linspace(0.0, 1.0, n)
+    return 10 * tau**3 - 15 * tau**4 + 6 * tau**5
+
+
+def _resample(geo: NDArray, arc: NDArray, target: NDArray) -> NDArray[np.float64]:
+    """Points of each path (C, S, 3) at the arc lengths ``target`` (C, N)."""
+    return np.stack(
+        [
+            np.stack([np.interp(target[c], arc[c], geo[c, :, i]) for i in range(3)], axis=1)
+            for c in range(geo.shape[0])
+        ]
+    )
+
+
+def plan_legible_path(
+    start: ArrayLike,
+    goal: ArrayLike,
+    distractor: ArrayLike,
+    viewpoint: Viewpoint,
+    control_hz: float = 30.0,
+    cfg: PlannerConfig | None = None,
+) -> LegiblePath:
+    """The most legible feasible candidate path from ``start`` to ``goal`` for ``viewpoint``."""
+    cfg = cfg or PlannerConfig()
+    start, goal, distractor = (np.asarray(p, dtype=float) for p in (start, goal, distractor))
+    normal = _bump_normal(start, goal, distractor, viewpoint)
+    amps = np.asarray(cfg.amplitudes, dtype=float)
+    skews = np.asarray(cfg.skews, dtype=float)
+    A, K = (m.reshape(-1) for m in np.meshgrid(amps, skews, indexing="ij"))
+
+    # Dense geometric samples of every candidate: (C, S, 3).
+    s = np.linspace(0.0, 1.0, 241)
+    bump = np.sin(np.pi * s[None, :] ** K[:, None])
+    geo = start + s[None, :, None] * (goal - start) + (A[:, None] * bump)[..., None] * normal
+    seg = np.linalg.norm(np.diff(geo, axis=1), axis=2)
+    arc = np.concatenate([np.zeros((len(A), 1)), np.cumsum(seg, axis=1)], axis=1)
+    length = arc[:, -1]
+
+    # Dragan legibility weighs normalised time, so candidates are compared on one sample
+    # grid and only the winner is timed on the clock.
+    grid = _min_jerk(121)
+    timed = _resample(geo, arc, grid[None, :] * length[:, None])
+
+    goals = np.stack([goal, distractor])
+    legibility = np.asarray(dragan_legibility(timed, goals, viewpoint, beta=cfg.beta))
+
+    # Constraints.
+    z = geo[..., 2]
+    near_goal = np.linalg.norm(geo - goal, axis=2) <= cfg.approach_height
+    too_low = ((z < cfg.min_height) & ~near_goal).any(axis=1)
+    too_high = (z > cfg.max_height).any(axis=1)
+    too_far = (np.linalg.norm(geo - _SHOULDER, axis=2) > cfg.max_reach).any(axis=1)
+    proj = viewpoint.project(geo)
+    clearance = np.linalg.norm(proj - viewpoint.project(distractor), axis=2).min(axis=1)
+    feasible = ~(too_low | too_high | too_far)
+    if not feasible.any():
+        raise ValueError(
+            f"no feasible legible path from {start.round(3).tolist()} to {goal.round(3).tolist()}"
+            f" for viewpoint {viewpoint}: every candidate leaves the height or reach limits"
+        )
+    clear = feasible & (clearance >= cfg.clearance)
+    pool = clear if clear.any() else feasible  # keep clear of the distractor where reachable
+    objective = legibility - cfg.detour_cost * (length - length.min())
+    objective = np.where(pool, objective, -np.inf)
+    best = int(np.argmax(objective))
+
+    duration = max(cfg.min_duration, 1.875 * float(length[best]) / cfg.max_speed)
+    n = max(2, round(duration * control_hz) + 1)
+    reach = _resample(geo[best : best + 1], arc[best : best + 1], _min_jerk(n)[None] * length[best])
+    hold = np.repeat(goal[None, :], max(0, round(cfg.hold * control_hz)), axis=0)
+    return LegiblePath(
+        positions=np.concatenate([reach[0], hold]),
+        dt=1.0 / control_hz,
+        amplitude=float(A[best]),
+        skew=float(K[best]),
+        normal=normal,
+        legibility=float(legibility[best]),
+        clearance=float(clearance[best]),
+    )

@@ -1,0 +1,120 @@
+"""The scripted legible demonstrator: a LeRobot ``Teleoperator`` that produces the joint position
+targets a careful human at the panel would, for a given scene and observer viewpoint.
+
+It plans a legible flange path (:mod:`legible_il.teleop.planner`) and follows it with the same
+IK as the browser panel (:mod:`legible_il.teleop.ik`), one target per control period.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from lerobot.teleoperators.config import TeleoperatorConfig
+from lerobot.teleoperators.teleoperator import Teleoperator
+from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
+from numpy.typing import ArrayLike
+
+from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.task.sampling import Scene
+from legible_il.teleop.ik import IKConfig, IKFollower
+from legible_il.teleop.planner import LegiblePath, PlannerConfig, plan_legible_path
+
+__all__ = ["ScriptedDemonstrator", "ScriptedDemonstratorConfig"]
+
+TELEOP_TYPE = "legible_il_scripted"
+
+
+@TeleoperatorConfig.register_subclass(TELEOP_TYPE)
+@dataclass(kw_only=True)
+class ScriptedDemonstratorConfig(TeleoperatorConfig):
+    """The scripted legible demonstrator."""
+
+    control_hz: float = 30.0
+    """Rate at which :meth:`ScriptedDemonstrator.get_action` is called."""
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    """Legible path search and its constraints."""
+    ik: IKConfig = field(default_factory=IKConfig)
+    """IK weights and limits."""
+
+
+class ScriptedDemonstrator(Teleoperator):
+    """Call :meth:`start` with a scene at the start of each episode, then :meth:`get_action`
+    once per control period; :attr:`done` turns True once the path (and its hold at the goal)
+    has been played."""
+
+    config_class = ScriptedDemonstratorConfig
+    name = TELEOP_TYPE
+
+    def __init__(self, config: ScriptedDemonstratorConfig) -> None:
+        super().__init__(config)
+        self.config = config
+        self._ik: IKFollower | None = None
+        self.path: LegiblePath | None = None
+        self._index = 0
+
+    @property
+    def action_features(self) -> dict[str, type]:
+        return {f"{j}.pos": float for j in JOINT_NAMES}
+
+    @property
+    def feedback_features(self) -> dict[str, type]:
+        return {}
+
+    @property
+    def is_connected(self) -> bool:
+        return self._ik is not None
+
+    @property
+    def is_calibrated(self) -> bool:
+        return True
+
+    def calibrate(self) -> None:
+        """Nothing to calibrate."""
+
+    def configure(self) -> None:
+        """Nothing to configure."""
+
+    def connect(self, calibrate: bool = True) -> None:
+        if self._ik is not None:
+            raise DeviceAlreadyConnectedError(f"{self} is already connected")
+        self._ik = IKFollower(self.config.ik)  # compiles its own copy of the scene
+
+    def disconnect(self) -> None:
+        if self._ik is None:
+            raise DeviceNotConnectedError(f"{self} is not connected")
+        self._ik = None
+
+    def start(self, scene: Scene, qpos: ArrayLike) -> LegiblePath:
+        """Plan the legible reach for ``scene`` from the arm's joints ``qpos``."""
+        if self._ik is None:
+            raise DeviceNotConnectedError(f"{self} is not connected; call connect() first")
+        self._ik.reset(qpos)
+        self.path = plan_legible_path(
+            self._ik.ee_pos,
+            scene.goal,
+            scene.distractor,
+            scene.viewpoint,
+            self.config.control_hz,
+            self.config.planner,
+        )
+        self._index = 1  # sample 0 is where the flange already is
+        return self.path
+
+    @property
+    def done(self) -> bool:
+        return self.path is not None and self._index >= len(self.path.positions)
+
+    def get_action(self) -> dict[str, Any]:
+        if self._ik is None:
+            raise DeviceNotConnectedError(f"{self} is not connected; call connect() first")
+        if self.path is None:
+            raise RuntimeError("call start(scene, qpos) before get_action()")
+        target = self.path.positions[min(self._index, len(self.path.positions) - 1)]
+        self._index += 1
+        q = self._ik.step(target, 1.0 / self.config.control_hz)
+        return {f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, np.asarray(q), strict=True)}
+
+    def send_feedback(self, feedback: dict[str, Any]) -> None:
+        """The demonstrator takes no feedback (it follows its own IK state)."""

@@ -1,0 +1,147 @@
+"""legible-il generate, end to end: real simulation, real LeRobotDataset files, real kill -9."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+from legible_il.datasets.generate import GenerateConfig, episode_plan, generate
+from legible_il.errors import UserError
+
+
+def frame_at(ds: LeRobotDataset, i: int) -> dict:
+    """One frame as a dict (LeRobotDataset.__getitem__ is typed dict | list[dict])."""
+    item = ds[i]
+    assert isinstance(item, dict)
+    return item
+
+
+def test_generate_records_demonstrations_that_reload(tmp_path):
+    root = tmp_path / "demos"
+    out = generate(
+        GenerateConfig(
+            dataset=root,
+            episodes=4,
+            viewpoints=("top", "side"),
+            video=True,
+            width=64,
+            height=48,
+            progress=False,
+        )
+    )
+    assert out["episodes_total"] == 4 and out["success_rate"] == 1.0
+    ds = LeRobotDataset("local/demos", root=root)
+    assert ds.num_episodes == 4 and ds.fps == 30
+    assert ds.num_frames == out["frames_added"]
+    assert ds.meta.episodes is not None
+    tasks = [frame_at(ds, int(i))["task"] for i in ds.meta.episodes["dataset_from_index"]]
+    assert ["top" in t for t in tasks] == [True, False, True, False]  # round robin
+    frame = frame_at(ds, ds.num_frames - 1)
+    assert tuple(frame["observation.images.observer"].shape) == (3, 48, 64)
+    assert bool(frame["episode.success"]) and int(frame["episode.source"]) == 0
+    # The last recorded state is at the goal: the demonstration really reached it.
+    ee = frame["observation.ee_pos"].numpy()
+    assert np.linalg.norm(ee - frame["observation.goal"].numpy()) < 0.03
+
+
+def test_scene_sequence_is_seeded_and_resumes():
+    views = ["top", "side"]
+    assert episode_plan(3, 5, views) == episode_plan(3, 5, views)
+    assert episode_plan(3, 5, views)[1] != episode_plan(3, 6, views)[1]
+    assert episode_plan(3, 5, views)[1] != episode_plan(4, 5, views)[1]
+
+
+def _total_episodes(root) -> int:
+    try:
+        return json.loads((root / "meta" / "info.json").read_text())["total_episodes"]
+    except (OSError, ValueError, KeyError):
+        return 0
+
+
+def test_kill_9_midway_keeps_every_saved_episode_and_resume_appends(tmp_path):
+    root = tmp_path / "demos"
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "legible_il.cli",
+            "generate",
+            "--dataset",
+            str(root),
+            "--episodes",
+            "50",
+            "--no-video",
+            "--no-progress",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        env={**os.environ, "MUJOCO_GL": "egl"},
+    )
+    try:
+        deadline = time.monotonic() + 120
+        while _total_episodes(root) < 3:
+            assert proc.poll() is None, proc.stderr.read() if proc.stderr else ""
+            assert time.monotonic() < deadline, "generate saved no episodes in time"
+            time.sleep(0.02)
+        time.sleep(0.13)  # land somewhere inside a later episode or save
+        saved = _total_episodes(root)
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == -signal.SIGKILL
+    ds = LeRobotDataset("local/demos", root=root)  # stock LeRobot, no repair step
+    assert ds.num_episodes >= saved >= 3
+    indices = ds.hf_dataset["episode_index"]
+    assert sorted(set(int(i) for i in indices)) == list(range(ds.num_episodes))
+    before = ds.num_episodes
+
+    out = generate(GenerateConfig(dataset=root, episodes=2, video=False, progress=False))
+    assert out["episodes_total"] == before + 2
+    again = LeRobotDataset("local/demos", root=root)
+    assert again.num_episodes == before + 2
+    assert int(frame_at(again, again.num_frames - 1)["episode_index"]) == before + 1
+
+
+def test_generate_refuses_bad_targets_and_overwrites_nothing(tmp_path):
+    junk = tmp_path / "junk"
+    junk.mkdir()
+    (junk / "thesis.tex").write_text("precious")
+    with pytest.raises(UserError, match="not a LeRobot dataset"):
+        generate(GenerateConfig(dataset=junk, episodes=1, video=False, progress=False))
+    assert (junk / "thesis.tex").read_text() == "precious" and len(list(junk.iterdir())) == 1
+    with pytest.raises(UserError, match="--episodes 0"):
+        generate(GenerateConfig(dataset=tmp_path / "x", episodes=0))
+    with pytest.raises(UserError, match="unknown viewpoint 'front'"):
+        generate(GenerateConfig(dataset=tmp_path / "x", viewpoints=("front",)))
+
+
+def test_generate_cli_error_has_no_traceback(tmp_path):
+    junk = tmp_path / "junk"
+    junk.mkdir()
+    (junk / "a.txt").write_text("x")
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "legible_il.cli",
+            "generate",
+            "--dataset",
+            str(junk),
+            "--episodes",
+            "1",
+            "--no-video",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert out.returncode == 2
+    assert "not a LeRobot dataset" in out.stderr and "Traceback" not in out.stderr
