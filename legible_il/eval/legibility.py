@@ -301,6 +301,21 @@ def _time_to_goal(p: FloatArray, g: FloatArray, dt: float, radius: float) -> Flo
 # -- public API ------------------------------------------------------------------------------
 
 
+def _posterior_of(
+    paths: ArrayLike,
+    goals: ArrayLike,
+    viewpoint: Viewpoint | str,
+    beta: float,
+    prior: ArrayLike | None,
+) -> tuple[FloatArray, bool]:
+    """Validated inputs to the projected posterior (batch-major) and whether it was batched."""
+    p, g, batched = _prepare(paths, goals)
+    vp = _as_viewpoint(viewpoint)
+    b, k = g.shape[:2]
+    beta = _check_positive("beta", beta)
+    return _posterior(vp.project(p), vp.project(g), beta, _prior(prior, b, k)), batched
+
+
 def goal_posterior(
     paths: ArrayLike,
     goals: ArrayLike,
@@ -329,11 +344,7 @@ def goal_posterior(
     Raises:
         ValueError: for badly shaped or non-finite inputs, or a non-positive ``beta``.
     """
-    p, g, batched = _prepare(paths, goals)
-    vp = _as_viewpoint(viewpoint)
-    b, k = g.shape[:2]
-    beta = _check_positive("beta", beta)
-    post = _posterior(vp.project(p), vp.project(g), beta, _prior(prior, b, k))
+    post, batched = _posterior_of(paths, goals, viewpoint, beta, prior)
     return _unbatch(_time_major(post), batched)
 
 
@@ -351,11 +362,7 @@ def dragan_legibility(
     samples weigh most and the last weighs nothing. In [0, 1]; shape (B,).
     Arguments as for :func:`goal_posterior`.
     """
-    p, g, batched = _prepare(paths, goals)
-    vp = _as_viewpoint(viewpoint)
-    b, k = g.shape[:2]
-    beta = _check_positive("beta", beta)
-    post = _posterior(vp.project(p), vp.project(g), beta, _prior(prior, b, k))
+    post, batched = _posterior_of(paths, goals, viewpoint, beta, prior)
     return _unbatch(_legibility(post), batched)
 
 
@@ -388,13 +395,9 @@ def observer_score(
         ``ObserverResult(score, t_pause, guess)``, each of shape (B,): t_pause in seconds
         (NaN where never confident), guess an index into ``goals`` (-1 where never confident).
     """
-    p, g, batched = _prepare(paths, goals)
-    vp = _as_viewpoint(viewpoint)
-    b, k = g.shape[:2]
-    beta = _check_positive("beta", beta)
     dt = _check_positive("dt", dt)
     confidence = _check_confidence(confidence)
-    post = _posterior(vp.project(p), vp.project(g), beta, _prior(prior, b, k))
+    post, batched = _posterior_of(paths, goals, viewpoint, beta, prior)
     res = _observer(post, dt, confidence)
     return ObserverResult(
         score=_unbatch(res.score, batched),
