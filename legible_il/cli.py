@@ -16,6 +16,7 @@ import tyro
 from legible_il.datasets.generate import GenerateConfig
 from legible_il.errors import UserError
 from legible_il.eval.score import ScoreConfig
+from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
 
 __all__ = ["main"]
@@ -33,6 +34,16 @@ def _generate(cfg: GenerateConfig) -> dict[str, Any]:
     return generate(cfg)
 
 
+def _train(cfg: TrainConfig) -> dict[str, Any] | None:
+    import os
+
+    from legible_il.policies.train import train
+
+    result = train(cfg)
+    # Under `accelerate launch` every process runs this; one summary is enough.
+    return result if os.environ.get("RANK", "0") == "0" else None
+
+
 def _score(cfg: ScoreConfig) -> dict[str, Any]:
     from legible_il.eval.score import score
 
@@ -45,9 +56,15 @@ Command = (
     | Annotated[
         GenerateConfig, tyro.conf.subcommand("generate", description=GenerateConfig.__doc__)
     ]
+    | Annotated[TrainConfig, tyro.conf.subcommand("train", description=TrainConfig.__doc__)]
 )
 
-_RUNNERS = {RenderConfig: _render, ScoreConfig: _score, GenerateConfig: _generate}
+_RUNNERS = {
+    RenderConfig: _render,
+    ScoreConfig: _score,
+    GenerateConfig: _generate,
+    TrainConfig: _train,
+}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -66,7 +83,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("legible-il: interrupted", file=sys.stderr)
         return 130
-    print(json.dumps(result, indent=2))
+    if result is not None:
+        print(json.dumps(result, indent=2))
     return 0
 
 

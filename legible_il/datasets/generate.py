@@ -37,6 +37,11 @@ class GenerateConfig:
     """Control and recording rate."""
     max_seconds: float = 12.0
     """Time limit of an episode, s."""
+    action_noise: float = 0.03
+    """Std of Gaussian noise added to the joint targets the arm executes, rad; the dataset
+    records the demonstrator's clean targets. This is DART (Laskey et al., 2017): behaviour
+    cloning then sees states off the ideal path labelled with the way back, which it needs
+    to recover from its own errors (README: Behaviour cloning). 0 records noise-free motion."""
     progress: bool = True
     """Show a progress bar."""
 
@@ -54,6 +59,8 @@ def _validate(cfg: GenerateConfig) -> list[Any]:
         raise UserError(f"--episodes {cfg.episodes}: record at least 1 episode")
     if not cfg.viewpoints:
         raise UserError("--viewpoints: give at least one of 'top', 'side' or 'AZ,EL'")
+    if not (0.0 <= cfg.action_noise <= 0.2):
+        raise UserError(f"--action-noise {cfg.action_noise}: it must lie in [0, 0.2] rad")
     if not 1 <= cfg.fps <= 250:
         raise UserError(f"--fps {cfg.fps}: it must lie in [1, 250]")
     for name, value in (("width", cfg.width), ("height", cfg.height)):
@@ -73,6 +80,7 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
     from legible_il.datasets.recorder import Recorder, RecorderConfig
     from legible_il.datasets.schema import EpisodeInfo, Source, as_point
     from legible_il.robots.sim import SimCameraConfig, XArm6Sim, XArm6SimConfig
+    from legible_il.robots.xarm6 import JOINT_LIMITS
     from legible_il.task.reward import success as reached
     from legible_il.task.sampling import TaskConfig, sample_scene
     from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
@@ -97,6 +105,7 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
             for index in bar:
                 viewpoint, scene_seed = episode_plan(cfg.seed, index, viewpoints)
                 scene = sample_scene(task, viewpoint, scene_seed)
+                noise = np.random.default_rng([scene_seed, 1])
                 robot.reset()
                 robot.set_scene(scene.goal, scene.distractor)
                 obs = robot.get_observation()
@@ -118,6 +127,12 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
                         else None
                     )
                     recorder.add_frame(obs, action, image)
+                    if cfg.action_noise > 0:
+                        q = np.fromiter(action.values(), float) + noise.normal(
+                            0.0, cfg.action_noise, len(action)
+                        )
+                        q = np.clip(q, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
+                        action = dict(zip(action, q.tolist(), strict=True))
                     robot.send_action(action)
                     obs = robot.get_observation()
                     if teleop.done:

@@ -29,6 +29,7 @@ __all__ = [
     "episode_columns",
     "features_mismatch",
     "frame_values",
+    "observation_values",
     "task_string",
 ]
 
@@ -131,10 +132,9 @@ class EpisodeInfo:
     """Seed the scene was sampled from; -1 for a scene placed by hand."""
 
 
-def frame_values(
-    obs: dict[str, Any], action: dict[str, Any], info: EpisodeInfo
-) -> dict[str, np.ndarray]:
-    """One frame's per-step features from a robot observation and the action sent."""
+def observation_values(obs: dict[str, Any], info: EpisodeInfo) -> dict[str, np.ndarray]:
+    """The observation features of one frame, from a robot observation and the scene: what
+    the recorder writes and what a policy reads."""
     q = [obs[f"{j}.pos"] for j in JOINT_NAMES]
     dq = [obs.get(f"{j}.vel", 0.0) for j in JOINT_NAMES]
     return {
@@ -143,8 +143,16 @@ def frame_values(
         "observation.goal": np.asarray(info.goal, dtype=np.float32),
         "observation.distractor": np.asarray(info.distractor, dtype=np.float32),
         "observation.viewpoint": info.viewpoint.encoding(),
-        "action": np.asarray([action[f"{j}.pos"] for j in JOINT_NAMES], dtype=np.float32),
     }
+
+
+def frame_values(
+    obs: dict[str, Any], action: dict[str, Any], info: EpisodeInfo
+) -> dict[str, np.ndarray]:
+    """One frame's per-step features from a robot observation and the action sent."""
+    values = observation_values(obs, info)
+    values["action"] = np.asarray([action[f"{j}.pos"] for j in JOINT_NAMES], dtype=np.float32)
+    return values
 
 
 def episode_columns(info: EpisodeInfo, success: bool) -> dict[str, np.ndarray]:

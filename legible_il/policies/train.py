@@ -1,0 +1,251 @@
+"""``legible-il train``: behaviour cloning of the ``legible_mlp`` policy on a demonstrations
+dataset, single process or under ``accelerate launch`` (no hand-written distributed code)."""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+from legible_il.errors import UserError
+
+__all__ = ["TrainConfig", "train"]
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Train the behaviour-cloning MLP on legible demonstrations."""
+
+    dataset: str
+    """Dataset folder (a LeRobotDataset recorded by legible-il)."""
+    output: Path
+    """Run folder: the policy (safetensors + config.json), train_log.jsonl, loss.png."""
+    steps: int = 1000
+    """Optimiser steps."""
+    batch_size: int = 256
+    """Frames per step (per process under accelerate)."""
+    lr: float = 1e-3
+    """Adam learning rate."""
+    hidden: tuple[int, ...] = (256, 256)
+    """Hidden layer widths."""
+    val_episodes: int = 6
+    """Whole episodes held out for validation."""
+    seed: int = 0
+    """Seed of the split, the initial weights and the batches."""
+    device: Literal["auto", "cpu", "cuda"] = "auto"
+    """Where to train; auto takes a GPU when there is one."""
+    log_every: int = 25
+    """Steps between log lines (with a validation loss)."""
+    overwrite: bool = False
+    """Replace a previous run in the output folder."""
+    progress: bool = True
+    """Show a progress bar."""
+
+
+def _check_output(cfg: TrainConfig) -> None:
+    out = cfg.output
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--output {out} is a file; give a folder for the run")
+    if out.is_dir() and any(out.iterdir()) and not cfg.overwrite:
+        raise UserError(
+            f"--output {out} already holds another run "
+            f"({', '.join(sorted(p.name for p in out.iterdir())[:4])}); "
+            "choose a new folder or pass --overwrite"
+        )
+
+
+def _validate(cfg: TrainConfig) -> None:
+    for name in ("steps", "batch_size", "log_every"):
+        if getattr(cfg, name) < 1:
+            raise UserError(f"--{name.replace('_', '-')} {getattr(cfg, name)}: it must be >= 1")
+    if not (cfg.lr > 0 and math.isfinite(cfg.lr)):
+        raise UserError(f"--lr {cfg.lr}: it must be a positive number")
+    if cfg.val_episodes < 1:
+        raise UserError(f"--val-episodes {cfg.val_episodes}: hold out at least 1 episode")
+    if not cfg.hidden or min(cfg.hidden) < 1:
+        raise UserError(f"--hidden {cfg.hidden}: give one or more positive layer widths")
+    _check_output(cfg)
+
+
+def _plot(log: list[dict[str, Any]], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 3.6), dpi=120)
+    steps = [r["step"] for r in log]
+    ax.plot(steps, [r["train_loss"] for r in log], label="train")
+    ax.plot(steps, [r["val_loss"] for r in log], label="validation")
+    ax.set_yscale("log")
+    ax.set_xlabel("step")
+    ax.set_ylabel("MSE (normalised)")
+    ax.set_title("legible_mlp behaviour cloning")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def train(cfg: TrainConfig) -> dict[str, Any]:
+    """Train; write the run to ``cfg.output``; return the final losses and paths."""
+    _validate(cfg)
+    import numpy as np
+    import torch
+    from accelerate import Accelerator
+    from accelerate.utils import set_seed
+    from torch.utils.data import DataLoader, TensorDataset
+    from tqdm import tqdm
+
+    from legible_il.policies.data import load_demonstrations
+    from legible_il.policies.mlp import INPUT_KEYS, LegibleMLPConfig, LegibleMLPPolicy
+
+    keys = (*INPUT_KEYS, "action")
+    demos = load_demonstrations(cfg.dataset, keys)
+    episodes = demos.episodes
+    if len(episodes) <= cfg.val_episodes:
+        raise UserError(
+            f"--dataset {cfg.dataset} has {len(episodes)} episode(s): too few to hold out "
+            f"--val-episodes {cfg.val_episodes} and train on the rest; record more or lower it"
+        )
+    rng = np.random.default_rng(cfg.seed)
+    val_set = set(rng.permutation(episodes)[: cfg.val_episodes].tolist())
+    is_val = np.isin(demos.episode_index, list(val_set))
+
+    cpu = cfg.device == "cpu" or (cfg.device == "auto" and not torch.cuda.is_available())
+    if cfg.device == "cuda" and not torch.cuda.is_available():
+        raise UserError("--device cuda: no CUDA device is available here; use auto or cpu")
+    accelerator = Accelerator(cpu=cpu)
+    if accelerator.device.type == "cpu":
+        # A small MLP is fastest on one thread per process; more threads oversubscribe the
+        # cores (measured: 3 ms a step on one thread, 99 ms on two beside another busy job).
+        torch.set_num_threads(1)
+    set_seed(cfg.seed)
+
+    policy_cfg = LegibleMLPConfig(hidden=tuple(cfg.hidden), lr=cfg.lr, device="cpu")
+    policy = LegibleMLPPolicy(policy_cfg)
+    tensors = {k: torch.from_numpy(np.array(demos.columns[k])) for k in keys}
+    # The dataset features are normalised with the dataset's stats; the relative positions
+    # and the action step (not in the dataset) with the training frames' own.
+    train_rows = torch.as_tensor(np.flatnonzero(~is_val))
+    derived = policy.features({k: v[train_rows] for k, v in tensors.items()})
+    raw = policy_cfg.raw_input_size
+    mean = torch.cat(
+        [
+            torch.as_tensor(
+                np.concatenate([demos.stats[k]["mean"].reshape(-1) for k in INPUT_KEYS]),
+                dtype=torch.float32,
+            ),
+            derived[:, raw:].mean(0),
+        ]
+    )
+    std = torch.cat(
+        [
+            torch.as_tensor(
+                np.concatenate([demos.stats[k]["std"].reshape(-1) for k in INPUT_KEYS]),
+                dtype=torch.float32,
+            ),
+            derived[:, raw:].std(0),
+        ]
+    )
+    steps = tensors["action"][train_rows] - tensors["observation.state"][train_rows, :6]
+    policy.set_normalization(mean, std, steps.mean(0), steps.std(0))
+
+    train_idx = train_rows
+    val_batch = {k: v[torch.as_tensor(np.flatnonzero(is_val))] for k, v in tensors.items()}
+    train_full = {k: v[train_idx] for k, v in tensors.items()}
+    loader = DataLoader(
+        TensorDataset(*(train_full[k] for k in keys)),
+        batch_size=min(cfg.batch_size, len(train_idx)),
+        shuffle=True,
+        drop_last=True,
+        generator=torch.Generator().manual_seed(cfg.seed),
+    )
+    optimizer = torch.optim.Adam(policy.parameters(), lr=cfg.lr)
+    # Cosine decay to zero: a short run ends on a settled fit instead of Adam's jitter.
+    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimizer, T_max=cfg.steps)
+    # The schedule stays outside accelerate, which would step it once per process.
+    policy, optimizer, loader = accelerator.prepare(policy, optimizer, loader)
+    model = accelerator.unwrap_model(policy)
+    device = accelerator.device
+
+    def evaluate(batch: dict[str, torch.Tensor]) -> float:
+        model.eval()
+        with torch.no_grad():
+            loss = model({k: v.to(device) for k, v in batch.items()})[0]
+        model.train()
+        return float(loss)
+
+    cfg.output.mkdir(parents=True, exist_ok=True)
+    log: list[dict[str, Any]] = []
+    log_path = cfg.output / "train_log.jsonl"
+    bar = tqdm(
+        total=cfg.steps,
+        desc="train",
+        unit="step",
+        disable=not (cfg.progress and accelerator.is_main_process),
+    )
+    t0 = time.perf_counter()
+    step = 0
+    running = 0.0
+    with log_path.open("w") if accelerator.is_main_process else open("/dev/null", "w") as fh:
+        while step < cfg.steps:
+            for values in loader:
+                batch = dict(zip(keys, values, strict=True))
+                loss, _ = policy(batch)
+                if not torch.isfinite(loss):
+                    raise UserError(
+                        f"the loss became {loss.item()} at step {step + 1}; training stopped. "
+                        f"Try a lower learning rate (--lr {cfg.lr / 10:g})"
+                    )
+                optimizer.zero_grad()
+                accelerator.backward(loss)
+                accelerator.clip_grad_norm_(policy.parameters(), 10.0)
+                optimizer.step()
+                schedule.step()
+                step += 1
+                reduced = accelerator.reduce(loss.detach(), reduction="mean")
+                running = float(torch.as_tensor(reduced).item())
+                bar.update(1)
+                bar.set_postfix(loss=f"{running:.4f}")
+                if step % cfg.log_every == 0 or step == cfg.steps:
+                    row = {
+                        "step": step,
+                        "train_loss": running,
+                        "val_loss": evaluate(val_batch),
+                        "seconds": round(time.perf_counter() - t0, 3),
+                    }
+                    log.append(row)
+                    fh.write(json.dumps(row) + "\n")
+                    fh.flush()
+                if step >= cfg.steps:
+                    break
+    bar.close()
+    seconds = time.perf_counter() - t0
+    result: dict[str, Any] = {
+        "output": str(cfg.output),
+        "policy": str(cfg.output / "policy"),
+        "steps": cfg.steps,
+        "processes": accelerator.num_processes,
+        "train_frames": len(train_idx),
+        "val_episodes": sorted(int(e) for e in val_set),
+        "final_train_loss": evaluate(train_full),
+        "final_val_loss": evaluate(val_batch),
+        "seconds": round(seconds, 2),
+    }
+    accelerator.wait_for_everyone()
+    if accelerator.is_main_process:
+        model.save_pretrained(cfg.output / "policy")
+        _plot(log, cfg.output / "loss.png")
+        summary = {
+            **result,
+            "config": {**asdict(cfg), "output": str(cfg.output)},
+            "dataset": str(cfg.dataset),
+        }
+        (cfg.output / "train_summary.json").write_text(json.dumps(summary, indent=2))
+    accelerator.wait_for_everyone()
+    return result
