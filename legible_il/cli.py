@@ -15,6 +15,7 @@ import tyro
 
 from legible_il.datasets.generate import GenerateConfig
 from legible_il.errors import UserError
+from legible_il.eval.evaluate import EvalConfig
 from legible_il.eval.score import ScoreConfig
 from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
@@ -44,6 +45,12 @@ def _train(cfg: TrainConfig) -> dict[str, Any] | None:
     return result if os.environ.get("RANK", "0") == "0" else None
 
 
+def _eval(cfg: EvalConfig) -> dict[str, Any]:
+    from legible_il.eval.evaluate import evaluate
+
+    return evaluate(cfg)
+
+
 def _score(cfg: ScoreConfig) -> dict[str, Any]:
     from legible_il.eval.score import score
 
@@ -57,6 +64,7 @@ Command = (
         GenerateConfig, tyro.conf.subcommand("generate", description=GenerateConfig.__doc__)
     ]
     | Annotated[TrainConfig, tyro.conf.subcommand("train", description=TrainConfig.__doc__)]
+    | Annotated[EvalConfig, tyro.conf.subcommand("eval", description=EvalConfig.__doc__)]
 )
 
 _RUNNERS = {
@@ -64,6 +72,7 @@ _RUNNERS = {
     ScoreConfig: _score,
     GenerateConfig: _generate,
     TrainConfig: _train,
+    EvalConfig: _eval,
 }
 
 

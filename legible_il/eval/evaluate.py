@@ -1,0 +1,423 @@
+"""``legible-il eval``: replay a policy, the scripted demonstrator or a recorded dataset per
+viewpoint, score legibility automatically, and write eval.json, report.md and plots.
+
+A condition is (query viewpoint, observer viewpoint): the motion is produced for the query
+viewpoint (the policy or demonstrator is told it; a dataset episode was recorded for it) and
+scored as the observer at the observer viewpoint sees it. With ``cross_view`` every pair is a
+condition, the paper's Mix ablation; otherwise only the matching pairs. Scenes are drawn from
+a seed the training data never used and, with ``cross_view``, are ambiguous for every
+viewpoint evaluated, so a condition that does not match is not easy by accident.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from legible_il.errors import UserError
+
+__all__ = ["EpisodeScore", "EvalConfig", "Run", "evaluate"]
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    """Evaluate the legibility of a policy, the scripted demonstrator or a dataset."""
+
+    output: Path
+    """Folder for eval.json, report.md and the plots."""
+    policy: str | None = None
+    """A trained policy: the run folder of legible-il train, or its policy/ folder."""
+    dataset: str | None = None
+    """A recorded dataset: its episodes are scored as they were recorded."""
+    demonstrator: bool = False
+    """Evaluate the scripted legible demonstrator."""
+    viewpoints: tuple[str, ...] = ("top", "side")
+    """Viewpoints to evaluate: each 'top', 'side' or 'AZ,EL'."""
+    episodes: int = 20
+    """Episodes per query viewpoint (for a dataset: at most this many per viewpoint)."""
+    cross_view: bool = False
+    """Also score every motion from every other viewpoint (the paper's Mix ablation)."""
+    video: bool = False
+    """Write an mp4 per condition of its first episode, from the observer's camera."""
+    seed: int = 2024
+    """Seed of the held-out scenes (generate uses seed 0 by default)."""
+    max_seconds: float = 8.0
+    """Time limit of a rollout, s."""
+    batch: int = 16
+    """Policy rollouts run in lockstep with one batched forward pass per step."""
+    progress: bool = True
+    """Show a progress bar."""
+
+
+@dataclass(frozen=True)
+class Run:
+    """One episode's motion: what was produced for the query viewpoint."""
+
+    query: Any
+    ee_path: np.ndarray
+    qpos: np.ndarray
+    goal: np.ndarray
+    distractor: np.ndarray
+
+
+@dataclass
+class EpisodeScore:
+    """One episode scored from one observer viewpoint."""
+
+    query: str
+    observer: str
+    success: bool
+    time_to_goal: float | None
+    observer_score: float
+    dragan_legibility: float
+    min_clearance: float
+    posterior: list[float] = field(repr=False)
+    """P(goal) on a normalised time grid of 50 points, for the plots."""
+    path2d: list[list[float]] = field(repr=False)
+    """The path in the observer's image, in the start-goal frame (start 0,0; goal 1,0)."""
+    distractor2d: list[float] = field(repr=False)
+
+
+def _stat(values: list[float]) -> dict[str, float | None]:
+    vals = [v for v in values if v is not None and math.isfinite(v)]
+    if not vals:
+        return {"mean": None, "sem": None}
+    sem = float(np.std(vals, ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else None
+    return {"mean": float(np.mean(vals)), "sem": sem}
+
+
+def _canonical(p2: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """Image-plane points in the frame where start is (0, 0) and goal is (1, 0)."""
+    axis = goal - start
+    scale = float(np.dot(axis, axis)) or 1.0
+    rel = p2 - start
+    return np.stack([rel @ axis, rel[..., 0] * -axis[1] + rel[..., 1] * axis[0]], -1) / scale
+
+
+def _score_path(
+    path: np.ndarray,
+    goal: np.ndarray,
+    distractor: np.ndarray,
+    query: Any,
+    observer: Any,
+    dt: float,
+    radius: float,
+) -> EpisodeScore:
+    from legible_il.eval.legibility import score_trajectories
+
+    dist = np.linalg.norm(path - goal, axis=1)
+    reached = np.flatnonzero(dist <= radius)
+    # The observer watches until the arm arrives (the clip a human study would show).
+    watched = path[: int(reached[0]) + 1] if len(reached) else path
+    if len(watched) < 2:
+        watched = path[:2]
+    goals = np.stack([goal, distractor])
+    r = score_trajectories(watched, goals, observer, dt, radius=radius)
+    post = np.asarray(r["posterior"])[:, 0]
+    grid = np.interp(np.linspace(0, 1, 50), np.linspace(0, 1, len(post)), post)
+    proj = observer.project(watched)
+    start2, goal2 = proj[0], observer.project(goal)
+    return EpisodeScore(
+        query=str(query),
+        observer=str(observer),
+        success=bool(len(reached)),
+        time_to_goal=float(reached[0] * dt) if len(reached) else None,
+        observer_score=float(r["observer_score"]),
+        dragan_legibility=float(r["dragan_legibility"]),
+        min_clearance=float(r["min_clearance"]),
+        posterior=[round(float(v), 5) for v in grid],
+        path2d=_canonical(proj, start2, goal2).round(4).tolist(),
+        distractor2d=_canonical(observer.project(distractor), start2, goal2).round(4).tolist(),
+    )
+
+
+def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
+    from legible_il.task.sampling import TaskConfig, is_ambiguous, sample_scene
+
+    task = TaskConfig()
+    scenes, k = [], 0
+    while len(scenes) < n:
+        seed = int(np.random.SeedSequence([cfg.seed, 7, k]).generate_state(1)[0])
+        k += 1
+        scene = sample_scene(task, query, seed)
+        others = views if cfg.cross_view else [query]
+        if all(
+            is_ambiguous(task.start, scene.goal, scene.distractor, v, task.ambiguity_radius)
+            for v in others
+        ):
+            scenes.append(scene)
+        if k > 200 * n:
+            raise UserError(
+                f"cannot find {n} scenes ambiguous for every viewpoint of {[str(v) for v in views]}"
+                "; evaluate fewer viewpoints together or without --cross-view"
+            )
+    return scenes
+
+
+def _load_policy(path: str) -> Any:
+    from legible_il.policies.mlp import POLICY_TYPE
+
+    root = Path(path)
+    folder = root / "policy" if (root / "policy" / "config.json").is_file() else root
+    config = folder / "config.json"
+    if not config.is_file():
+        raise UserError(
+            f"--policy {path}: no config.json there; give the run folder of legible-il train "
+            "or its policy/ folder"
+        )
+    try:
+        kind = json.loads(config.read_text()).get("type")
+    except json.JSONDecodeError as err:
+        raise UserError(f"{config} is not valid JSON ({err})") from None
+    if kind != POLICY_TYPE:
+        raise UserError(
+            f"--policy {path}: {config} holds a {kind!r} policy, not a legible-il "
+            f"{POLICY_TYPE!r} one"
+        )
+    from legible_il.policies.mlp import INPUT_KEYS
+    from legible_il.policies.rollout import load_policy
+
+    try:
+        policy = load_policy(str(folder))
+    except Exception as err:  # a broken or mismatched checkpoint
+        raise UserError(f"--policy {path}: cannot load it ({err})") from None
+    feats = policy.config.input_features or {}
+    expected = {
+        "observation.state": 12,
+        "observation.ee_pos": 3,
+        "observation.goal": 3,
+        "observation.distractor": 3,
+        "observation.viewpoint": 3,
+    }
+    wrong = [k for k in INPUT_KEYS if k not in feats or int(feats[k].shape[0]) != expected[k]]
+    if wrong:
+        raise UserError(
+            f"--policy {path}: its input features {wrong} do not match the simulation's "
+            f"({expected})"
+        )
+    return policy
+
+
+def _rollout_policy(
+    cfg: EvalConfig, policy: Any, scenes: list[Any]
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Batched lockstep rollouts: one policy forward pass per control step for all."""
+    import torch
+
+    from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
+    from legible_il.robots.simulation import Simulation
+    from legible_il.robots.xarm6 import JOINT_LIMITS
+
+    paths: list[tuple[np.ndarray, np.ndarray]] = []
+    for first in range(0, len(scenes), cfg.batch):
+        chunk = scenes[first : first + cfg.batch]
+        sims = [Simulation.build() for _ in chunk]
+        infos = [
+            EpisodeInfo(s.viewpoint, as_point(s.goal), as_point(s.distractor), Source.POLICY)
+            for s in chunk
+        ]
+        for sim, scene in zip(sims, chunk, strict=True):
+            sim.reset(goal=scene.goal, distractor=scene.distractor)
+        traces = [[sim.ee_pos] for sim in sims]
+        joints = [[sim.qpos] for sim in sims]
+        # Scoring stops at arrival, so an arm is stepped until it reaches its goal.
+        done = [False] * len(sims)
+        for _ in range(round(cfg.max_seconds * 30)):
+            if all(done):
+                break
+            rows = [
+                observation_values(_obs(sim), info) for sim, info in zip(sims, infos, strict=True)
+            ]
+            batch = {k: torch.from_numpy(np.stack([r[k] for r in rows])) for k in rows[0]}
+            q = policy.select_action(batch).numpy().astype(float)
+            q = np.clip(q, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
+            for k, (sim, target, scene) in enumerate(zip(sims, q, chunk, strict=True)):
+                if done[k]:
+                    continue
+                sim.step(target)
+                traces[k].append(sim.ee_pos)
+                joints[k].append(sim.qpos)
+                done[k] = bool(np.linalg.norm(sim.ee_pos - scene.goal) <= 0.03)
+        paths += [(np.array(t), np.array(j)) for t, j in zip(traces, joints, strict=True)]
+        for sim in sims:
+            sim.close()
+    return paths
+
+
+def _obs(sim: Any) -> dict[str, float]:
+    q, dq, ee = sim.qpos, sim.qvel, sim.ee_pos
+    out = {f"joint{i + 1}.pos": float(q[i]) for i in range(6)}
+    out |= {f"joint{i + 1}.vel": float(dq[i]) for i in range(6)}
+    return out | {"ee.x": float(ee[0]), "ee.y": float(ee[1]), "ee.z": float(ee[2])}
+
+
+def _rollout_demonstrator(scenes: list[Any]) -> list[tuple[np.ndarray, np.ndarray]]:
+    from legible_il.robots.simulation import Simulation
+    from legible_il.teleop.ik import IKFollower
+    from legible_il.teleop.planner import plan_legible_path
+
+    sim = Simulation.build()
+    ik = IKFollower(model=sim.model)
+    paths = []
+    for scene in scenes:
+        sim.reset(goal=scene.goal, distractor=scene.distractor)
+        ik.reset(sim.qpos)
+        plan = plan_legible_path(sim.ee_pos, scene.goal, scene.distractor, scene.viewpoint)
+        trace, joints = [sim.ee_pos], [sim.qpos]
+        for target in plan.positions[1:]:
+            sim.step(ik.step(target, 1 / 30))
+            trace.append(sim.ee_pos)
+            joints.append(sim.qpos)
+        paths.append((np.array(trace), np.array(joints)))
+    sim.close()
+    return paths
+
+
+def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
+    import pyarrow.parquet as pq
+
+    from legible_il.task.viewpoint import Viewpoint
+
+    root = Path(cfg.dataset or "")
+    if not (root / "meta" / "info.json").is_file():
+        raise UserError(f"--dataset {cfg.dataset}: not a LeRobot dataset (no meta/info.json)")
+    cols = [
+        "episode_index",
+        "observation.ee_pos",
+        "observation.goal",
+        "observation.distractor",
+        "episode.viewpoint",
+        "observation.state",
+    ]
+    files = sorted((root / "data").glob("*/*.parquet"))
+    try:
+        table = pq.read_table(files, columns=cols)
+    except Exception as err:
+        raise UserError(f"--dataset {cfg.dataset}: lacks legible-il columns ({err})") from None
+    ep = np.asarray(table["episode_index"].to_numpy())
+    arr = {
+        c: np.asarray(
+            table[c].combine_chunks().flatten().to_numpy(zero_copy_only=False), dtype=float
+        ).reshape(len(ep), -1)
+        for c in cols[1:]
+    }
+    out, counts = [], dict.fromkeys((str(v) for v in views), 0)
+    for e in np.unique(ep):
+        rows = ep == e
+        az, el = arr["episode.viewpoint"][rows][0]
+        vp = Viewpoint(float(az), float(el))
+        key = next((str(v) for v in views if v == vp), None)
+        if key is None or counts[key] >= cfg.episodes:
+            continue
+        counts[key] += 1
+        out.append(
+            Run(
+                vp,
+                arr["observation.ee_pos"][rows],
+                arr["observation.state"][rows][:, :6],
+                arr["observation.goal"][rows][0],
+                arr["observation.distractor"][rows][0],
+            )
+        )
+    return out
+
+
+def evaluate(cfg: EvalConfig) -> dict[str, Any]:
+    """Run the evaluation; write ``cfg.output``; return the eval.json content."""
+    from tqdm import tqdm
+
+    from legible_il.task.viewpoint import Viewpoint, ViewpointError
+
+    sources = [s for s in (cfg.policy, cfg.dataset, cfg.demonstrator or None) if s]
+    if len(sources) != 1:
+        raise UserError("give exactly one of --policy DIR, --dataset PATH or --demonstrator")
+    if cfg.episodes < 1:
+        raise UserError(f"--episodes {cfg.episodes}: evaluate at least 1 episode")
+    try:
+        views = [Viewpoint.parse(v) for v in cfg.viewpoints]
+    except ViewpointError as err:
+        raise UserError(f"--viewpoints: {err}") from None
+    if not views:
+        raise UserError("--viewpoints: give at least one viewpoint")
+    t0 = time.perf_counter()
+    radius = 0.03
+    dt = 1 / 30
+    scores: list[EpisodeScore] = []
+    if cfg.dataset:
+        episodes = _dataset_episodes(cfg, views)
+        if not episodes:
+            raise UserError(f"--dataset {cfg.dataset}: no episodes for viewpoints {cfg.viewpoints}")
+        runs = episodes
+        source = {"kind": "dataset", "path": cfg.dataset}
+    else:
+        policy = _load_policy(cfg.policy) if cfg.policy else None
+        runs = []
+        bar = tqdm(views, desc="rollouts", unit="viewpoint", disable=not cfg.progress)
+        for query in bar:
+            scenes = _scenes(cfg, query, views, cfg.episodes)
+            paths = (
+                _rollout_policy(cfg, policy, scenes)
+                if policy is not None
+                else _rollout_demonstrator(scenes)
+            )
+            runs += [
+                Run(query, p, q, s.goal, s.distractor)
+                for (p, q), s in zip(paths, scenes, strict=True)
+            ]
+        source = (
+            {"kind": "policy", "path": cfg.policy}
+            if policy is not None
+            else {"kind": "demonstrator"}
+        )
+    for run in runs:
+        for observer in views if cfg.cross_view else [run.query]:
+            scores.append(
+                _score_path(run.ee_path, run.goal, run.distractor, run.query, observer, dt, radius)
+            )
+
+    conditions = []
+    for q in views:
+        for o in views if cfg.cross_view else [q]:
+            group = [s for s in scores if s.query == str(q) and s.observer == str(o)]
+            if not group:
+                continue
+            conditions.append(
+                {
+                    "query_viewpoint": str(q),
+                    "observer_viewpoint": str(o),
+                    "n": len(group),
+                    "success_rate": float(np.mean([s.success for s in group])),
+                    "time_to_goal_s": _stat(
+                        [s.time_to_goal for s in group if s.time_to_goal is not None]
+                    ),
+                    "observer_score": _stat([s.observer_score for s in group]),
+                    "dragan_legibility": _stat([s.dragan_legibility for s in group]),
+                    "min_clearance": _stat([s.min_clearance for s in group]),
+                }
+            )
+    result = {
+        "source": source,
+        "episodes_per_condition": cfg.episodes,
+        "seed": cfg.seed,
+        "viewpoints": [str(v) for v in views],
+        "cross_view": cfg.cross_view,
+        "conditions": conditions,
+        "seconds": round(time.perf_counter() - t0, 2),
+    }
+    cfg.output.mkdir(parents=True, exist_ok=True)
+    (cfg.output / "eval.json").write_text(json.dumps(result, indent=2, allow_nan=False))
+    from legible_il.eval.report import write_plots, write_report
+
+    write_report(result, cfg.output / "report.md")
+    write_plots(scores, conditions, cfg.output)
+    if cfg.video:
+        from legible_il.eval.report import write_videos
+
+        write_videos(runs, views, cfg.cross_view, cfg.output)
+    return result

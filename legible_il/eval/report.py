@@ -1,0 +1,191 @@
+"""report.md, the plots and the observer clips of ``legible-il eval``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from legible_il.eval.evaluate import EpisodeScore, Run
+
+__all__ = ["cross_view_drops", "write_plots", "write_report", "write_videos"]
+
+
+def _fmt(stat: dict[str, Any], digits: int = 3) -> str:
+    if stat["mean"] is None:
+        return "n/a"
+    sem = f" ± {stat['sem']:.{digits}f}" if stat["sem"] is not None else ""
+    return f"{stat['mean']:.{digits}f}{sem}"
+
+
+def cross_view_drops(result: dict[str, Any]) -> list[dict[str, Any]]:
+    """For each query viewpoint and each other observer: the observer score told-and-watched
+    from the same viewpoint, watched from the other, and the relative drop."""
+    by = {(c["query_viewpoint"], c["observer_viewpoint"]): c for c in result["conditions"]}
+    drops = []
+    for (q, o), c in by.items():
+        if q == o or (q, q) not in by:
+            continue
+        same = by[(q, q)]["observer_score"]["mean"]
+        other = c["observer_score"]["mean"]
+        if same is None or other is None:
+            continue
+        drops.append(
+            {
+                "query": q,
+                "observer": o,
+                "matched": same,
+                "mismatched": other,
+                "drop": (same - other) / same if same > 0 else None,
+            }
+        )
+    return drops
+
+
+def write_report(result: dict[str, Any], path: Path) -> None:
+    src = result["source"]
+    lines = [
+        "# legible-il evaluation",
+        "",
+        f"Source: {src['kind']}" + (f" `{src['path']}`" if "path" in src else ""),
+        f"; {result['episodes_per_condition']} episodes per query viewpoint, seed "
+        f"{result['seed']}.",
+        "",
+        "Observer score: the automatic observer's analogue of the paper's human score (Eq. 3), "
+        "(T - t_pause) / T when its confident guess is right, 0 otherwise. Mean ± standard "
+        "error.",
+        "",
+        "| told (query) | watched from | n | success | time to goal (s) | observer score | "
+        "Dragan legibility | min clearance (m) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for c in result["conditions"]:
+        lines.append(
+            f"| {c['query_viewpoint']} | {c['observer_viewpoint']} | {c['n']} | "
+            f"{c['success_rate']:.0%} | {_fmt(c['time_to_goal_s'], 2)} | "
+            f"{_fmt(c['observer_score'])} | {_fmt(c['dragan_legibility'])} | "
+            f"{_fmt(c['min_clearance'])} |"
+        )
+    drops = cross_view_drops(result)
+    if drops:
+        lines += ["", "## Cross-view drop (the paper's Mix ablation)", ""]
+        if src["kind"] == "dataset":
+            lines += [
+                "Caution: a dataset's scenes are as recorded, ambiguous for the viewpoint "
+                "each episode was recorded for but not necessarily for the other, so a "
+                "mismatched row can score high because its scene was easy from there. Policies "
+                "and the demonstrator are evaluated on scenes ambiguous for every viewpoint.",
+                "",
+            ]
+        lines += [
+            "| told | watched from | matched score | mismatched score | drop |",
+            "| --- | --- | --- | --- | --- |",
+        ]
+        for d in drops:
+            drop = f"{d['drop']:.0%}" if d["drop"] is not None else "n/a"
+            lines.append(
+                f"| {d['query']} | {d['observer']} | {d['matched']:.3f} | "
+                f"{d['mismatched']:.3f} | {drop} |"
+            )
+    lines += ["", "Plots: paths.png, posterior.png, scores.png."]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def write_plots(scores: list[EpisodeScore], conditions: list[dict[str, Any]], out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    keys = [(c["query_viewpoint"], c["observer_viewpoint"]) for c in conditions]
+    label = [f"told {q}\nwatched {o}" if q != o else f"{q}" for q, o in keys]
+
+    # Projected paths in the start-goal frame: start (0, 0), goal (1, 0).
+    fig, axes = plt.subplots(1, len(keys), figsize=(3.4 * len(keys), 3.2), dpi=110, squeeze=False)
+    for ax, key, name in zip(axes[0], keys, label, strict=True):
+        group = [s for s in scores if (s.query, s.observer) == key][:12]
+        for s in group:
+            p = np.asarray(s.path2d)
+            ax.plot(p[:, 0], p[:, 1], color="tab:blue", alpha=0.6, lw=1)
+            ax.plot(*s.distractor2d, "x", color="tab:red", ms=6)
+        ax.plot(0, 0, "ko", ms=4)
+        ax.plot(1, 0, "*", color="tab:green", ms=12)
+        ax.set_title(name, fontsize=9)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(alpha=0.3)
+        ax.set_xlabel("towards the goal (start-goal units)", fontsize=8)
+    axes[0][0].set_ylabel("across, in the observer's image", fontsize=8)
+    fig.suptitle(
+        "end-effector paths as each observer sees them (goal *, distractors x)", fontsize=10
+    )
+    fig.tight_layout()
+    fig.savefig(out / "paths.png")
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(6, 3.6), dpi=110)
+    t = np.linspace(0, 1, 50)
+    for key, name in zip(keys, label, strict=True):
+        post = np.array([s.posterior for s in scores if (s.query, s.observer) == key])
+        mean = post.mean(0)
+        sem = post.std(0, ddof=1) / np.sqrt(len(post)) if len(post) > 1 else np.zeros_like(mean)
+        ax.plot(t, mean, label=name.replace("\n", ", "))
+        ax.fill_between(t, mean - sem, mean + sem, alpha=0.2)
+    ax.axhline(0.8, color="grey", ls="--", lw=0.8)
+    ax.set_xlabel("time (fraction of the reach)")
+    ax.set_ylabel("observer's P(true goal)")
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "posterior.png")
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(max(4, 1.3 * len(keys)), 3.6), dpi=110)
+    means = [c["observer_score"]["mean"] or 0.0 for c in conditions]
+    sems = [c["observer_score"]["sem"] or 0.0 for c in conditions]
+    colors = ["tab:blue" if q == o else "tab:orange" for q, o in keys]
+    ax.bar(range(len(keys)), means, yerr=sems, color=colors, capsize=4)
+    ax.set_xticks(range(len(keys)), label, fontsize=8)
+    ax.set_ylabel("observer score (Eq. 3 analogue)")
+    ax.set_ylim(0, 1)
+    ax.set_title(
+        "legibility per condition (orange: told one view, watched from another)", fontsize=9
+    )
+    ax.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "scores.png")
+    plt.close(fig)
+
+
+def write_videos(runs: list[Run], views: list[Any], cross_view: bool, out: Path) -> None:
+    """One mp4 per condition: its first episode replayed from the observer's camera."""
+    import av
+    import mujoco
+
+    from legible_il.robots.simulation import Simulation
+
+    sim = Simulation.build()
+    try:
+        for query in views:
+            run = next((r for r in runs if r.query == query), None)
+            if run is None:
+                continue
+            sim.reset(goal=run.goal, distractor=run.distractor)
+            for observer in views if cross_view else [query]:
+                name = f"told_{query.label}_watched_{observer.label}.mp4"
+                with av.open(str(out / name), "w") as container:
+                    stream = container.add_stream("libopenh264", rate=30)
+                    assert isinstance(stream, av.VideoStream)
+                    stream.width, stream.height, stream.pix_fmt = 320, 240, "yuv420p"
+                    for q in run.qpos:
+                        sim.data.qpos[:6] = q
+                        mujoco.mj_forward(sim.model, sim.data)
+                        frame = av.VideoFrame.from_ndarray(sim.render(observer), format="rgb24")
+                        for packet in stream.encode(frame):
+                            container.mux(packet)
+                    for packet in stream.encode():
+                        container.mux(packet)
+    finally:
+        sim.close()

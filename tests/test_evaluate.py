@@ -1,0 +1,180 @@
+"""legible-il eval on real rollouts, real datasets and real plots."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from legible_il.datasets.generate import GenerateConfig, generate
+from legible_il.errors import UserError
+from legible_il.eval.evaluate import EvalConfig, evaluate
+from legible_il.eval.legibility import score_trajectories
+from legible_il.eval.report import cross_view_drops
+from legible_il.robots.simulation import Simulation
+from legible_il.task.sampling import TaskConfig, sample_scene
+from legible_il.task.viewpoint import Viewpoint
+from legible_il.teleop.ik import IKFollower
+from legible_il.teleop.planner import plan_legible_path
+
+STAT_KEYS = {"mean", "sem"}
+
+
+def _check_schema(result: dict) -> None:
+    for key in ("source", "episodes_per_condition", "seed", "conditions"):
+        assert key in result
+    for c in result["conditions"]:
+        assert {
+            "query_viewpoint",
+            "observer_viewpoint",
+            "n",
+            "success_rate",
+            "time_to_goal_s",
+            "observer_score",
+            "dragan_legibility",
+            "min_clearance",
+        } <= set(c)
+        for key in ("time_to_goal_s", "observer_score", "dragan_legibility", "min_clearance"):
+            assert set(c[key]) == STAT_KEYS
+        assert 0 <= c["success_rate"] <= 1 and 0 <= c["observer_score"]["mean"] <= 1
+
+
+def test_demonstrator_cross_view_table_shows_the_drop(tmp_path):
+    cfg = EvalConfig(
+        output=tmp_path / "ev",
+        demonstrator=True,
+        episodes=6,
+        cross_view=True,
+        video=True,
+        progress=False,
+    )
+    result = evaluate(cfg)
+    _check_schema(result)
+    on_disk = json.loads((tmp_path / "ev" / "eval.json").read_text())  # strict JSON, no NaN
+    assert on_disk["conditions"] == result["conditions"]
+    assert len(result["conditions"]) == 4
+    assert all(c["success_rate"] == 1.0 for c in result["conditions"])
+    drops = cross_view_drops(result)
+    assert len(drops) == 2
+    for d in drops:  # told one view, watched from the other: markedly less legible
+        assert d["drop"] > 0.1, d
+    report = (tmp_path / "ev" / "report.md").read_text()
+    assert "Cross-view drop" in report and "| top | side |" in report
+    for name in (
+        "paths.png",
+        "posterior.png",
+        "scores.png",
+        "told_top_watched_side.mp4",
+        "told_side_watched_side.mp4",
+    ):
+        assert (tmp_path / "ev" / name).stat().st_size > 2000, name
+
+
+def test_same_seed_same_table(tmp_path):
+    a, b = (
+        evaluate(
+            EvalConfig(
+                output=tmp_path / k,
+                demonstrator=True,
+                episodes=3,
+                viewpoints=("top",),
+                progress=False,
+            )
+        )
+        for k in ("a", "b")
+    )
+    assert a["conditions"] == b["conditions"]
+    c = evaluate(
+        EvalConfig(
+            output=tmp_path / "c",
+            demonstrator=True,
+            episodes=3,
+            viewpoints=("top",),
+            seed=7,
+            progress=False,
+        )
+    )
+    assert c["conditions"] != a["conditions"]
+
+
+def test_dataset_scoring_agrees_with_live_scoring_of_the_same_episodes(tmp_path):
+    root = tmp_path / "demos"
+    generate(
+        GenerateConfig(dataset=root, episodes=4, video=False, action_noise=0.0, progress=False)
+    )
+    result = evaluate(
+        EvalConfig(output=tmp_path / "ev", dataset=str(root), episodes=10, progress=False)
+    )
+    _check_schema(result)
+    assert result["source"]["kind"] == "dataset"
+    assert sum(c["n"] for c in result["conditions"]) == 4
+
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(
+        sorted((root / "data").glob("*/*.parquet")),
+        columns=["episode_index", "episode.scene_seed", "episode.viewpoint"],
+    )
+    firsts = {}
+    for e, seed, vp in zip(
+        table["episode_index"].to_pylist(),
+        table["episode.scene_seed"].to_pylist(),
+        table["episode.viewpoint"].to_pylist(),
+        strict=True,
+    ):
+        firsts.setdefault(e, (seed, vp))
+    live = {"top": [], "side": []}
+    sim = Simulation.build()
+    ik = IKFollower(model=sim.model)
+    for seed, (az, el) in firsts.values():
+        view = Viewpoint(az, el)
+        scene = sample_scene(TaskConfig(), view, seed)
+        sim.reset(goal=scene.goal, distractor=scene.distractor)
+        ik.reset(sim.qpos)
+        plan = plan_legible_path(sim.ee_pos, scene.goal, scene.distractor, view)
+        path = [sim.ee_pos]
+        for target in plan.positions[1:]:
+            sim.step(ik.step(target, 1 / 30))
+            path.append(sim.ee_pos)
+        path = np.array(path)
+        reach = np.flatnonzero(np.linalg.norm(path - scene.goal, axis=1) <= 0.03)[0]
+        r = score_trajectories(
+            path[: reach + 1], np.stack([scene.goal, scene.distractor]), view, 1 / 30
+        )
+        live[str(view)].append(float(r["observer_score"]))
+    for c in result["conditions"]:
+        expected = np.mean(live[c["query_viewpoint"]])
+        assert math.isclose(c["observer_score"]["mean"], expected, abs_tol=0.03)
+
+
+def test_trained_policy_is_less_legible_from_the_view_it_was_not_told(trained_policy, tmp_path):
+    out, _ = trained_policy
+    result = evaluate(
+        EvalConfig(
+            output=tmp_path / "ev", policy=str(out), episodes=8, cross_view=True, progress=False
+        )
+    )
+    _check_schema(result)
+    assert result["source"]["kind"] == "policy"
+    assert min(c["success_rate"] for c in result["conditions"]) >= 0.75
+    assert all(d["drop"] > 0.05 for d in cross_view_drops(result))
+
+
+def test_bad_input(tmp_path):
+    other = tmp_path / "act"
+    other.mkdir()
+    (other / "config.json").write_text(json.dumps({"type": "act"}))
+    cases = [
+        (EvalConfig(output=tmp_path / "o", policy=str(other)), "'act' policy, not a legible-il"),
+        (EvalConfig(output=tmp_path / "o", policy=str(tmp_path)), "no config.json"),
+        (
+            EvalConfig(output=tmp_path / "o", demonstrator=True, viewpoints=("front",)),
+            "unknown viewpoint 'front'",
+        ),
+        (EvalConfig(output=tmp_path / "o", demonstrator=True, episodes=0), "--episodes 0"),
+        (EvalConfig(output=tmp_path / "o"), "exactly one of"),
+        (EvalConfig(output=tmp_path / "o", demonstrator=True, dataset="x"), "exactly one of"),
+    ]
+    for cfg, message in cases:
+        with pytest.raises(UserError, match=message):
+            evaluate(cfg)
