@@ -178,3 +178,16 @@ def test_bad_input(tmp_path):
     for cfg, message in cases:
         with pytest.raises(UserError, match=message):
             evaluate(cfg)
+
+
+def test_policy_with_other_input_features_is_refused(trained_policy, tmp_path):
+    import shutil
+
+    out, _ = trained_policy
+    bent = tmp_path / "bent"
+    shutil.copytree(out / "policy", bent)
+    config = json.loads((bent / "config.json").read_text())
+    config["input_features"]["observation.state"]["shape"] = [14]
+    (bent / "config.json").write_text(json.dumps(config))
+    with pytest.raises(UserError, match=r"--policy .*(cannot load it|do not match)"):
+        evaluate(EvalConfig(output=tmp_path / "o", policy=str(bent), episodes=1))
