@@ -211,50 +211,47 @@ def _rollout_policy(
     import torch
 
     from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
-    from legible_il.robots.simulation import Simulation
+    from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
     from legible_il.robots.xarm6 import JOINT_LIMITS
 
     paths: list[tuple[np.ndarray, np.ndarray]] = []
     for first in range(0, len(scenes), cfg.batch):
         chunk = scenes[first : first + cfg.batch]
-        sims = [Simulation.build() for _ in chunk]
+        robots = [XArm6Sim(XArm6SimConfig()) for _ in chunk]
+        for robot in robots:
+            robot.connect()
         infos = [
             EpisodeInfo(s.viewpoint, as_point(s.goal), as_point(s.distractor), Source.POLICY)
             for s in chunk
         ]
-        for sim, scene in zip(sims, chunk, strict=True):
-            sim.reset(goal=scene.goal, distractor=scene.distractor)
-        traces = [[sim.ee_pos] for sim in sims]
-        joints = [[sim.qpos] for sim in sims]
+        for robot, scene in zip(robots, chunk, strict=True):
+            robot.set_scene(scene.goal, scene.distractor)
+            robot.reset()
+        traces = [[robot.sim.ee_pos] for robot in robots]
+        joints = [[robot.sim.qpos] for robot in robots]
         # Scoring stops at arrival, so an arm is stepped until it reaches its goal.
-        done = [False] * len(sims)
+        done = [False] * len(robots)
         for _ in range(round(cfg.max_seconds * 30)):
             if all(done):
                 break
             rows = [
-                observation_values(_obs(sim), info) for sim, info in zip(sims, infos, strict=True)
+                observation_values(robot.get_observation(), info)
+                for robot, info in zip(robots, infos, strict=True)
             ]
             batch = {k: torch.from_numpy(np.stack([r[k] for r in rows])) for k in rows[0]}
             q = policy.select_action(batch).numpy().astype(float)
             q = np.clip(q, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
-            for k, (sim, target, scene) in enumerate(zip(sims, q, chunk, strict=True)):
+            for k, (robot, target, scene) in enumerate(zip(robots, q, chunk, strict=True)):
                 if done[k]:
                     continue
-                sim.step(target)
-                traces[k].append(sim.ee_pos)
-                joints[k].append(sim.qpos)
-                done[k] = bool(np.linalg.norm(sim.ee_pos - scene.goal) <= 0.03)
+                robot.send_action(dict(zip(robot.action_features, target.tolist(), strict=True)))
+                traces[k].append(robot.sim.ee_pos)
+                joints[k].append(robot.sim.qpos)
+                done[k] = bool(np.linalg.norm(robot.sim.ee_pos - scene.goal) <= 0.03)
         paths += [(np.array(t), np.array(j)) for t, j in zip(traces, joints, strict=True)]
-        for sim in sims:
-            sim.close()
+        for robot in robots:
+            robot.disconnect()
     return paths
-
-
-def _obs(sim: Any) -> dict[str, float]:
-    q, dq, ee = sim.qpos, sim.qvel, sim.ee_pos
-    out = {f"joint{i + 1}.pos": float(q[i]) for i in range(6)}
-    out |= {f"joint{i + 1}.vel": float(dq[i]) for i in range(6)}
-    return out | {"ee.x": float(ee[0]), "ee.y": float(ee[1]), "ee.z": float(ee[2])}
 
 
 def _rollout_demonstrator(scenes: list[Any]) -> list[tuple[np.ndarray, np.ndarray]]:
