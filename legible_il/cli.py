@@ -19,6 +19,7 @@ from legible_il.eval.evaluate import EvalConfig
 from legible_il.eval.score import ScoreConfig
 from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
+from legible_il.teleop.panel import RecordConfig
 
 __all__ = ["main"]
 
@@ -57,6 +58,12 @@ def _score(cfg: ScoreConfig) -> dict[str, Any]:
     return score(cfg)
 
 
+def _record(cfg: RecordConfig) -> dict[str, Any]:
+    from legible_il.teleop.panel import record
+
+    return {"dataset": str(record(cfg))}
+
+
 Command = (
     Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
     | Annotated[ScoreConfig, tyro.conf.subcommand("score", description=ScoreConfig.__doc__)]
@@ -65,6 +72,7 @@ Command = (
     ]
     | Annotated[TrainConfig, tyro.conf.subcommand("train", description=TrainConfig.__doc__)]
     | Annotated[EvalConfig, tyro.conf.subcommand("eval", description=EvalConfig.__doc__)]
+    | Annotated[RecordConfig, tyro.conf.subcommand("record", description=RecordConfig.__doc__)]
 )
 
 _RUNNERS = {
@@ -73,6 +81,7 @@ _RUNNERS = {
     GenerateConfig: _generate,
     TrainConfig: _train,
     EvalConfig: _eval,
+    RecordConfig: _record,
 }
 
 

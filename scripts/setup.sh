@@ -7,10 +7,11 @@ cd "$(dirname "$0")/.."
 
 need_apt=()
 # EGL through Mesa renders MuJoCo offscreen on a CPU; FFmpeg's shared libraries let LeRobot
-# decode dataset videos with torchcodec (without them it logs a traceback and falls back).
+# decode dataset videos with torchcodec (without them it logs a traceback and falls back);
+# Debian's chromium is the browser the teleop panel's tests drive (Playwright downloads none).
 for pkg in libegl1 libegl-mesa0 libgl1-mesa-dri libglvnd0 \
            libavutil57 libavcodec59 libavformat59 libavdevice59 libavfilter8 libswscale6 \
-           libswresample4; do
+           libswresample4 chromium; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "ok installed" || need_apt+=("$pkg")
 done
 if ((${#need_apt[@]})); then

@@ -1,0 +1,97 @@
+"""``legible-il record``: record legible demonstrations by teleoperating the arm from a web page.
+
+This module is light (no MuJoCo, viser, torch or LeRobot import), so the command line can
+parse its options at once; :func:`record` imports the panel itself
+(:mod:`legible_il.teleop.panel_app`) when it runs.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+from legible_il.errors import UserError
+
+__all__ = ["LOCAL_HOSTS", "RecordConfig", "record", "validate"]
+
+LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
+"""Hosts only this machine can reach; binding any other prints a warning."""
+
+
+@dataclass(frozen=True)
+class RecordConfig:
+    """Record legible demonstrations into a LeRobotDataset by driving the arm from a browser."""
+
+    robot: str = "sim"
+    """Robot to drive: 'sim' (the simulated xArm6; the real arm comes later)."""
+    dataset: Path = Path("outputs/demos")
+    """Dataset folder: created if missing, resumed if it is a legible-il dataset."""
+    episodes: int | None = None
+    """Stop after this many episodes are saved (default: run until Ctrl-C or Escape)."""
+    host: str = "127.0.0.1"
+    """Address to serve the panel on. Anything but this machine lets others drive the robot."""
+    port: int = 8080
+    """Port to serve the panel on."""
+    seed: int = 0
+    """Seed of the sampled scenes: scene k of a session comes from (seed, k)."""
+    viewpoint: str = "top"
+    """Observer viewpoint the panel opens on: 'top', 'side' or 'AZ,EL' in degrees."""
+    video: bool = True
+    """Record the observer's view as the video ``observation.images.observer``."""
+    width: int = 320
+    """Observer video width, pixels."""
+    height: int = 240
+    """Observer video height, pixels."""
+    fps: int = 30
+    """Control and recording rate."""
+
+
+def validate(cfg: RecordConfig) -> None:
+    """Raise UserError, naming the option and its range, for bad settings."""
+    from legible_il.task.viewpoint import Viewpoint, ViewpointError
+
+    if cfg.robot != "sim":
+        raise UserError(f"--robot {cfg.robot!r}: only 'sim' (the simulated xArm6) exists so far")
+    if cfg.episodes is not None and cfg.episodes < 1:
+        raise UserError(f"--episodes {cfg.episodes}: record at least 1 episode")
+    if not 0 <= cfg.port <= 65535:
+        raise UserError(f"--port {cfg.port}: it must lie in [0, 65535]")
+    if not 1 <= cfg.fps <= 60:
+        raise UserError(f"--fps {cfg.fps}: it must lie in [1, 60] (a browser-driven arm)")
+    for name, value in (("width", cfg.width), ("height", cfg.height)):
+        if not 16 <= value <= 1920:
+            raise UserError(f"--{name} {value}: it must lie in [16, 1920] pixels")
+    try:
+        Viewpoint.parse(cfg.viewpoint)
+    except ViewpointError as err:
+        raise UserError(f"--viewpoint: {err}") from None
+
+
+def exposure_warning(host: str) -> str | None:
+    """The warning printed when the panel is reachable from other machines."""
+    if host in LOCAL_HOSTS:
+        return None
+    return (
+        f"warning: serving on {host}: anyone who can reach this address on the network can "
+        "drive the robot; use --host 127.0.0.1 to keep the panel on this machine"
+    )
+
+
+def record(cfg: RecordConfig) -> Path:
+    """Serve the panel until ``cfg.episodes`` are saved, Escape in the panel, or Ctrl-C;
+    the dataset is finalised on every way out. Returns the dataset folder."""
+    validate(cfg)
+    from legible_il.teleop.panel_app import Panel
+
+    warning = exposure_warning(cfg.host)
+    if warning:
+        print(f"legible-il: {warning}", file=sys.stderr)
+    panel = Panel(cfg)
+    panel.start()
+    try:
+        print(f"legible-il record: open {panel.url} in a browser (Ctrl-C to stop)", flush=True)
+        panel.wait_finished()
+    finally:
+        panel.stop()
+    return Path(cfg.dataset)

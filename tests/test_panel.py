@@ -1,0 +1,287 @@
+"""The browser teleop panel, driven as a person drives it: a real viser server and a real
+headless Chromium (Debian's ``chromium``) through Playwright.
+
+Clicks go through the page (Playwright on viser's buttons, and a hotkey); the gizmo drag is
+fed to the panel through the gizmo's own callback (a pixel drag in software WebGL at a few
+frames a second is too flaky to be worth it), with the event viser would deliver.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any, cast
+
+import numpy as np
+import pytest
+import viser
+from playwright.sync_api import Browser, Page, sync_playwright
+
+from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.task.viewpoint import Viewpoint
+from legible_il.teleop.panel import RecordConfig
+from legible_il.teleop.panel_app import Panel
+
+CHROMIUM = "/usr/bin/chromium"
+# The flags of ../shared/platform.md; --disable-software-rasterizer would kill WebGL.
+FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+TIMEOUT = 20.0
+PAGE_TIMEOUT = 60.0  # a page's first load on a loaded two-core machine
+HIDE_CANVAS = """
+document.addEventListener("DOMContentLoaded", () => {
+  const style = document.createElement("style");
+  style.textContent = "canvas { display: none !important; }";
+  document.head.appendChild(style);
+});
+"""
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture
+def launch() -> Iterator[Callable[[], Browser]]:
+    """Starts headless Chromium browsers, closed after the test.
+
+    Each tab gets a browser of its own: a second page in the same browser took 20 s and more
+    to connect on a two-core machine (its pages share the work of the first).
+    """
+    if not os.path.exists(CHROMIUM):
+        pytest.skip(f"{CHROMIUM} is missing: scripts/setup.sh installs Debian's chromium")
+    with sync_playwright() as pw:
+        browsers: list[Browser] = []
+
+        def start() -> Browser:
+            # Playwright gives every launch a fresh, temporary user-data-dir.
+            browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
+            browsers.append(browser)
+            return browser
+
+        yield start
+        for browser in browsers:
+            browser.close()
+
+
+@pytest.fixture
+def panel(tmp_path: Path, request: pytest.FixtureRequest) -> Iterator[Panel]:
+    overrides = getattr(request, "param", {})
+    cfg = RecordConfig(
+        dataset=tmp_path / "demos",
+        port=free_port(),
+        width=64,
+        height=48,
+        viewpoint="top",
+        **overrides,
+    )
+    p = Panel(cfg)
+    p.start()
+    try:
+        yield p
+    finally:
+        p.stop()
+
+
+def open_tab(browser: Browser, panel: Panel) -> Page:
+    """A tab on the panel, once its controls are there."""
+    page = browser.new_page(viewport={"width": 800, "height": 600})
+    # Software WebGL redrawing the 3D view takes both of a small machine's cores from the
+    # control loop (and from the page's own scripts); a tab that only clicks need not draw it.
+    page.add_init_script(HIDE_CANVAS)
+    page.goto(panel.url, wait_until="commit")
+    page.get_by_role("button", name="Start", exact=True).wait_for(timeout=PAGE_TIMEOUT * 1000)
+    return page
+
+
+def click(page: Page, label: str) -> None:
+    # force: software WebGL redraws at a few frames a second, and Playwright's wait for a
+    # "stable" element then costs seconds a click; the click itself is a real mouse click.
+    page.get_by_role("button", name=label, exact=True).click(timeout=TIMEOUT * 1000, force=True)
+
+
+def drag_target(panel: Panel, position: Any, client_id: int | None, phase: str = "end") -> None:
+    """What viser does when a tab drags the end-effector gizmo: new pose, then the callback."""
+    gizmo = panel.target_gizmo
+    gizmo.position = np.asarray(position, dtype=float)
+    event = viser.TransformControlsEvent(
+        client=None,
+        client_id=client_id,
+        target=gizmo,
+        phase=phase,  # type: ignore[arg-type]
+    )
+    panel.on_target_drag(event)
+
+
+def drive(panel: Panel, position: Any, ticks: int = 25) -> None:
+    """Drag the target there as the driver, and let the arm move for ``ticks`` periods."""
+    drag_target(panel, position, panel.driver)
+    start = panel.recorder.frames_in_episode
+    assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= start + ticks, TIMEOUT)
+
+
+class SentActions:
+    """The actions the panel sent in each saved episode, in order: wraps the robot's
+    ``send_action`` and the recorder's ``start_episode`` and ``save_episode``."""
+
+    def __init__(self, panel: Panel) -> None:
+        self.saved: list[np.ndarray] = []
+        self._current: list[np.ndarray] = []
+        robot, recorder = panel.robot, panel.recorder
+        send, start, save = robot.send_action, recorder.start_episode, recorder.save_episode
+
+        def logged_send(action: dict[str, Any]) -> dict[str, Any]:
+            if recorder.recording:
+                self._current.append(np.array([action[f"{j}.pos"] for j in JOINT_NAMES]))
+            return send(action)
+
+        def logged_start(info: Any) -> None:
+            self._current = []
+            start(info)
+
+        def logged_save(success: bool, wait: bool = True) -> int:
+            self.saved.append(np.stack(self._current))
+            return save(success, wait=wait)
+
+        robot.send_action = logged_send  # type: ignore[method-assign]
+        recorder.start_episode = logged_start  # type: ignore[method-assign]
+        recorder.save_episode = logged_save  # type: ignore[method-assign]
+
+
+def test_record_save_discard_rerecord_from_the_browser(
+    launch: Callable[[], Browser], panel: Panel
+) -> None:
+    page = open_tab(launch(), panel)
+    assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
+    sent = SentActions(panel)
+    panel.submit(lambda: panel.set_viewpoint(Viewpoint.side())).result(TIMEOUT)
+    panel.submit(panel.new_scene).result(TIMEOUT)
+    goals = []
+
+    # Episode 0: Start and Save clicked in the page.
+    click(page, "Start")
+    assert panel.wait_until(lambda: panel.recorder.recording, TIMEOUT)
+    goals.append(panel.sim.goal)
+    waypoints = [np.array([0.40, 0.10, 0.20]), np.array([0.45, -0.05, 0.12])]
+    for w in waypoints:
+        drive(panel, w, ticks=30)
+    assert np.linalg.norm(panel.sim.ee_pos - waypoints[-1]) < 0.02
+    click(page, "Save")
+    assert panel.wait_until(lambda: panel.saves_issued == 1 and not panel.saving, TIMEOUT)
+
+    # Episode 1: saved with lerobot-record's right arrow.
+    click(page, "Start")
+    assert panel.wait_until(lambda: panel.recorder.recording, TIMEOUT)
+    goals.append(panel.sim.goal)
+    drive(panel, [0.35, -0.15, 0.15], ticks=20)
+    page.keyboard.press("ArrowRight")
+    assert panel.wait_until(lambda: panel.saves_issued == 2 and not panel.saving, TIMEOUT)
+
+    # A discarded episode leaves nothing on disk.
+    click(page, "Start")
+    assert panel.wait_until(lambda: panel.recorder.recording, TIMEOUT)
+    drive(panel, [0.3, 0.2, 0.2], ticks=10)
+    click(page, "Discard")
+    assert panel.wait_until(lambda: not panel.recorder.recording, TIMEOUT)
+    assert panel.recorder.num_episodes == 2
+
+    # Re-record: the first take is dropped, the second is saved.
+    click(page, "Start")
+    assert panel.wait_until(lambda: panel.recorder.recording, TIMEOUT)
+    drive(panel, [0.3, -0.2, 0.2], ticks=15)
+    click(page, "Re-record")
+    assert panel.wait_until(lambda: "re-recording" in panel.message, TIMEOUT)
+    goals.append(panel.sim.goal)
+    drive(panel, [0.5, 0.0, 0.1], ticks=20)
+    click(page, "Save")
+    assert panel.wait_until(lambda: panel.saves_issued == 3 and not panel.saving, TIMEOUT)
+    # The panel shows the counts per viewpoint.
+    assert panel.wait_until(lambda: "side: 3" in panel.episode_md.content, TIMEOUT)
+    page.close()
+    root, repo_id = panel.recorder.root, panel.recorder.repo_id
+    panel.stop()
+
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    ds = LeRobotDataset(repo_id, root=root)
+    assert ds.meta.total_episodes == 3
+    episodes = np.asarray(ds.hf_dataset["episode_index"])
+    frames = np.asarray(ds.hf_dataset["frame_index"])
+    actions = np.stack([np.asarray(a) for a in ds.hf_dataset["action"]])
+    goal_col = np.stack([np.asarray(g) for g in ds.hf_dataset["observation.goal"]])
+    ee_col = np.stack([np.asarray(g) for g in ds.hf_dataset["observation.ee_pos"]])
+    for k in range(3):
+        mine = episodes == k
+        n = int(mine.sum())
+        np.testing.assert_array_equal(frames[mine], np.arange(n))
+        np.testing.assert_allclose(actions[mine], sent.saved[k], atol=1e-6)
+        np.testing.assert_allclose(goal_col[mine], np.tile(goals[k], (n, 1)), atol=1e-6)
+    # The motion driven: episode 0 went through its waypoints and ended at the last one.
+    ep0 = ee_col[episodes == 0]
+    assert np.linalg.norm(ep0[0] - np.array([0.207, 0.0, 0.112])) < 0.01
+    assert np.linalg.norm(ep0[-1] - waypoints[-1]) < 0.02
+    assert min(np.linalg.norm(ep0 - waypoints[0], axis=1)) < 0.02
+    item = cast(dict[str, Any], ds[0])
+    assert item["episode.source"].item() == 1  # human
+    assert item["observation.images.observer"].shape == (3, 48, 64)
+
+
+@pytest.mark.parametrize("panel", [{"video": False}], indirect=True)
+def test_one_operator_disconnect_discards_and_out_of_reach_is_clamped(
+    launch: Callable[[], Browser], panel: Panel
+) -> None:
+    driver_page = open_tab(launch(), panel)
+    assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
+    driver = panel.driver
+    watcher_page = open_tab(launch(), panel)
+    assert panel.wait_until(lambda: len(panel.server.get_clients()) == 2, TIMEOUT)
+    watcher = next(c for c in panel.server.get_clients() if c != driver)
+    assert panel.driver == driver
+
+    # The watching tab's click is ignored.
+    click(watcher_page, "Start")
+    assert panel.wait_until(lambda: panel.ignored_inputs >= 1, TIMEOUT)
+    assert not panel.recorder.recording
+    # So is its drag of the gizmo: the target does not move.
+    before = panel.submit(lambda: panel._desired.copy()).result(TIMEOUT)
+    drag_target(panel, [0.5, 0.2, 0.1], watcher)
+    assert panel.wait_until(lambda: panel.ignored_inputs >= 2, TIMEOUT)
+    np.testing.assert_array_equal(panel.submit(lambda: panel._desired.copy()).result(), before)
+
+    # The driver records; a target out of reach is clamped and reported, not crashed on.
+    click(driver_page, "Start")
+    assert panel.wait_until(lambda: panel.recorder.recording, TIMEOUT)
+    drag_target(panel, [2.0, 0.0, -0.5], driver)
+    assert panel.wait_until(lambda: panel.clamp_note is not None, TIMEOUT)
+    assert panel.wait_until(lambda: "clamped" in panel.status_md.content, TIMEOUT)
+    assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= 30, TIMEOUT)
+    ee = panel.sim.ee_pos
+    assert ee[2] >= panel.workspace.z[0] - 0.01
+    assert np.linalg.norm(ee - np.array([0.0, 0.0, 0.267])) <= panel.workspace.max_reach + 0.01
+    assert panel.error is None
+
+    # The driver goes away mid-episode: discarded, the arm holds, the watcher takes over.
+    driver_page.close()
+    assert panel.wait_until(lambda: not panel.recorder.recording, TIMEOUT)
+    assert panel.wait_until(lambda: "disconnected" in panel.message, TIMEOUT)
+    assert panel.driver == watcher
+    ticks = panel.tick_count
+    assert panel.wait_until(lambda: panel.tick_count >= ticks + 10, TIMEOUT)  # it settles
+    q0 = panel.sim.qpos
+    ticks = panel.tick_count
+    assert panel.wait_until(lambda: panel.tick_count >= ticks + 10, TIMEOUT)
+    np.testing.assert_allclose(panel.sim.qpos, q0, atol=1e-3)
+    assert panel.recorder.num_episodes == 0 and panel.saves_issued == 0
+    assert not panel.recorder.root.exists()  # nothing was ever saved, nothing was written
+    watcher_page.close()

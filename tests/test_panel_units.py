@@ -1,0 +1,169 @@
+"""The teleop panel's pieces that need no browser: the workspace clamp, the settings, the
+overlay's projection, and ``legible-il record`` as a user runs it (Ctrl-C finalises)."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from legible_il.errors import UserError
+from legible_il.teleop.panel import RecordConfig, exposure_warning, validate
+
+SHOULDER = np.array([0.0, 0.0, 0.267])
+
+
+def test_clamp_keeps_reachable_targets_and_reports_the_rest() -> None:
+    from legible_il.teleop.panel_app import Workspace, clamp_target
+
+    ws = Workspace()
+    inside = np.array([0.4, 0.1, 0.15])
+    p, why = clamp_target(inside, ws)
+    np.testing.assert_array_equal(p, inside)
+    assert why is None
+
+    far, why = clamp_target([2.0, 0.0, 0.1], ws)
+    assert why is not None and "beyond" in why
+    assert np.linalg.norm(far - SHOULDER) == pytest.approx(ws.max_reach)
+
+    low, why = clamp_target([0.4, 0.0, -0.3], ws)
+    assert why is not None and "height" in why and low[2] == ws.z[0]
+
+    near, why = clamp_target([0.0, 0.0, 0.2], ws)
+    assert why is not None and np.hypot(near[0], near[1]) == pytest.approx(ws.min_radius)
+
+    nan, why = clamp_target([np.nan, 0.0, 0.1], ws)
+    assert why is not None and np.isfinite(nan).all()
+
+
+def test_settings_are_checked_and_exposure_warned() -> None:
+    for bad, word in (
+        (RecordConfig(robot="xarm"), "--robot"),
+        (RecordConfig(episodes=0), "--episodes"),
+        (RecordConfig(viewpoint="front"), "--viewpoint"),
+        (RecordConfig(fps=0), "--fps"),
+        (RecordConfig(width=8), "--width"),
+    ):
+        with pytest.raises(UserError, match=word):
+            validate(bad)
+    validate(RecordConfig())
+    assert exposure_warning("127.0.0.1") is None and exposure_warning("localhost") is None
+    warning = exposure_warning("0.0.0.0")
+    assert warning is not None and "anyone" in warning
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_record_command_serves_until_ctrl_c(tmp_path: Path) -> None:
+    dataset = tmp_path / "demos"
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "legible_il.cli",
+            "record",
+            "--dataset",
+            str(dataset),
+            "--port",
+            str(_free_port()),
+            "--no-video",
+            "--host",
+            "127.0.0.2",  # not named local, so warned about; still only on this machine
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "MUJOCO_GL": "egl"},
+    )
+    try:
+        assert proc.stdout is not None
+        for line in proc.stdout:  # the URL line says the panel is up
+            if "open http://" in line:
+                break
+        else:
+            pytest.fail(f"no URL printed; stderr: {proc.stderr.read() if proc.stderr else ''}")
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, err
+    assert "anyone who can reach this address" in err
+    assert "interrupted" in err
+    # Finalised and tidied: nothing was saved, so no dataset and no work folder remain.
+    assert not dataset.exists()
+    assert not (tmp_path / ".demos.legible-il").exists()
+
+
+def test_bad_record_settings_exit_with_one_line() -> None:
+    out = subprocess.run(
+        [sys.executable, "-m", "legible_il.cli", "record", "--robot", "xarm"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert out.returncode == 2
+    assert out.stderr.strip().splitlines() == [
+        "legible-il: error: --robot 'xarm': only 'sim' (the simulated xArm6) exists so far"
+    ]
+
+
+def test_joint_jog_is_rate_limited_and_the_session_ends_after_its_episodes(
+    tmp_path: Path,
+) -> None:
+    from legible_il.robots.xarm6 import JOINT_LIMITS
+    from legible_il.teleop.panel_app import Panel
+
+    panel = Panel(
+        RecordConfig(
+            dataset=tmp_path / "demos",
+            port=_free_port(),
+            video=False,
+            width=32,
+            height=24,
+            episodes=1,
+        )
+    )
+    panel.start()
+    try:
+        commands: list[np.ndarray] = []
+        send = panel.robot.send_action
+
+        def logged(action: dict) -> dict:
+            commands.append(np.array(list(action.values())))
+            return send(action)
+
+        panel.robot.send_action = logged  # type: ignore[method-assign]
+        panel.submit(lambda: panel.jog(4, -10.0)).result(10)  # far below joint 5's limit
+        lo = JOINT_LIMITS[4, 0]
+        assert panel.wait_until(lambda: abs(panel.sim.qpos[4] - lo) < 0.01, 20)
+        steps = np.abs(np.diff(np.stack(commands)[:, 4]))
+        assert steps.max() <= panel.ik.cfg.max_joint_speed / panel.cfg.fps + 1e-9
+        assert min(c[4] for c in commands) >= lo
+        # The flange target followed the jog: a drag now starts where the arm is.
+        gizmo = np.asarray(panel.target_gizmo.position)
+        np.testing.assert_allclose(gizmo, panel.ik.ee_pos, atol=1e-6)
+        assert panel.error is None
+
+        # --episodes 1: the session finishes once one episode is saved.
+        panel.submit(panel.start_episode).result(10)
+        assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= 3, 20)
+        assert not panel.finished
+        assert panel.submit(panel.save_episode).result(10) == 0
+        assert panel.wait_finished(timeout=20)
+    finally:
+        panel.stop()
+    # Finalised: the dataset on disk holds the episode.
+    info = json.loads((tmp_path / "demos" / "meta" / "info.json").read_text())
+    assert info["total_episodes"] == 1
