@@ -255,24 +255,29 @@ def _rollout_policy(
 
 
 def _rollout_demonstrator(scenes: list[Any]) -> list[tuple[np.ndarray, np.ndarray]]:
-    from legible_il.robots.simulation import Simulation
-    from legible_il.teleop.ik import IKFollower
-    from legible_il.teleop.planner import plan_legible_path
+    """The scripted demonstrator, noise-free, exactly as generate drives it."""
+    from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
+    from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
 
-    sim = Simulation.build()
-    ik = IKFollower(model=sim.model)
+    robot = XArm6Sim(XArm6SimConfig())
+    teleop = ScriptedDemonstrator(ScriptedDemonstratorConfig())
+    robot.connect()
+    teleop.connect()
     paths = []
-    for scene in scenes:
-        sim.reset(goal=scene.goal, distractor=scene.distractor)
-        ik.reset(sim.qpos)
-        plan = plan_legible_path(sim.ee_pos, scene.goal, scene.distractor, scene.viewpoint)
-        trace, joints = [sim.ee_pos], [sim.qpos]
-        for target in plan.positions[1:]:
-            sim.step(ik.step(target, 1 / 30))
-            trace.append(sim.ee_pos)
-            joints.append(sim.qpos)
-        paths.append((np.array(trace), np.array(joints)))
-    sim.close()
+    try:
+        for scene in scenes:
+            robot.set_scene(scene.goal, scene.distractor)
+            robot.reset()
+            teleop.start(scene, robot.sim.qpos)
+            trace, joints = [robot.sim.ee_pos], [robot.sim.qpos]
+            while not teleop.done:
+                robot.send_action(teleop.get_action())
+                trace.append(robot.sim.ee_pos)
+                joints.append(robot.sim.qpos)
+            paths.append((np.array(trace), np.array(joints)))
+    finally:
+        teleop.disconnect()
+        robot.disconnect()
     return paths
 
 
