@@ -5,19 +5,27 @@
 A real panel (viser server, simulation, recorder into a temporary folder) is driven by a
 target moving around a circle, with headless Chromium (Debian's ``chromium``) showing the
 page, the 3D view included. Reported, per phase: the work of a control tick (IK, physics,
-recording, mirroring the scene, the panel's 5 Hz refresh) as median, p99 and worst, and the
-rate achieved against the 30 Hz asked for:
+recording, mirroring the scene, the panel's 5 Hz refresh) as median, p99 and worst, both in
+wall time and in the control thread's CPU time (the tick's own work, which other load on a
+shared machine does not inflate), and the rate achieved against the 30 Hz asked for:
 
 - *idle*: not recording;
 - *recording*: recording with the observer video (a 320x240 render every tick) or without;
 - *saving*: the ticks while that episode is written in the background (``wait=False``),
   and the time until it is durable.
+
+Each phase runs twice: with the panel's recorder (:class:`ProcessRecorder`: the observer
+video rendered and the episode written in a child process) and, as the baseline, with the
+in-process :class:`Recorder` (the video frame rendered in the control tick, the episode
+written on a background thread of the panel's interpreter, as the panel did before); the
+ratio of their worst ticks while saving is printed.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import socket
 import tempfile
 import time
@@ -28,6 +36,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 import legible_il  # noqa: F401  (sets MUJOCO_GL before MuJoCo loads)
+from legible_il.datasets.recorder import Recorder, RecorderConfig
+from legible_il.robots.simulation import Simulation, SimulationConfig
+from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.teleop import panel_app
 from legible_il.teleop.panel import RecordConfig
 from legible_il.teleop.panel_app import Panel
 
@@ -52,9 +64,9 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def _move(panel: Panel, seconds: float, until: object = None) -> list[float]:
+def _move(panel: Panel, seconds: float, until: object = None) -> tuple[list[float], list[float]]:
     """Drive the target round a circle for ``seconds`` (or while ``until()`` holds); the
-    tick times (ms) of that stretch."""
+    wall and CPU times (ms) of that stretch's ticks."""
     first = len(panel.tick_seconds)
     t0 = time.perf_counter()
     while True:
@@ -67,30 +79,59 @@ def _move(panel: Panel, seconds: float, until: object = None) -> list[float]:
         p = [0.42 + 0.1 * math.cos(t), 0.15 * math.sin(t), 0.15 + 0.05 * math.sin(2 * t)]
         panel.submit(lambda p=p: panel.set_target(p))
         time.sleep(0.05)
-    ticks = list(panel.tick_seconds)[first:]
-    return [1e3 * x for x in ticks]
+    wall = list(panel.tick_seconds)[first:]
+    cpu = list(panel.tick_cpu_seconds)[first : first + len(wall)]
+    return [1e3 * x for x in wall], [1e3 * x for x in cpu]
 
 
-def _report(what: str, ms: list[float], seconds: float) -> None:
-    a = np.asarray(ms)
+def _report(what: str, ms: tuple[list[float], list[float]], seconds: float) -> None:
+    wall, cpu = np.asarray(ms[0]), np.asarray(ms[1])
     print(
-        f"{what:<34} ticks {len(a):5d}  median {np.median(a):6.2f} ms  "
-        f"p99 {np.percentile(a, 99):6.2f} ms  worst {a.max():6.2f} ms  "
-        f"rate {len(a) / seconds:5.1f} Hz"
+        f"{what:<36} ticks {len(wall):4d}  wall median {np.median(wall):5.1f} p99 "
+        f"{np.percentile(wall, 99):6.1f} worst {wall.max():6.1f} ms | CPU median "
+        f"{np.median(cpu):5.1f} p99 {np.percentile(cpu, 99):5.1f} worst {cpu.max():5.1f} ms"
+        f" | {len(wall) / seconds:4.1f} Hz"
     )
 
 
-def bench(video: bool, seconds: float, browser: Browser | None) -> None:
+class _InProcessRecorder(Recorder):
+    """The baseline: the recorder on the panel's interpreter, rendering in the caller's tick."""
+
+    def __init__(self, cfg: RecorderConfig, render: SimulationConfig | None = None) -> None:
+        super().__init__(cfg)
+        self.sim: Simulation | None = None
+        self.render = render
+
+    def add_frame(self, obs: dict, action: dict, image: np.ndarray | None = None) -> None:
+        if image is None and self.cfg.image_size is not None:
+            assert self._episode is not None and self.render is not None
+            if self.sim is None:
+                self.sim = Simulation.build(self.render)
+            q = [obs[f"{j}.pos"] for j in JOINT_NAMES]
+            self.sim.reset(q, self._episode.info.goal, self._episode.info.distractor)
+            h, w = self.cfg.image_size
+            image = self.sim.render(self._episode.info.viewpoint, w, h)
+        super().add_frame(obs, action, image)
+
+
+def bench(video: bool, seconds: float, browser: Browser | None, baseline: bool) -> float:
+    """One session; the worst tick (ms) while saving."""
+    real_recorder = panel_app.ProcessRecorder
     with tempfile.TemporaryDirectory() as tmp:
         panel = Panel(RecordConfig(dataset=Path(tmp) / "demos", port=_free_port(), video=video))
-        panel.start()
+        if baseline:  # the in-process recorder, same interface
+            panel_app.ProcessRecorder = _InProcessRecorder  # type: ignore[misc]
+        try:
+            panel.start()
+        finally:
+            panel_app.ProcessRecorder = real_recorder  # type: ignore[misc]
         page = None
         try:
             if browser is not None:
                 page = browser.new_page(viewport={"width": 1280, "height": 800})
                 page.goto(panel.url, wait_until="commit")
                 page.get_by_role("button", name="Start", exact=True).wait_for(timeout=60_000)
-            label = "video" if video else "no video"
+            label = ("video" if video else "no video") + (", thread" if baseline else "")
             _report(f"idle, arm moving ({label})", _move(panel, seconds / 2), seconds / 2)
             panel.submit(panel.start_episode).result()
             _report(f"recording {seconds:g} s ({label})", _move(panel, seconds), seconds)
@@ -102,6 +143,7 @@ def bench(video: bool, seconds: float, browser: Browser | None) -> None:
             took = time.perf_counter() - t0
             _report(f"while saving ({label})", ms, took)
             print(f"  save of {frames} frames ({label}): durable after {took:.2f} s")
+            return max(ms[0])
         finally:
             if page is not None:
                 page.close()
@@ -121,9 +163,16 @@ def main() -> None:
             pw = stack.enter_context(sync_playwright())
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
             stack.callback(browser.close)
-        print(f"browser connected: {browser is not None}")
+        load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+        print(f"browser connected: {browser is not None}; load average {load}")
         for video in (True, False):
-            bench(video, args.seconds, browser)
+            worst = bench(video, args.seconds, browser, baseline=False)
+            base = bench(video, args.seconds, browser, baseline=True)
+            label = "video" if video else "no video"
+            print(
+                f"worst tick while saving ({label}): process {worst:.1f} ms, "
+                f"thread {base:.1f} ms, ratio {worst / base:.2f}\n"
+            )
 
 
 if __name__ == "__main__":

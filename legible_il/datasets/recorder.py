@@ -263,6 +263,13 @@ class Recorder:
             frame[OBSERVER_IMAGE] = image
         self._episode.frames.append(frame)
 
+    def add_frame_values(self, frame: dict[str, np.ndarray]) -> None:
+        """One frame already made by :func:`frame_values` (plus the observer image, if
+        recorded): what :class:`ProcessRecorder` hands over after validating it."""
+        if self._episode is None:
+            raise RuntimeError("start_episode() before add_frame_values()")
+        self._episode.frames.append(frame)
+
     def discard_episode(self) -> None:
         """Drop the episode in progress; nothing on disk changes."""
         self._episode = None

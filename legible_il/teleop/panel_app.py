@@ -1,14 +1,18 @@
 """The browser teleop panel: a viser page that drives the simulated xArm6 and records legible
-demonstrations through :class:`legible_il.datasets.recorder.Recorder`.
+demonstrations through the durable recorder (in its own process).
 
 Threads. viser runs its callbacks on its own thread pool; they never touch the simulation,
 the IK or the recorder. They check who sent the event (only the driving tab may drive) and
 hand an operation to the control thread (:meth:`Panel.submit`), which runs queued operations
 at the start of each tick and then does one control period: rate-limit the flange target,
-IK, physics, record the frame, mirror the scene. Everything that owns state (the simulation,
-its EGL renderer, the recorder's episode) is therefore touched by one thread only, in order.
-Saving hands the episode to the recorder's writer thread (``wait=False``), so control never
-waits for parquet or video encoding.
+IK, physics, record the frame, mirror the scene, and leave a snapshot of the state. Everything
+that owns state (the simulation, the IK, the recorder's episode) is therefore touched by one
+thread only, in order. A display thread redraws the page at 5 Hz from the latest snapshot:
+the observer's view (its own renderer and state, so it never reads the simulation mid-step),
+the path, the posterior and the status. The recorder is a process of its own
+(:class:`ProcessRecorder`): it renders the observer video from the recorded states and writes
+episodes there, so control never waits for rendering, parquet or video encoding, nor for the
+interpreter lock they would hold.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from __future__ import annotations
 import ipaddress
 import math
 import re
+import sys
 import threading
 import time
 from collections import deque
@@ -31,10 +36,12 @@ import viser.uplot
 from numpy.typing import ArrayLike, NDArray
 from PIL import Image, ImageDraw
 
-from legible_il.datasets.recorder import Recorder, RecorderConfig
+from legible_il.datasets.process_recorder import ProcessRecorder
+from legible_il.datasets.recorder import RecorderConfig
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point
 from legible_il.eval.legibility import DEFAULT_CONFIDENCE, goal_posterior, observer_score
 from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
+from legible_il.robots.simulation import Simulation
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig, sample_scene
@@ -46,6 +53,8 @@ from legible_il.teleop.panel import RecordConfig
 __all__ = ["Panel", "Workspace", "clamp_target"]
 
 _GOAL_RGB = (60, 170, 90)
+_DISPLAY_PERIOD_S = 0.2  # the observer's view, the plots and the status at 5 Hz
+_SWITCH_INTERVAL_S = 0.001
 _DISTRACTOR_RGB = (150, 150, 160)
 _SHOULDER = np.array([0.0, 0.0, 0.267])
 _ViewChoice = Literal["top", "side", "custom"]
@@ -94,6 +103,18 @@ def clamp_target(p: ArrayLike, ws: Workspace) -> tuple[NDArray[np.float64], str 
     return q, ("; ".join(why) if why else None)
 
 
+@dataclass(frozen=True)
+class _View:
+    """The state the display thread draws, copied at the end of a control tick."""
+
+    qpos: NDArray[np.float64]
+    ee: NDArray[np.float64]
+    goal: NDArray[np.float64]
+    distractor: NDArray[np.float64]
+    viewpoint: Viewpoint
+    path: list[NDArray[np.float64]]
+
+
 def _task_label(task: str) -> str:
     """The viewpoint named in a task string (see :func:`task_string`)."""
     m = re.search(r"at the (.+?) view", task)
@@ -120,7 +141,10 @@ class Panel:
         self.saves_issued = 0
         """Episodes handed to the recorder in this session."""
         self.tick_seconds: deque[float] = deque(maxlen=100_000)
-        """Work time of each control tick (IK, physics, recording, mirror), s."""
+        """Wall time of each control tick (the benchmark reads it)."""
+        self.tick_cpu_seconds: deque[float] = deque(maxlen=100_000)
+        """CPU time of the control thread in each tick: the tick's own work, without the
+        time other threads and processes took the CPU from it."""
         self.error: BaseException | None = None
         self._ops: SimpleQueue[tuple[Callable[[], Any], Future[Any]]] = SimpleQueue()
         self._ticked = threading.Condition()
@@ -128,6 +152,9 @@ class Panel:
         self._stop = threading.Event()
         self._finished = threading.Event()
         self._thread: threading.Thread | None = None
+        self._display: threading.Thread | None = None
+        self._refresh_now = threading.Event()
+        self._view: _View | None = None
         self._clients_lock = threading.Lock()
         self._clients: list[int] = []
         self.driver: int | None = None
@@ -148,21 +175,22 @@ class Panel:
         """Open the recorder, build the simulation, serve the page, start the control loop."""
         cfg = self.cfg
         image_size = (cfg.height, cfg.width) if cfg.video else None
-        self.recorder = Recorder(
-            RecorderConfig(root=cfg.dataset, fps=cfg.fps, image_size=image_size)
-        )
-        self.recorder.open()
         self.robot = XArm6Sim(XArm6SimConfig(control_hz=cfg.fps, seed=cfg.seed))
+        self.robot.connect()
+        self.sim = self.robot.sim
+        # The recorder's process renders the observer video from the recorded states.
+        self.recorder = ProcessRecorder(
+            RecorderConfig(root=cfg.dataset, fps=cfg.fps, image_size=image_size),
+            render=self.sim.cfg,
+        )
         try:
-            self.robot.connect()
-            self.sim = self.robot.sim
+            self.recorder.open()
             # The IK shares the simulation's compiled model (its own data): no second compile.
             self.ik = IKFollower(IKConfig(), model=self.sim.model)
             self._durable_at_start = self._durable()
             self.server = viser.ViserServer(host=cfg.host, port=cfg.port, verbose=False)
         except BaseException:
-            if self.robot.is_connected:
-                self.robot.disconnect()
+            self.robot.disconnect()
             self.recorder.close()
             raise
         self.server.scene.set_up_direction("+z")
@@ -179,8 +207,16 @@ class Panel:
         self._new_scene()
         self._home_now()
         self._started = True
+        self._snapshot()
+        # Python threads hand over the interpreter every 5 ms by default; the control loop
+        # should not wait that long behind the display thread.
+        sys.setswitchinterval(_SWITCH_INTERVAL_S)
         self._thread = threading.Thread(target=self._run, name="legible-il-panel", daemon=True)
         self._thread.start()
+        self._display = threading.Thread(
+            target=self._run_display, name="legible-il-display", daemon=True
+        )
+        self._display.start()
 
     @property
     def url(self) -> str:
@@ -218,8 +254,11 @@ class Panel:
             return
         self._started = False
         self._stop.set()
+        self._refresh_now.set()
         if self._thread is not None:
             self._thread.join()
+        if self._display is not None:
+            self._display.join()
         try:
             self.recorder.close()
         finally:
@@ -261,9 +300,10 @@ class Panel:
         try:
             while not self._stop.is_set():
                 self._run_ops()
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.thread_time()
                 self._tick()
                 self.tick_seconds.append(time.perf_counter() - t0)
+                self.tick_cpu_seconds.append(time.thread_time() - c0)
                 with self._ticked:
                     self._tick_count += 1
                     self._ticked.notify_all()
@@ -293,17 +333,43 @@ class Panel:
             self._target = self._target + (step if dist <= limit else step * (limit / dist))
             q_cmd = self.ik.step(self._target, self.dt)
         action = {f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q_cmd, strict=True)}
-        image = None
         if self.recorder.recording:
             obs = self.robot.get_observation()
-            if self.cfg.video:
-                image = self.sim.render(self.viewpoint, self.cfg.width, self.cfg.height)
-            self.recorder.add_frame(obs, action, image)
+            self.recorder.add_frame(obs, action)  # its process renders the observer video
             self._path.append(np.array([obs["ee.x"], obs["ee.y"], obs["ee.z"]]))
         self.robot.send_action(action)
         self.mirror.update(self.sim.data)
-        if self._tick_count % max(1, round(self.cfg.fps / 5)) == 0:  # the panel at ~5 Hz
-            self._refresh(image)
+        self._snapshot()
+
+    def _snapshot(self) -> None:
+        """What the display thread shows: a copy of the state, swapped in as one reference."""
+        sim = self.sim
+        self._view = _View(
+            sim.qpos, sim.ee_pos, sim.goal, sim.distractor, self.viewpoint, self._path
+        )
+
+    # -- the display thread (the panel's 5 Hz refresh) ---------------------------------------
+
+    def _run_display(self) -> None:
+        """Refresh the observer's view, the legibility feedback and the status at 5 Hz.
+
+        Off the control thread: rendering (which releases the interpreter lock) and drawing
+        would otherwise take 10 to 20 ms out of every sixth tick. It renders with its own
+        state (sharing the compiled model), so it never reads the simulation mid-step.
+        """
+        sim = Simulation(self.sim.model, self.sim.cfg)
+        try:
+            while not self._stop.is_set():
+                self._refresh_now.wait(_DISPLAY_PERIOD_S)
+                self._refresh_now.clear()
+                if not self._stop.is_set():
+                    self._refresh(sim)
+        except BaseException as err:
+            self.error = err
+            self._finished.set()
+            raise
+        finally:
+            sim.close()  # on the thread that made its EGL context
 
     # -- operations (control thread) -------------------------------------------------------
 
@@ -519,7 +585,7 @@ class Panel:
                 "Another tab drives the robot; your controls are ignored.",
                 color="yellow",
             )
-        self.submit(self._refresh_status)
+        self._refresh_now.set()
 
     def _on_disconnect(self, client: viser.ClientHandle) -> None:
         with self._clients_lock:
@@ -531,7 +597,7 @@ class Panel:
                 self.driver = self._clients[0] if self._clients else None
         if lost:
             self.submit(self.driver_lost)
-        self.submit(self._refresh_status)
+        self._refresh_now.set()
 
     def _may_drive(self, client_id: int | None) -> bool:
         """Whether an input may drive: the driving tab's, or the server's own."""
@@ -723,50 +789,57 @@ class Panel:
     def _durable(self) -> int:
         return sum(self.recorder.episodes_per_task.values())
 
-    def pixel(self, points: ArrayLike) -> NDArray[np.float64]:
+    def pixel(self, points: ArrayLike, viewpoint: Viewpoint | None = None) -> NDArray[np.float64]:
         """Pixel coordinates (x right, y down) of world points in the observer's render."""
         scene = self.sim.cfg.scene
-        vp = self.viewpoint
+        vp = viewpoint or self.viewpoint
         scale = self.cfg.height / scene.camera_extent
         d = np.asarray(points, dtype=float) - np.asarray(scene.camera_target)
         x = self.cfg.width / 2 + scale * (d @ vp.right)
         y = self.cfg.height / 2 - scale * (d @ vp.up)
         return np.stack([x, y], axis=-1)
 
-    def _overlay(self, image: NDArray[np.uint8]) -> NDArray[np.uint8]:
+    def _overlay(
+        self, image: NDArray[np.uint8], view: _View, path: list[NDArray[np.float64]]
+    ) -> NDArray[np.uint8]:
         """The path so far, goal and distractor (and its ambiguity circle) on the render."""
         scene = self.sim.cfg.scene
         scale = self.cfg.height / scene.camera_extent
+        vp = view.viewpoint
         pil = Image.fromarray(image)
         draw = ImageDraw.Draw(pil)
         beta1 = self.task.ambiguity_radius * scale
-        (dx, dy), (gx, gy) = self.pixel(self.sim.distractor), self.pixel(self.sim.goal)
+        (dx, dy), (gx, gy) = self.pixel(view.distractor, vp), self.pixel(view.goal, vp)
         draw.ellipse((dx - beta1, dy - beta1, dx + beta1, dy + beta1), outline=(200, 60, 60))
         r = 4
         draw.ellipse((gx - r, gy - r, gx + r, gy + r), outline=_GOAL_RGB, width=2)
         draw.text((gx + 6, gy - 6), "goal", fill=(20, 110, 40))
         draw.text((dx + 6, dy - 6), "distractor", fill=(160, 40, 40))
-        if len(self._path) >= 2:
-            xy = [tuple(p) for p in self.pixel(np.stack(self._path)).tolist()]
+        if len(path) >= 2:
+            xy = [tuple(p) for p in self.pixel(np.stack(path), vp).tolist()]
             draw.line(xy, fill=(30, 80, 220), width=2)
-        ex, ey = self.pixel(self.sim.ee_pos)
+        ex, ey = self.pixel(view.ee, vp)
         draw.ellipse((ex - 3, ey - 3, ex + 3, ey + 3), fill=(30, 80, 220))
         return np.asarray(pil)
 
-    def _refresh(self, image: NDArray[np.uint8] | None) -> None:
+    def _refresh(self, sim: Simulation) -> None:
+        """One refresh of the page (display thread), from the latest snapshot."""
+        view = self._view
+        assert view is not None
+        path = view.path[:]  # the control thread appends to it
         if self._jog_q is None:  # show the joints, except under the operator's hand
-            for slider, q in zip(self.joint_sliders, np.degrees(self.sim.qpos), strict=True):
+            for slider, q in zip(self.joint_sliders, np.degrees(view.qpos), strict=True):
                 slider.value = round(float(q) * 2) / 2
-        if image is None:
-            image = self.sim.render(self.viewpoint, self.cfg.width, self.cfg.height)
-        self.observer_image.image = self._overlay(image)
-        if len(self._path) >= 2:
-            path = np.stack(self._path)
-            goals = np.stack([self.sim.goal, self.sim.distractor])
-            post = np.asarray(goal_posterior(path, goals, self.viewpoint)[:, 0], np.float64)
-            t = np.arange(len(path), dtype=np.float64) * self.dt
+        sim.reset(view.qpos, view.goal, view.distractor)
+        image = sim.render(view.viewpoint, self.cfg.width, self.cfg.height)
+        self.observer_image.image = self._overlay(image, view, path)
+        if len(path) >= 2:
+            points = np.stack(path)
+            goals = np.stack([view.goal, view.distractor])
+            post = np.asarray(goal_posterior(points, goals, view.viewpoint)[:, 0], np.float64)
+            t = np.arange(len(points), dtype=np.float64) * self.dt
             self.posterior_plot.data = (t, post, np.full(len(t), DEFAULT_CONFIDENCE))
-            res = observer_score(path, goals, self.viewpoint, self.dt)
+            res = observer_score(points, goals, view.viewpoint, self.dt)
             guess = int(res.guess)
             if guess < 0:
                 seen = "the observer is not yet sure which object the arm is reaching for"

@@ -1,0 +1,184 @@
+"""The recorder in a child process: same files as the in-process recorder, errors carried
+back, saves in flight while the next episode records, and a parent killed with -9."""
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import numpy as np
+import pytest
+from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+from legible_il.datasets.process_recorder import ProcessRecorder
+from legible_il.datasets.recorder import RecorderConfig
+from legible_il.datasets.schema import EpisodeInfo, Source
+from legible_il.errors import UserError
+from legible_il.task.viewpoint import Viewpoint
+
+
+def _obs(k: int) -> dict:
+    q = {f"joint{i}.pos": 0.001 * i * k for i in range(1, 7)}
+    v = {f"joint{i}.vel": 0.0 for i in range(1, 7)}
+    return q | v | {"ee.x": 0.2 + 0.001 * k, "ee.y": 0.0, "ee.z": 0.1}
+
+
+def _frames(rec: ProcessRecorder, view: Viewpoint, n: int, offset: int = 0) -> None:
+    rec.start_episode(EpisodeInfo(view, (0.5, 0.1, 0.05), (0.4, 0.0, 0.05), Source.HUMAN))
+    for k in range(offset, offset + n):
+        obs = _obs(k)
+        action = {f"joint{i}.pos": obs[f"joint{i}.pos"] + 0.5 for i in range(1, 7)}
+        image = None
+        if "observation.images.observer" in rec.features:
+            image = np.full((48, 64, 3), (5 * k) % 255, dtype=np.uint8)
+        rec.add_frame(obs, action, image)
+
+
+def test_saves_in_flight_discards_and_counts_reach_a_stock_dataset(tmp_path):
+    root = tmp_path / "demos"
+    with ProcessRecorder(RecorderConfig(root=root, image_size=(48, 64))) as rec:
+        _frames(rec, Viewpoint.top(), 30)
+        assert rec.save_episode(success=True, wait=False) == 0
+        # The child is still writing episode 0 while these frames are handed over.
+        _frames(rec, Viewpoint.side(), 20, offset=100)
+        rec.discard_episode()
+        _frames(rec, Viewpoint.side(), 25, offset=200)
+        assert rec.save_episode(success=False, wait=False) == 1
+        assert rec.wait(timeout=120)
+        assert rec.num_episodes == 2 and rec.pending == 0
+        assert sorted(rec.episodes_per_task.values()) == [1, 1]
+    assert not (tmp_path / ".demos.legible-il").exists()
+    ds = LeRobotDataset("local/demos", root=root)
+    assert (ds.num_episodes, ds.num_frames) == (2, 55)
+    table = ds.hf_dataset.with_format("numpy")
+    state = np.stack(table["observation.state"])
+    expected = [0.001 * k for k in [*range(30), *range(200, 225)]]  # joint1, discard skipped
+    np.testing.assert_allclose(state[:, 0], expected, atol=1e-6)
+    np.testing.assert_allclose(np.stack(table["action"])[:, 0], state[:, 0] + 0.5, atol=1e-6)
+    assert list(np.asarray(table["episode_index"])) == [0] * 30 + [1] * 25
+    assert ds.meta.total_episodes == 2 and "observation.images.observer" in ds.meta.video_keys
+
+
+def test_resume_counts_what_is_on_disk(tmp_path):
+    root = tmp_path / "demos"
+    with ProcessRecorder(RecorderConfig(root=root)) as rec:
+        _frames(rec, Viewpoint.top(), 10)
+        rec.save_episode(success=True)
+    with ProcessRecorder(RecorderConfig(root=root)) as rec:
+        assert rec.num_episodes == 1
+        _frames(rec, Viewpoint.top(), 10)
+        assert rec.save_episode(success=True) == 1
+    assert LeRobotDataset("local/demos", root=root).num_episodes == 2
+
+
+def test_the_childs_user_error_reaches_the_caller_and_nothing_is_written(tmp_path):
+    root = tmp_path / "notes"
+    root.mkdir()
+    (root / "todo.txt").write_text("not a dataset")
+    with pytest.raises(UserError, match="not a LeRobot dataset"):
+        ProcessRecorder(RecorderConfig(root=root)).open()
+    assert sorted(p.name for p in root.iterdir()) == ["todo.txt"]
+
+
+def test_bad_frames_are_refused_in_the_caller(tmp_path):
+    with ProcessRecorder(RecorderConfig(root=tmp_path / "d", image_size=(48, 64))) as rec:
+        rec.start_episode(
+            EpisodeInfo(Viewpoint.top(), (0.5, 0.1, 0.05), (0.4, 0.0, 0.05), Source.HUMAN)
+        )
+        with pytest.raises(ValueError, match="pass the image"):
+            rec.add_frame(_obs(0), {f"joint{i}.pos": 0.0 for i in range(1, 7)})
+        with pytest.raises(KeyError):
+            rec.add_frame({"ee.x": 0.0}, {}, np.zeros((48, 64, 3), np.uint8))
+        with pytest.raises(ValueError, match="at least 2 frames"):
+            rec.save_episode(success=True)
+        assert not rec.recording
+
+
+_VICTIM = """
+import os, sys, time
+import numpy as np
+from pathlib import Path
+sys.path.insert(0, {tests!r})
+from test_process_recorder import _frames
+from legible_il.datasets.process_recorder import ProcessRecorder
+from legible_il.datasets.recorder import RecorderConfig
+from legible_il.task.viewpoint import Viewpoint
+
+if __name__ == "__main__":
+    rec = ProcessRecorder(RecorderConfig(root=Path({root!r})))
+    rec.open()
+    _frames(rec, Viewpoint.top(), 12)
+    rec.save_episode(success=True, wait=True)
+    _frames(rec, Viewpoint.side(), 40)  # never saved
+    print(rec._process.pid, flush=True)
+    time.sleep(600)
+"""
+
+
+def _alive(pid: int) -> bool:
+    """Running (a zombie nobody reaped counts as gone)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+def test_a_parent_killed_with_sigkill_leaves_every_saved_episode(tmp_path):
+    root = tmp_path / "demos"
+    script = tmp_path / "victim.py"
+    tests = os.path.dirname(__file__)
+    script.write_text(textwrap.dedent(_VICTIM.format(tests=tests, root=str(root))))
+    victim = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    assert victim.stdout is not None
+    child = int(victim.stdout.readline())
+    victim.send_signal(signal.SIGKILL)
+    victim.wait()
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:  # the orphan notices, finalises and exits
+        if not _alive(child):
+            break
+        time.sleep(0.2)
+    else:
+        os.kill(child, signal.SIGKILL)
+        pytest.fail("the recorder process outlived its parent by a minute")
+    ds = LeRobotDataset("local/demos", root=root)
+    assert (ds.num_episodes, ds.num_frames) == (1, 12)
+    assert not (tmp_path / ".demos.legible-il").exists()
+
+
+def test_the_child_renders_the_observer_video_from_the_recorded_state(tmp_path):
+    from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
+    from legible_il.robots.xarm6 import JOINT_NAMES
+
+    robot = XArm6Sim(XArm6SimConfig())
+    robot.connect()
+    sim = robot.sim
+    goal, distractor = (0.45, 0.12, 0.05), (0.4, -0.1, 0.05)
+    robot.set_scene(goal, distractor)
+    view = Viewpoint.side()
+    expected = []
+    root = tmp_path / "demos"
+    with ProcessRecorder(RecorderConfig(root=root, image_size=(96, 128)), sim.cfg) as rec:
+        rec.start_episode(EpisodeInfo(view, goal, distractor, Source.HUMAN))
+        for k in range(12):
+            q = np.zeros(6)
+            q[1], q[2] = 0.06 * k, -0.05 * k  # shoulder and elbow sweep the arm forward
+            robot.send_action({f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q, strict=True)})
+            obs = robot.get_observation()
+            expected.append(sim.render(view, 128, 96))
+            rec.add_frame(obs, {f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q, strict=True)})
+        rec.save_episode(success=False)
+    robot.disconnect()
+    ds = LeRobotDataset("local/demos", root=root)
+    got = []
+    for i in (0, 11):
+        item = ds[i]
+        assert isinstance(item, dict)
+        image = np.asarray(item["observation.images.observer"]).transpose(1, 2, 0)
+        got.append((255 * image).astype(float))
+    same = [np.abs(g - expected[i]).mean() for g, i in zip(got, (0, 11), strict=True)]
+    crossed = np.abs(got[0] - expected[11]).mean()
+    assert max(same) < 6.0 and crossed > 2 * max(same), (same, crossed)
