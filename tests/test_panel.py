@@ -1,9 +1,10 @@
 """The browser teleop panel, driven as a person drives it: a real viser server and a real
 headless Chromium (Debian's ``chromium``) through Playwright.
 
-Clicks go through the page (Playwright on viser's buttons, and a hotkey); the gizmo drag is
-fed to the panel through the gizmo's own callback (a pixel drag in software WebGL at a few
-frames a second is too flaky to be worth it), with the event viser would deliver.
+Clicks go through the page (Playwright on viser's buttons, and a hotkey). One test drags the
+gizmo with the mouse in the page's 3D view (the gizmo projected to pixels with the tab's own
+camera, as viser reports it); the others, which need many precise waypoints, feed the drag to
+the panel through the gizmo's callback with the event viser would deliver.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from typing import Any, cast
 import numpy as np
 import pytest
 import viser
+import viser.transforms as vtf
 from playwright.sync_api import Browser, Page, sync_playwright
 
 from legible_il.robots.xarm6 import JOINT_NAMES
@@ -285,3 +287,66 @@ def test_one_operator_disconnect_discards_and_out_of_reach_is_clamped(
     assert panel.recorder.num_episodes == 0 and panel.saves_issued == 0
     assert not panel.recorder.root.exists()  # nothing was ever saved, nothing was written
     watcher_page.close()
+
+
+def project(camera: viser.CameraHandle, point: Any) -> np.ndarray:
+    """Pixel (x right, y down) of a world point in the tab's 3D view: viser's camera is
+    OpenCV-style (x right, y down, z forward), ``fov`` vertical."""
+    rot = vtf.SO3(np.asarray(camera.wxyz)).as_matrix()
+    p = rot.T @ (np.asarray(point, dtype=float) - np.asarray(camera.position))
+    f = (camera.image_height / 2) / np.tan(camera.fov / 2)
+    return np.array(
+        [camera.image_width / 2 + f * p[0] / p[2], camera.image_height / 2 + f * p[1] / p[2]]
+    )
+
+
+@pytest.mark.parametrize("panel", [{"video": False}], indirect=True)
+def test_a_mouse_drag_on_the_gizmo_in_the_page_moves_the_arm_and_is_recorded(
+    launch: Callable[[], Browser], panel: Panel
+) -> None:
+    page = launch().new_page(viewport={"width": 800, "height": 600})
+    page.goto(panel.url, wait_until="commit")  # the 3D view drawn: this tab drags in it
+    page.get_by_role("button", name="Start", exact=True).wait_for(timeout=PAGE_TIMEOUT * 1000)
+    assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
+    assert panel.driver is not None
+    camera = panel.server.get_clients()[panel.driver].camera
+    assert panel.wait_until(lambda: camera.update_timestamp > 0, TIMEOUT)
+    box = page.locator("canvas").first.bounding_box()
+    assert box is not None
+    click(page, "Start")
+    assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= 5, TIMEOUT)
+    start = panel.submit(lambda: panel._desired.copy()).result(TIMEOUT)
+
+    # Grab the gizmo's x arrow (its pick cylinder runs the arrow's length, the gizmo's
+    # scale) near the tip, beyond the plane handles, and pull it 40 px along itself.
+    gizmo = panel.target_gizmo
+    axis = vtf.SO3(np.asarray(gizmo.wxyz)).as_matrix()[:, 0]
+    grip = project(camera, np.asarray(gizmo.position) + 0.9 * 0.18 * axis)
+    centre = project(camera, gizmo.position)
+    along = (grip - centre) / np.linalg.norm(grip - centre)
+    x0, y0 = grip + np.array([box["x"], box["y"]])
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    page.mouse.move(*(np.array([x0, y0]) + 40 * along), steps=8)
+    page.mouse.up()
+
+    def moved() -> bool:
+        return panel._desired[0] - start[0] > 0.05
+
+    assert panel.wait_until(moved, TIMEOUT), panel._desired
+    target = panel.submit(lambda: panel._desired.copy()).result(TIMEOUT)
+    np.testing.assert_allclose(target[1:], start[1:], atol=1e-3)  # along x only
+    frames = panel.recorder.frames_in_episode
+    assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= frames + 30, TIMEOUT)
+    page.keyboard.press("ArrowRight")
+    assert panel.wait_until(lambda: panel.saves_issued == 1 and not panel.saving, TIMEOUT)
+    root, repo_id = panel.recorder.root, panel.recorder.repo_id
+    page.close()
+    panel.stop()
+
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    ds = LeRobotDataset(repo_id, root=root)
+    ee = np.stack([np.asarray(p) for p in ds.hf_dataset["observation.ee_pos"]])
+    assert ee[-1, 0] - ee[0, 0] > 0.04  # the arm followed the drag forward
+    assert abs(ee[-1, 1] - ee[0, 1]) < 0.01
