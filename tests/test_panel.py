@@ -310,7 +310,12 @@ def test_a_mouse_drag_on_the_gizmo_in_the_page_moves_the_arm_and_is_recorded(
     assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
     assert panel.driver is not None
     camera = panel.server.get_clients()[panel.driver].camera
-    assert panel.wait_until(lambda: camera.update_timestamp > 0, TIMEOUT)
+    initial = np.asarray(panel.server.initial_camera.position)
+
+    def reported() -> bool:  # the tab has sent its camera (before that, viser's defaults)
+        return camera.update_timestamp > 0 and np.allclose(camera.position, initial, atol=1e-3)
+
+    assert panel.wait_until(reported, TIMEOUT)
     box = page.locator("canvas").first.bounding_box()
     assert box is not None
     click(page, "Start")
