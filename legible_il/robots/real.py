@@ -1,0 +1,499 @@
+"""The real xArm6 as a LeRobot ``Robot``, through UFACTORY's SDK (``xarm.wrapper.XArmAPI``).
+
+Same features and joint conventions as :class:`legible_il.robots.sim.XArm6Sim` (radians, the
+SDK's joint order and zero: the MuJoCo model is built from UFACTORY's URDF, whose zero pose
+is the SDK's home). The arm runs in servo mode (mode 1): a streaming thread sends
+``set_servo_angle_j`` at ``stream_hz`` (100 Hz by default, at most the 250 Hz the controller
+takes), interpolating between the targets of ``send_action`` (30 Hz teleop or policy), each
+streamed target first passed through :class:`legible_il.robots.safety.SafetyFilter`.
+
+The stream thread also watches the arm: any controller error or warning, a lost connection, a
+failed SDK call or a missed control deadline stops the arm (``set_state(4)``) and is kept in
+:attr:`XArm6Real.fault` with the SDK's code and meaning; :meth:`XArm6Real.send_action` then
+raises :class:`ArmStoppedError` until :meth:`XArm6Real.clear_fault`.
+
+Shadow mode (the default): connected, in servo mode, reading the arm, but nothing is streamed
+until :meth:`XArm6Real.enable_motion`.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from lerobot.cameras.configs import CameraConfig
+from lerobot.cameras.utils import make_cameras_from_configs
+from lerobot.robots.config import RobotConfig
+from lerobot.robots.robot import Robot
+from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
+from numpy.typing import ArrayLike, NDArray
+
+from legible_il.robots.safety import (
+    Fault,
+    FaultKind,
+    SafetyConfig,
+    SafetyFilter,
+    api_code_meaning,
+    error_meaning,
+    warning_meaning,
+)
+from legible_il.robots.simulation import check_joint_targets
+from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES, Actuation
+
+__all__ = ["ArmStoppedError", "XArm6Real", "XArm6RealConfig"]
+
+ROBOT_TYPE = "legible_il_xarm6_real"
+MAX_STREAM_HZ = 250.0
+"""The servo mode's highest command rate (UFACTORY)."""
+
+# SDK device types whose joints follow this model (XCONF.Robot.Type); XARM6_X8 has joint 3
+# mirrored (its range is (-0.19, 3.93) rad), so a target of this model would go the other way.
+_MATCHING_TYPES = (1, 6, 61305)
+_REFUSED_TYPES = {8: "joint 3 runs the other way (range -11 to 225 deg)"}
+
+
+class ArmStoppedError(RuntimeError):
+    """The arm was stopped by a fault; :attr:`fault` says why."""
+
+    def __init__(self, fault: Fault) -> None:
+        super().__init__(f"the xArm was stopped: {fault}")
+        self.fault = fault
+
+
+@RobotConfig.register_subclass(ROBOT_TYPE)
+@dataclass(kw_only=True)
+class XArm6RealConfig(RobotConfig):
+    """A real xArm6 reached over the network."""
+
+    ip: str = ""
+    """The controller's address (UFACTORY's default is 192.168.1.185)."""
+    control_hz: float = 30.0
+    """Rate of ``send_action`` targets; the stream interpolates between them."""
+    stream_hz: float = 100.0
+    """Rate at which servo targets are streamed to the controller, Hz (at most 250)."""
+    pace_actions: bool = True
+    """``send_action`` waits out its control period (1/control_hz), so that a plain loop runs
+    in real time as the simulation's does; a caller with its own clock turns this off."""
+    safety: SafetyConfig = field(default_factory=SafetyConfig)
+    """Joint, speed and workspace limits on every streamed target."""
+    shadow: bool = True
+    """Start in shadow mode: nothing is sent until ``enable_motion()``."""
+    clear_errors: bool = False
+    """Clear the controller's errors and warnings at connect (otherwise connect refuses)."""
+    max_late: float = 0.05
+    """A stream cycle later than this (s) counts as a missed deadline and stops the arm."""
+    cameras: dict[str, CameraConfig] = field(default_factory=dict)
+    """Observer cameras (LeRobot camera configs, with width and height set)."""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not 0 < self.stream_hz <= MAX_STREAM_HZ:
+            raise ValueError(
+                f"stream_hz = {self.stream_hz}: it must lie in (0, {MAX_STREAM_HZ:g}] Hz "
+                "(the xArm's servo mode takes at most 250 commands a second)"
+            )
+        if not 0 < self.control_hz <= self.stream_hz:
+            raise ValueError(f"control_hz = {self.control_hz}: it must lie in (0, stream_hz]")
+        for name, cam in self.cameras.items():
+            if cam.width is None or cam.height is None:
+                raise ValueError(f"camera {name!r}: set its width and height")
+
+
+def _sdk_api(ip: str) -> Any:
+    from xarm.wrapper import XArmAPI
+
+    # is_radian: every angle in and out is in radians, like the rest of legible-il.
+    return XArmAPI(ip, is_radian=True, do_not_open=True)
+
+
+class XArm6Real(Robot):
+    """A real xArm6; ``connect()`` opens the SDK and starts streaming, ``disconnect()`` stops
+    the arm and leaves it in position mode, holding still."""
+
+    config_class = XArm6RealConfig
+    name = ROBOT_TYPE
+
+    def __init__(
+        self, config: XArm6RealConfig, make_api: Callable[[str], Any] | None = None
+    ) -> None:
+        """``make_api(ip)`` builds the SDK object; the default is UFACTORY's ``XArmAPI``
+        (tests pass :class:`legible_il.robots.fake_xarm.FakeXArmAPI`)."""
+        super().__init__(config)
+        self.config = config
+        self.actuation = Actuation.POSITION
+        self._make_api = make_api or _sdk_api
+        self._api: Any = None
+        self._cameras: dict[str, Any] = {}
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._fault: Fault | None = None
+        self._motion = False
+        self._prev = np.zeros(6)
+        self._goal = np.zeros(6)
+        self._goal_time = 0.0
+        self._sent = np.zeros(6)
+        self._last_send = 0.0
+        self.safety_note: str | None = None
+        """Why the latest streamed target differed from the wanted one, if it did."""
+        self.periods: deque[float] = deque(maxlen=100_000)
+        """Measured stream periods, s (for jitter figures)."""
+        self.on_fault: Callable[[Fault], None] | None = None
+        """Called (on the stream thread) when a fault stops the arm."""
+
+    # -- features ----------------------------------------------------------------------
+
+    @property
+    def observation_features(self) -> dict[str, Any]:
+        feats: dict[str, Any] = {f"{j}.pos": float for j in JOINT_NAMES}
+        feats |= {f"{j}.vel": float for j in JOINT_NAMES}
+        feats |= {"ee.x": float, "ee.y": float, "ee.z": float}
+        for key, cam in self.config.cameras.items():
+            feats[key] = (int(cam.height or 0), int(cam.width or 0), 3)
+        return feats
+
+    @property
+    def action_features(self) -> dict[str, type]:
+        return {f"{j}.pos": float for j in JOINT_NAMES}
+
+    # -- lifecycle ---------------------------------------------------------------------
+
+    @property
+    def is_connected(self) -> bool:
+        return self._api is not None
+
+    @property
+    def is_calibrated(self) -> bool:
+        return True  # the controller holds its own calibration
+
+    def calibrate(self) -> None:
+        """The xArm is calibrated at the factory; nothing to do."""
+
+    def configure(self) -> None:
+        """Servo mode is entered in :meth:`connect`."""
+
+    def _check(self, code: int, what: str) -> None:
+        if code != 0:
+            raise ConnectionError(f"xArm {what} failed: code {code} ({api_code_meaning(code)})")
+
+    def connect(self, calibrate: bool = True) -> None:
+        if self._api is not None:
+            raise DeviceAlreadyConnectedError(f"{self} is already connected")
+        cfg = self.config
+        api = self._make_api(cfg.ip)
+        try:
+            api.connect()
+        except Exception as err:
+            raise ConnectionError(f"cannot reach the xArm at {cfg.ip!r}: {err}") from err
+        try:
+            self._start(api)
+        except BaseException:
+            api.disconnect()
+            raise
+        self._api = api
+
+    def _start(self, api: Any) -> None:
+        cfg = self.config
+        if not api.connected:
+            raise ConnectionError(f"cannot reach the xArm at {cfg.ip!r}")
+        if api.axis != 6:
+            raise ConnectionError(f"the arm at {cfg.ip} has {api.axis} axes; this is an xArm6")
+        if api.device_type in _REFUSED_TYPES:
+            raise ConnectionError(
+                f"xArm type {api.device_type}: {_REFUSED_TYPES[api.device_type]}, unlike the "
+                "model legible-il uses; refusing to drive it"
+            )
+        from xarm.core.config.x_config import XCONF
+
+        limits = np.array(JOINT_LIMITS)
+        sdk_limits = XCONF.Robot.JOINT_LIMITS[6].get(api.device_type)
+        if sdk_limits is not None:  # e.g. the 1305 variant has tighter joints 2 and 3
+            limits[:, 0] = np.maximum(limits[:, 0], np.array(sdk_limits)[:, 0])
+            limits[:, 1] = np.minimum(limits[:, 1], np.array(sdk_limits)[:, 1])
+        error, warn = api.error_code, api.warn_code
+        if error or warn:
+            if not cfg.clear_errors:
+                what = f"error {error} ({error_meaning(error)})" if error else ""
+                what += " and " if error and warn else ""
+                what += f"warning {warn} ({warning_meaning(warn)})" if warn else ""
+                raise ConnectionError(
+                    f"the xArm reports {what}; fix the cause, then clear it (UFACTORY Studio, "
+                    "or connect with clear_errors=True / --clear-errors)"
+                )
+            self._check(api.clean_error(), "clean_error")
+            self._check(api.clean_warn(), "clean_warn")
+        self._check(api.motion_enable(True), "motion_enable")
+        self._check(api.set_mode(1), "set_mode(1)")
+        self._check(api.set_state(0), "set_state(0)")
+        self.safety = SafetyFilter(cfg.safety, joint_limits=limits)
+        self._obs_filter = SafetyFilter(cfg.safety, model=self.safety.model)  # FK for obs
+        code, q = api.get_servo_angle(is_radian=True)
+        self._check(code, "get_servo_angle")
+        q0 = np.asarray(q[:6], dtype=float)
+        self._api = api  # the stream and _trip need it from here on
+        try:
+            with self._lock:
+                self._fault = None
+                self._motion = not cfg.shadow
+                self._prev = self._goal = self._sent = q0.copy()
+                self._goal_time = time.perf_counter()
+            self._cameras = make_cameras_from_configs(cfg.cameras)
+            for cam in self._cameras.values():
+                cam.connect()
+            self._stop.clear()
+            self._thread = threading.Thread(target=self._stream, name="xarm-stream", daemon=True)
+            self._thread.start()
+        except BaseException:
+            self._api = None
+            raise
+
+    def disconnect(self) -> None:
+        if self._api is None:
+            raise DeviceNotConnectedError(f"{self} is not connected")
+        api = self._api
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join()
+            self._thread = None
+        try:
+            if api.connected:
+                # Stop, then leave position mode holding the pose: no servo target stays live.
+                api.set_state(4)
+                api.set_mode(0)
+                api.set_state(0)
+        finally:
+            for cam in self._cameras.values():
+                if cam.is_connected:
+                    cam.disconnect()
+            self._cameras = {}
+            api.disconnect()
+            self._api = None
+            self._motion = False
+
+    # -- state -------------------------------------------------------------------------
+
+    @property
+    def api(self) -> Any:
+        if self._api is None:
+            raise DeviceNotConnectedError(f"{self} is not connected; call connect() first")
+        return self._api
+
+    @property
+    def fault(self) -> Fault | None:
+        """Why the arm was stopped, or None."""
+        return self._fault
+
+    @property
+    def motion_enabled(self) -> bool:
+        """False in shadow mode and after a fault: nothing is streamed."""
+        return self._motion
+
+    @property
+    def commanded(self) -> NDArray[np.float64]:
+        """The latest accepted ``send_action`` target, rad (what the panel's ghost shows)."""
+        with self._lock:
+            return self._goal.copy()
+
+    @property
+    def streamed(self) -> NDArray[np.float64]:
+        """The latest target streamed to the arm (or, in shadow mode, the measured pose)."""
+        with self._lock:
+            return self._sent.copy()
+
+    def _measured(self) -> NDArray[np.float64]:
+        code, q = self.api.get_servo_angle(is_radian=True)
+        if code != 0:
+            fault = self._fault_from_code(code, "get_servo_angle")
+            self._trip(fault)
+            raise ArmStoppedError(fault)
+        return np.asarray(q[:6], dtype=float)
+
+    def enable_motion(self) -> None:
+        """Leave shadow mode: stream from the measured pose (the arm does not jump to an old
+        target); refused while a fault stands."""
+        if self._fault is not None:
+            raise ArmStoppedError(self._fault)
+        q = self._measured()
+        with self._lock:
+            self._prev = self._goal = self._sent = q
+            self._goal_time = time.perf_counter()
+            self._motion = True
+
+    def disable_motion(self) -> None:
+        """Back to shadow mode: streaming stops, the arm holds its last target."""
+        with self._lock:
+            self._motion = False
+
+    def emergency_stop(self) -> None:
+        """Stop the arm now (any thread), as a fault that must be cleared."""
+        self._trip(Fault(FaultKind.EMERGENCY_STOP, None, "stopped by the operator"))
+
+    def clear_fault(self) -> None:
+        """After a fault: clear the controller's error and warning, re-enter servo mode and
+        go back to shadow mode at the measured pose."""
+        api = self.api
+        if not api.connected:
+            raise ConnectionError(f"the xArm at {self.config.ip} is not connected")
+        self._check(api.clean_error(), "clean_error")
+        self._check(api.clean_warn(), "clean_warn")
+        self._check(api.motion_enable(True), "motion_enable")
+        self._check(api.set_mode(1), "set_mode(1)")
+        self._check(api.set_state(0), "set_state(0)")
+        code, q = api.get_servo_angle(is_radian=True)
+        self._check(code, "get_servo_angle")
+        with self._lock:
+            self._prev = self._goal = self._sent = np.asarray(q[:6], dtype=float)
+            self._fault = None
+            self._motion = False
+
+    def _fault_from_code(self, code: int, what: str) -> Fault:
+        api = self._api
+        if api is None or not api.connected:
+            return Fault(FaultKind.DISCONNECTED, code, f"{what}: the controller does not answer")
+        if code == 1 and api.error_code:  # HAS_ERROR: name the controller's error
+            return Fault(FaultKind.ERROR, api.error_code, error_meaning(api.error_code))
+        return Fault(FaultKind.API, code, f"{what} returned {code} ({api_code_meaning(code)})")
+
+    def _trip(self, fault: Fault) -> None:
+        """Stop the arm and keep the first fault."""
+        with self._lock:
+            first = self._fault is None
+            if first:
+                self._fault = fault
+            self._motion = False
+        api = self._api
+        if api is not None and api.connected:
+            api.set_state(4)
+        if first and self.on_fault is not None:
+            self.on_fault(fault)
+
+    # -- the stream --------------------------------------------------------------------
+
+    def _stream(self) -> None:
+        period = 1.0 / self.config.stream_hz
+        next_t = time.perf_counter()
+        last = None
+        while not self._stop.is_set():
+            now = time.perf_counter()
+            if last is not None:
+                self.periods.append(now - last)
+            last = now
+            try:
+                self._cycle(now, period)
+            except Exception as err:  # never let the watcher die silently
+                self._trip(Fault(FaultKind.API, None, f"stream failed: {err!r}"))
+            next_t += period
+            pause = next_t - time.perf_counter()
+            if pause > 0:
+                time.sleep(pause)
+            elif pause < -self.config.max_late:
+                if self._motion:
+                    late = -1000 * pause
+                    self._trip(Fault(FaultKind.DEADLINE, None, f"the stream ran {late:.0f} ms late"))
+                next_t = time.perf_counter()  # do not race to catch up
+
+    def _cycle(self, now: float, period: float) -> None:
+        api = self._api
+        if api is None:
+            return
+        if not api.connected:
+            if self._fault is None:
+                self._trip(Fault(FaultKind.DISCONNECTED, None, "the controller does not answer"))
+            return
+        if self._fault is not None:
+            return
+        if api.error_code:
+            self._trip(Fault(FaultKind.ERROR, api.error_code, error_meaning(api.error_code)))
+            return
+        if api.warn_code:
+            self._trip(Fault(FaultKind.WARNING, api.warn_code, warning_meaning(api.warn_code)))
+            return
+        with self._lock:
+            if not self._motion:
+                return
+            a = min(1.0, (now - self._goal_time) * self.config.control_hz)
+            wanted = self._prev + a * (self._goal - self._prev)
+            q, note = self.safety.limit(wanted, self._sent, period)
+            self._sent = q
+        self.safety_note = note
+        code = api.set_servo_angle_j([float(v) for v in q], is_radian=True)
+        if code != 0:
+            self._trip(self._fault_from_code(code, "set_servo_angle_j"))
+
+    # -- I/O ---------------------------------------------------------------------------
+
+    def get_observation(self) -> dict[str, Any]:
+        api = self.api
+        code, states = api.get_joint_states(is_radian=True, num=2)
+        if code != 0:
+            fault = self._fault_from_code(code, "get_joint_states")
+            self._trip(fault)
+            raise ArmStoppedError(fault)
+        q = np.asarray(states[0][:6], dtype=float)
+        dq = np.asarray(states[1][:6], dtype=float)
+        ee = self._obs_filter.ee_pos(q)
+        obs: dict[str, Any] = {f"{j}.pos": float(q[i]) for i, j in enumerate(JOINT_NAMES)}
+        obs |= {f"{j}.vel": float(dq[i]) for i, j in enumerate(JOINT_NAMES)}
+        obs |= {"ee.x": float(ee[0]), "ee.y": float(ee[1]), "ee.z": float(ee[2])}
+        for key, cam in self._cameras.items():
+            obs[key] = cam.async_read()
+        return obs
+
+    def send_action(self, action: dict[str, Any]) -> dict[str, Any]:
+        """Set the joint target of the next control period (streamed, interpolated and
+        limited by the stream thread); raises ValueError, naming the joint and its range, for
+        a missing, non-finite or out-of-range value, and :class:`ArmStoppedError` after a
+        fault. In shadow mode the target is kept (for display) and nothing moves."""
+        self.api  # noqa: B018 (raises when not connected)
+        keys = list(self.action_features)
+        missing = [k for k in keys if k not in action]
+        if missing:
+            raise ValueError(f"action lacks {missing}; expected keys {keys}")
+        q = check_joint_targets([float(action[k]) for k in keys], Actuation.POSITION)
+        if self._fault is not None:
+            raise ArmStoppedError(self._fault)
+        if self.config.pace_actions and self._last_send:
+            pause = self._last_send + 1.0 / self.config.control_hz - time.perf_counter()
+            if pause > 0:
+                time.sleep(pause)
+        now = time.perf_counter()
+        with self._lock:
+            a = min(1.0, (now - self._goal_time) * self.config.control_hz)
+            self._prev = self._prev + a * (self._goal - self._prev)
+            self._goal = q.copy()
+            self._goal_time = now
+        self._last_send = now
+        return {k: float(v) for k, v in zip(keys, q, strict=True)}
+
+    # -- what rollouts use -------------------------------------------------------------
+
+    def reset(self, qpos: ArrayLike = HOME_QPOS, timeout: float = 60.0) -> None:
+        """Glide to ``qpos`` under the safety limits and wait until the arm is there."""
+        if not self._motion:
+            raise ArmStoppedError(
+                self._fault or Fault(FaultKind.API, None, "motion is not enabled (shadow mode)")
+            )
+        goal = check_joint_targets(qpos, Actuation.POSITION)
+        action = {f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, goal, strict=True)}
+        self.send_action(action)
+        deadline = time.monotonic() + timeout
+        while np.abs(self._measured() - goal).max() > 0.01:
+            if self._fault is not None:
+                raise ArmStoppedError(self._fault)
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"the xArm did not reach {goal.round(3)} in {timeout} s")
+            time.sleep(0.02)
+
+    def set_scene(self, goal: ArrayLike, distractor: ArrayLike) -> None:
+        """The real objects stand where they stand: nothing to do (the scene is recorded)."""
+
+    def stream_jitter(self) -> tuple[float, float]:
+        """p50 and p99 of the stream period so far, s."""
+        p = np.asarray(self.periods)
+        return float(np.percentile(p, 50)), float(np.percentile(p, 99))
+
