@@ -46,11 +46,17 @@ class SceneMirror:
         server: viser.ViserServer,
         model: mujoco.MjModel,
         colors: dict[str, tuple[int, int, int]] | None = None,
+        root: str = _ROOT,
+        bodies: tuple[str, ...] | None = None,
+        opacity: float | None = None,
     ) -> None:
         """``colors`` overrides the colour of bodies by name (the panel tells the operator
-        which object is the goal, which the observer's render must not)."""
+        which object is the goal, which the observer's render must not); ``bodies`` keeps only
+        those bodies and ``opacity`` makes them translucent (the real arm's commanded ghost)."""
         self.server = server
         self.model = model
+        self.root = root
+        self.opacity = opacity
         colors = colors or {}
         self.frames: dict[int, viser.FrameHandle] = {}
         self._pos: dict[int, NDArray[np.float64]] = {}
@@ -61,10 +67,12 @@ class SceneMirror:
                 by_body.setdefault(int(model.geom_bodyid[geom]), []).append(geom)
         for body, geoms in by_body.items():
             name = model.body(body).name or f"body{body}"
-            frame = server.scene.add_frame(f"{_ROOT}/{name}", show_axes=False)
+            if bodies is not None and name not in bodies:
+                continue
+            frame = server.scene.add_frame(f"{root}/{name}", show_axes=False)
             self.frames[body] = frame
             for geom in geoms:
-                self._add_geom(f"{_ROOT}/{name}/g{geom}", geom, colors.get(name))
+                self._add_geom(f"{root}/{name}/g{geom}", geom, colors.get(name))
 
     def _add_geom(self, node: str, geom: int, color: tuple[int, int, int] | None) -> None:
         model = self.model
@@ -73,6 +81,8 @@ class SceneMirror:
             "wxyz": model.geom_quat[geom].copy(),
         }
         rgb = color or _rgb(model, geom)
+        if self.opacity is not None:
+            pose["opacity"] = self.opacity
         kind = int(model.geom_type[geom])
         size = model.geom_size[geom]
         if kind == mujoco.mjtGeom.mjGEOM_MESH:

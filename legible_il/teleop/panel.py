@@ -13,7 +13,7 @@ from pathlib import Path
 
 from legible_il.errors import UserError
 
-__all__ = ["LOCAL_HOSTS", "RecordConfig", "record", "validate"]
+__all__ = ["LOCAL_HOSTS", "RecordConfig", "record", "validate", "validate_real_arm"]
 
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
 """Hosts only this machine can reach; binding any other prints a warning."""
@@ -24,7 +24,23 @@ class RecordConfig:
     """Record legible demonstrations into a LeRobotDataset by driving the arm from a browser."""
 
     robot: str = "sim"
-    """Robot to drive: 'sim' (the simulated xArm6; the real arm comes later)."""
+    """Robot to drive: 'sim' (the simulated xArm6) or 'xarm6' (a real one, at --robot-ip)."""
+    robot_ip: str | None = None
+    """The real xArm6 controller's address (--robot xarm6)."""
+    camera: str | None = None
+    """Observer camera for the real arm: an OpenCV index (0) or a device or video path; its
+    frames are the dataset's observer video (default: the digital twin rendered)."""
+    shadow: bool = True
+    """Real arm: start in shadow mode (the commanded arm is a ghost, nothing moves until
+    'Enable motion' is pressed in the panel)."""
+    max_joint_speed: float = 30.0
+    """Real arm: fastest any joint is commanded to move, deg/s (the arm allows 180)."""
+    stream_hz: float = 100.0
+    """Real arm: servo command rate, Hz (at most 250); targets are interpolated between."""
+    clear_errors: bool = False
+    """Real arm: clear the controller's standing errors and warnings at connect."""
+    max_late: float = 0.05
+    """Real arm: a servo command later than this (s) is a missed deadline and stops the arm."""
     dataset: Path = Path("outputs/demos")
     """Dataset folder: created if missing, resumed if it is a legible-il dataset."""
     episodes: int | None = None
@@ -51,8 +67,10 @@ def validate(cfg: RecordConfig) -> None:
     """Raise UserError, naming the option and its range, for bad settings."""
     from legible_il.task.viewpoint import Viewpoint, ViewpointError
 
-    if cfg.robot != "sim":
-        raise UserError(f"--robot {cfg.robot!r}: only 'sim' (the simulated xArm6) exists so far")
+    if cfg.robot not in ("sim", "xarm6"):
+        raise UserError(f"--robot {cfg.robot!r}: choose 'sim' or 'xarm6' (a real arm)")
+    if cfg.robot == "xarm6":
+        validate_real_arm(cfg.robot_ip, cfg.max_joint_speed, cfg.stream_hz)
     if cfg.episodes is not None and cfg.episodes < 1:
         raise UserError(f"--episodes {cfg.episodes}: record at least 1 episode")
     if not 0 <= cfg.port <= 65535:
@@ -66,6 +84,21 @@ def validate(cfg: RecordConfig) -> None:
         Viewpoint.parse(cfg.viewpoint)
     except ViewpointError as err:
         raise UserError(f"--viewpoint: {err}") from None
+
+
+def validate_real_arm(ip: str | None, max_joint_speed: float, stream_hz: float) -> None:
+    """Raise UserError for settings the real arm must not run with."""
+    if not ip:
+        raise UserError("--robot xarm6 needs --robot-ip, the controller's address")
+    if not 0 < max_joint_speed <= 180:
+        raise UserError(
+            f"--max-joint-speed {max_joint_speed}: it must lie in (0, 180] deg/s "
+            "(the xArm's cap; the default 30 is a safe start)"
+        )
+    if not 0 < stream_hz <= 250:
+        raise UserError(
+            f"--stream-hz {stream_hz}: it must lie in (0, 250] Hz (the servo mode's limit)"
+        )
 
 
 def exposure_warning(host: str) -> str | None:

@@ -34,7 +34,6 @@ from PIL import Image, ImageDraw
 from legible_il.datasets.recorder import Recorder, RecorderConfig
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point
 from legible_il.eval.legibility import DEFAULT_CONFIDENCE, goal_posterior, observer_score
-from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig, sample_scene
@@ -42,6 +41,7 @@ from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.mirror import SceneMirror
 from legible_il.teleop.panel import RecordConfig
+from legible_il.teleop.safety_panel import ObjectInputs, RealArm, make_robot
 
 __all__ = ["Panel", "Workspace", "clamp_target"]
 
@@ -104,8 +104,17 @@ class Panel:
     """The panel; the constructor only stores, :meth:`start` does the I/O, :meth:`stop`
     finishes (the dataset is finalised)."""
 
-    def __init__(self, cfg: RecordConfig, workspace: Workspace | None = None) -> None:
+    def __init__(
+        self,
+        cfg: RecordConfig,
+        workspace: Workspace | None = None,
+        make_api: Callable[[str], Any] | None = None,
+    ) -> None:
+        """``make_api`` replaces UFACTORY's ``XArmAPI`` for ``--robot xarm6`` (tests)."""
         self.cfg = cfg
+        self._make_api = make_api
+        self.real: RealArm | None = None
+        """The real arm's additions (``--robot xarm6``), else None."""
         self.workspace = workspace or Workspace()
         self.dt = 1.0 / cfg.fps
         self.task = TaskConfig()
@@ -148,14 +157,17 @@ class Panel:
         """Open the recorder, build the simulation, serve the page, start the control loop."""
         cfg = self.cfg
         image_size = (cfg.height, cfg.width) if cfg.video else None
+        self.robot, self.real = make_robot(cfg, self, self._make_api)
         self.recorder = Recorder(
-            RecorderConfig(root=cfg.dataset, fps=cfg.fps, image_size=image_size)
+            RecorderConfig(
+                root=cfg.dataset, fps=cfg.fps, image_size=image_size, robot_type=self.robot.name
+            )
         )
         self.recorder.open()
-        self.robot = XArm6Sim(XArm6SimConfig(control_hz=cfg.fps, seed=cfg.seed))
         try:
             self.robot.connect()
-            self.sim = self.robot.sim
+            # The real arm's panel draws, renders and places objects in a digital twin.
+            self.sim = self.real.start() if self.real is not None else self.robot.sim
             # The IK shares the simulation's compiled model (its own data): no second compile.
             self.ik = IKFollower(IKConfig(), model=self.sim.model)
             self._durable_at_start = self._durable()
@@ -163,6 +175,8 @@ class Panel:
         except BaseException:
             if self.robot.is_connected:
                 self.robot.disconnect()
+            if self.real is not None:
+                self.real.close()
             self.recorder.close()
             raise
         self.server.scene.set_up_direction("+z")
@@ -174,6 +188,9 @@ class Panel:
             colors={"goal": _GOAL_RGB, "distractor": _DISTRACTOR_RGB},
         )
         self._build_gui()
+        self.object_inputs = ObjectInputs(self)
+        if self.real is not None:
+            self.real.build_gui()
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
         self._new_scene()
@@ -280,6 +297,8 @@ class Panel:
         finally:
             self._run_ops()  # answer anything still queued
             self.robot.disconnect()  # frees the EGL renderer on the thread that made it
+            if self.real is not None:
+                self.real.close()
 
     def _tick(self) -> None:
         if self._hold_q is not None:
@@ -294,13 +313,23 @@ class Panel:
             q_cmd = self.ik.step(self._target, self.dt)
         action = {f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q_cmd, strict=True)}
         image = None
+        observed = False
         if self.recorder.recording:
-            obs = self.robot.get_observation()
-            if self.cfg.video:
-                image = self.sim.render(self.viewpoint, self.cfg.width, self.cfg.height)
-            self.recorder.add_frame(obs, action, image)
-            self._path.append(np.array([obs["ee.x"], obs["ee.y"], obs["ee.z"]]))
-        self.robot.send_action(action)
+            obs = self.robot.get_observation() if self.real is None else self.real.observe()
+            observed = True
+            if obs is not None:
+                if self.cfg.video:
+                    image = (
+                        self.real.observer_image(obs)
+                        if self.real is not None
+                        else self.sim.render(self.viewpoint, self.cfg.width, self.cfg.height)
+                    )
+                self.recorder.add_frame(obs, action, image)
+                self._path.append(np.array([obs["ee.x"], obs["ee.y"], obs["ee.z"]]))
+        if self.real is not None:  # sends (unless in shadow mode), follows the measured arm
+            self.real.command(action, observed)
+        else:
+            self.robot.send_action(action)
         self.mirror.update(self.sim.data)
         if self._tick_count % max(1, round(self.cfg.fps / 5)) == 0:  # the panel at ~5 Hz
             self._refresh(image)
@@ -312,9 +341,13 @@ class Panel:
         self._refresh_status()
 
     def _home_now(self) -> None:
-        """Back to the home pose at once (simulation only: the start of every episode)."""
-        self.robot.reset(HOME_QPOS)
-        self.ik.reset(HOME_QPOS)
+        """Back to the home pose at once (simulation only: the start of every episode; the
+        real arm starts where it stands)."""
+        if self.real is not None:
+            self.ik.reset(self.real.measured_q())
+        else:
+            self.robot.reset(HOME_QPOS)
+            self.ik.reset(HOME_QPOS)
         self._hold_q = self._jog_q = None
         self._target = self.ik.ee_pos
         self._desired = self._target.copy()
@@ -371,6 +404,8 @@ class Panel:
 
     def start_episode(self) -> None:
         """Home the arm and record from there (a previous unsaved episode is discarded)."""
+        if self.real is not None and not self.real.may_record():
+            return
         self._home_now()
         self._path = []
         self.recorder.start_episode(
@@ -478,6 +513,8 @@ class Panel:
         self.sim.set_objects(goal, distractor)
         self.goal_gizmo.position = self.sim.goal
         self.distractor_gizmo.position = self.sim.distractor
+        if hasattr(self, "object_inputs"):
+            self.object_inputs.show(self.sim.goal, self.sim.distractor)
         self.mirror.update(self.sim.data)
 
     def driver_lost(self) -> None:
@@ -786,7 +823,7 @@ class Panel:
             return
         with self._clients_lock:
             watchers = max(0, len(self._clients) - (self.driver is not None))
-        lines = []
+        lines = [self.real.status()] if self.real is not None else []
         if self.clamp_note:
             lines.append(f"**Target clamped**: {self.clamp_note}")
         if self.message:

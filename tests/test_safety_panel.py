@@ -1,0 +1,199 @@
+"""The panel on the real arm's code path (XArm6Real over FakeXArmAPI): shadow mode, the ghost,
+faults shown with the SDK's code and meaning, the emergency stop in a real browser, and a
+dataset recorded exactly as through the simulation."""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+from playwright.sync_api import Browser
+from test_panel import TIMEOUT, SentActions, click, drive, free_port, launch, open_tab
+
+from legible_il.errors import UserError
+from legible_il.robots.fake_xarm import FakeXArmAPI
+from legible_il.robots.safety import FaultKind
+from legible_il.teleop.panel import RecordConfig, validate
+from legible_il.teleop.panel_app import Panel
+
+__all__ = ["launch"]  # the browser fixture, shared with test_panel
+
+
+class Fakes:
+    def __init__(self) -> None:
+        self.made: list[FakeXArmAPI] = []
+
+    def __call__(self, ip: str) -> FakeXArmAPI:
+        self.made.append(FakeXArmAPI(ip, is_radian=True, do_not_open=True))
+        return self.made[-1]
+
+    @property
+    def fake(self) -> FakeXArmAPI:
+        return self.made[-1]
+
+
+def make_panel(tmp_path: Path, name: str, fakes: Fakes | None, **overrides) -> Panel:
+    robot = {"robot": "xarm6", "robot_ip": "192.0.2.1"} if fakes is not None else {}
+    if fakes is not None:  # a loaded shared test machine stalls threads for 0.1 s at times
+        overrides.setdefault("max_late", 0.5)
+    cfg = RecordConfig(
+        dataset=tmp_path / name,
+        port=free_port(),
+        width=64,
+        height=48,
+        viewpoint="top",
+        **(robot | overrides),
+    )
+    panel = Panel(cfg, make_api=fakes)
+    panel.start()
+    return panel
+
+
+@pytest.fixture
+def real_panel(tmp_path: Path, request: pytest.FixtureRequest) -> Iterator[tuple[Panel, Fakes]]:
+    fakes = Fakes()
+    panel = make_panel(tmp_path, "real", fakes, **getattr(request, "param", {}))
+    try:
+        yield panel, fakes
+    finally:
+        panel.stop()
+
+
+def run(panel: Panel, op: Callable[[], object]) -> object:
+    return panel.submit(op).result(TIMEOUT)
+
+
+def test_the_real_arm_needs_an_address_and_sane_limits():
+    with pytest.raises(UserError, match="--robot-ip"):
+        validate(RecordConfig(robot="xarm6"))
+    with pytest.raises(UserError, match="--max-joint-speed"):
+        validate(RecordConfig(robot="xarm6", robot_ip="10.0.0.2", max_joint_speed=500))
+    with pytest.raises(UserError, match="--stream-hz"):
+        validate(RecordConfig(robot="xarm6", robot_ip="10.0.0.2", stream_hz=1000))
+
+
+@pytest.mark.parametrize("real_panel", [{"video": False}], indirect=True)
+def test_shadow_mode_sends_nothing_and_the_ghost_shows_the_command(real_panel):
+    panel, fakes = real_panel
+    assert panel.real is not None
+    ghost = panel.real.ghost
+    wrist = next(f for b, f in ghost.frames.items() if panel.sim.model.body(b).name == "link6")
+    before = np.array(wrist.position)
+    drive_to = [0.40, 0.15, 0.15]
+    run(panel, lambda: panel.set_target(drive_to))
+    assert panel.wait_until(lambda: np.linalg.norm(panel.ik.ee_pos - drive_to) < 0.01, TIMEOUT)
+    assert panel.wait_until(lambda: np.linalg.norm(np.array(wrist.position) - before) > 0.1)
+    assert fakes.fake.servo_calls == []  # not one command left the process
+    np.testing.assert_allclose(panel.sim.qpos, 0.0, atol=1e-9)  # the measured arm: home
+    run(panel, panel.start_episode)
+    assert not panel.recorder.recording and "Enable motion" in panel.message
+    assert "shadow mode" in panel.status_md.content
+
+
+@pytest.mark.parametrize("real_panel", [{"video": False}], indirect=True)
+def test_error_warning_and_disconnect_stop_the_arm_and_show_in_the_panel(real_panel):
+    panel, fakes = real_panel
+    assert panel.real is not None
+    fake = fakes.fake
+    for inject, kind, text in (
+        (lambda: fake.inject_error(22), FaultKind.ERROR, "controller error 22: Self-Collision"),
+        (lambda: fake.inject_warning(12), FaultKind.WARNING, "warning 12: User instruction"),
+        (fake.drop_connection, FaultKind.DISCONNECTED, "connection lost"),
+    ):
+        run(panel, panel.real.enable_motion)
+        run(panel, panel.start_episode)
+        drive(panel, [0.35, 0.05, 0.2], ticks=5)
+        inject()
+        assert panel.wait_until(lambda t=text: t in panel.status_md.content, TIMEOUT)
+        fault = panel.real.robot.fault
+        assert fault is not None and fault.kind is kind
+        assert not panel.recorder.recording  # the episode in progress was dropped
+        assert "discarded" in panel.message or "STOPPED" in panel.message
+        sent = len(fake.servo_calls)
+        ticks = panel.tick_count
+        assert panel.wait_until(lambda t=ticks: panel.tick_count > t + 5, TIMEOUT)
+        assert len(fake.servo_calls) == sent
+        if kind is not FaultKind.DISCONNECTED:
+            assert fake.state == 4
+            run(panel, panel.real.clear_fault)
+            assert panel.real.robot.fault is None and not panel.real.robot.motion_enabled
+    assert panel.error is None  # the panel itself keeps running
+
+
+def record_one(panel: Panel, goal, distractor, waypoint, ticks: int) -> SentActions:
+    sent = SentActions(panel)
+    inputs = panel.object_inputs
+    inputs.goal.value, inputs.distractor.value = goal, distractor
+    run(panel, inputs.apply)
+    if panel.real is not None:
+        run(panel, panel.real.enable_motion)
+    run(panel, panel.start_episode)
+    assert panel.recorder.recording
+    drive(panel, waypoint, ticks=ticks)
+    run(panel, panel.save_episode)
+    assert panel.wait_until(lambda: not panel.saving, TIMEOUT)
+    return sent
+
+
+def test_the_panel_records_through_the_fake_arm_exactly_as_through_the_simulation(tmp_path):
+    goal, distractor, waypoint = (0.45, 0.12), (0.45, -0.12), [0.42, 0.08, 0.15]
+    recorded = {}
+    for name, fakes in (("sim", None), ("real", Fakes())):
+        panel = make_panel(tmp_path, name, fakes)
+        try:
+            sent = record_one(panel, goal, distractor, waypoint, ticks=90)
+            recorded[name] = (panel.recorder.root, panel.recorder.repo_id, sent.saved[0])
+        finally:
+            panel.stop()
+        if fakes is not None:
+            assert len(fakes.fake.servo_calls) > 100  # the real code path streamed
+
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    infos = {k: json.loads((root / "meta/info.json").read_text()) for k, (root, _, _) in
+             recorded.items()}
+    assert infos["sim"]["features"] == infos["real"]["features"]
+    assert infos["real"]["robot_type"] == "legible_il_xarm6_real"
+    for name, (root, repo_id, actions) in recorded.items():
+        ds = LeRobotDataset(repo_id, root=root)
+        assert ds.meta.total_episodes == 1
+        cols = ds.hf_dataset
+        np.testing.assert_allclose(
+            np.stack([np.asarray(a) for a in cols["action"]]), actions, atol=1e-6
+        )
+        goals = np.stack([np.asarray(g) for g in cols["observation.goal"]])
+        np.testing.assert_allclose(goals[:, :2], np.tile(goal, (len(goals), 1)), atol=1e-6)
+        ee = np.stack([np.asarray(e) for e in cols["observation.ee_pos"]])
+        assert np.linalg.norm(ee[-1] - waypoint) < 0.03, name  # the arm got there
+        item = ds[0]
+        assert item["episode.source"].item() == 1  # human
+        assert item["observation.images.observer"].shape == (3, 48, 64)
+
+
+def test_emergency_stop_from_the_browser(launch: Callable[[], Browser], tmp_path: Path):
+    fakes = Fakes()
+    panel = make_panel(tmp_path, "estop", fakes, video=False)
+    try:
+        page = open_tab(launch(), panel)
+        assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
+        click(page, "Enable motion")
+        assert panel.real is not None
+        assert panel.wait_until(lambda: panel.real is not None and panel.real.robot.motion_enabled)
+        run(panel, lambda: panel.set_target([0.35, 0.1, 0.2]))
+        assert panel.wait_until(lambda: len(fakes.fake.servo_calls) > 10, TIMEOUT)
+        click(page, "EMERGENCY STOP")
+        assert panel.wait_until(lambda: panel.real is not None and panel.real.robot.fault is not None)
+        fault = panel.real.robot.fault
+        assert fault is not None and fault.kind is FaultKind.EMERGENCY_STOP
+        assert fakes.fake.state == 4
+        page.get_by_text("STOPPED").first.wait_for(timeout=TIMEOUT * 1000)
+        sent = len(fakes.fake.servo_calls)
+        time.sleep(0.3)
+        assert len(fakes.fake.servo_calls) == sent
+        page.close()
+    finally:
+        panel.stop()
