@@ -17,6 +17,7 @@ from legible_il.datasets.generate import GenerateConfig
 from legible_il.errors import UserError
 from legible_il.eval.evaluate import EvalConfig
 from legible_il.eval.score import ScoreConfig
+from legible_il.policies.deploy import RolloutConfig
 from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
 from legible_il.teleop.panel import RecordConfig
@@ -64,6 +65,12 @@ def _record(cfg: RecordConfig) -> dict[str, Any]:
     return {"dataset": str(record(cfg))}
 
 
+def _rollout(cfg: RolloutConfig) -> dict[str, Any]:
+    from legible_il.policies.deploy import run_rollout
+
+    return run_rollout(cfg)
+
+
 Command = (
     Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
     | Annotated[ScoreConfig, tyro.conf.subcommand("score", description=ScoreConfig.__doc__)]
@@ -73,6 +80,9 @@ Command = (
     | Annotated[TrainConfig, tyro.conf.subcommand("train", description=TrainConfig.__doc__)]
     | Annotated[EvalConfig, tyro.conf.subcommand("eval", description=EvalConfig.__doc__)]
     | Annotated[RecordConfig, tyro.conf.subcommand("record", description=RecordConfig.__doc__)]
+    | Annotated[
+        RolloutConfig, tyro.conf.subcommand("rollout", description=RolloutConfig.__doc__)
+    ]
 )
 
 _RUNNERS = {
@@ -82,6 +92,7 @@ _RUNNERS = {
     TrainConfig: _train,
     EvalConfig: _eval,
     RecordConfig: _record,
+    RolloutConfig: _rollout,
 }
 
 

@@ -1,18 +1,24 @@
-"""Run a policy on the simulated xArm6: one episode per scene, the end-effector path out."""
+"""Run a policy on an xArm6 (simulated or real): one episode per scene, the end-effector path
+out. The loop uses only the LeRobot robot interface (observation in, action out), so the same
+code drives :class:`~legible_il.robots.sim.XArm6Sim` and
+:class:`~legible_il.robots.real.XArm6Real`."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import torch
 
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
 from legible_il.policies.mlp import LegibleMLPPolicy
-from legible_il.robots.sim import XArm6Sim
+from lerobot.robots.robot import Robot
+
 from legible_il.robots.xarm6 import JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success
-from legible_il.task.sampling import Scene
+from legible_il.task.sampling import Scene, TaskConfig
 
 __all__ = ["Rollout", "load_policy", "rollout"]
 
@@ -35,31 +41,47 @@ def load_policy(path: str, device: str = "cpu") -> LegibleMLPPolicy:
     return policy.to(device).eval()
 
 
+def _ee(obs: dict[str, Any]) -> np.ndarray:
+    return np.array([obs["ee.x"], obs["ee.y"], obs["ee.z"]])
+
+
 def rollout(
     policy: LegibleMLPPolicy,
-    robot: XArm6Sim,
+    robot: Robot,
     scene: Scene,
     max_seconds: float = 8.0,
     stop_at_goal: bool = True,
+    on_step: Callable[[dict[str, Any], dict[str, Any]], None] | None = None,
 ) -> Rollout:
-    """Reset the arm to home in ``scene`` and let ``policy`` drive it (told ``scene.viewpoint``)."""
-    robot.reset()
-    robot.set_scene(scene.goal, scene.distractor)
+    """Reset the arm to home in ``scene`` and let ``policy`` drive it (told ``scene.viewpoint``).
+
+    The robot needs ``reset()``, ``set_scene(goal, distractor)`` and ``config.control_hz``
+    besides LeRobot's interface. ``on_step(obs, action)`` sees each observation and the action
+    sent on it (a recorder's frame)."""
+    robot.reset()  # pyright: ignore[reportAttributeAccessIssue]
+    robot.set_scene(scene.goal, scene.distractor)  # pyright: ignore[reportAttributeAccessIssue]
     policy.reset()
     info = EpisodeInfo(
         scene.viewpoint, as_point(scene.goal), as_point(scene.distractor), Source.POLICY
     )
-    radius = robot.sim.cfg.task.success_radius
+    radius = TaskConfig().success_radius
     device = next(policy.parameters()).device
-    path = [robot.sim.ee_pos]
+    obs = robot.get_observation()
+    path = [_ee(obs)]
     reached: int | None = None
-    for step in range(round(max_seconds * robot.config.control_hz)):
-        values = observation_values(robot.get_observation(), info)
+    control_hz = float(robot.config.control_hz)  # pyright: ignore[reportAttributeAccessIssue]
+    for step in range(round(max_seconds * control_hz)):
+        values = observation_values(obs, info)
         batch = {k: torch.from_numpy(v).unsqueeze(0).to(device) for k, v in values.items()}
         q = policy.select_action(batch)[0].cpu().numpy().astype(float)
         q = np.clip(q, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
-        robot.send_action({f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q, strict=True)})
-        path.append(robot.sim.ee_pos)
+        sent = robot.send_action(
+            {f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q, strict=True)}
+        )
+        if on_step is not None:
+            on_step(obs, sent)
+        obs = robot.get_observation()
+        path.append(_ee(obs))
         if reached is None and success(path[-1], scene.goal, radius):
             reached = step + 1
             if stop_at_goal:

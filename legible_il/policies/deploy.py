@@ -1,0 +1,224 @@
+"""``legible-il rollout``: run a trained policy on the real xArm6 (or the simulation), after a
+confirmation, under the real arm's safety limits, optionally recording each run as a dataset
+episode whose source is the policy.
+
+This module is light (the command line parses its options at once); :func:`run_rollout`
+imports torch, MuJoCo, LeRobot and the xArm SDK when it runs.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from legible_il.errors import UserError
+from legible_il.teleop.panel import validate_real_arm
+
+__all__ = ["RolloutConfig", "confirm", "policy_actuation", "run_rollout"]
+
+
+@dataclass(frozen=True)
+class RolloutConfig:
+    """Run a trained policy on the real xArm6 or the simulated one (the paper's real-world
+    IL run), after a confirmation on the real arm."""
+
+    policy: Path
+    """Policy folder (holding config.json and model.safetensors), e.g. outputs/bc/policy."""
+    robot: str = "sim"
+    """'sim' (the simulated xArm6) or 'xarm6' (a real one, at --robot-ip)."""
+    robot_ip: str | None = None
+    """The real xArm6 controller's address."""
+    viewpoint: str = "top"
+    """Observer viewpoint the policy is told: 'top', 'side' or 'AZ,EL' in degrees."""
+    goal: tuple[float, float, float] | None = None
+    """Where the goal object stands, m (world frame: base on the table, x forward). Needed on
+    the real arm; in simulation a scene is sampled when it is not given."""
+    distractor: tuple[float, float, float] | None = None
+    """Where the distractor stands, m."""
+    episodes: int = 1
+    """How many runs (each from home)."""
+    seed: int = 0
+    """Seed of the sampled simulation scenes."""
+    max_seconds: float = 8.0
+    """Length of a run, s."""
+    dataset: Path | None = None
+    """Record every run as an episode (source: policy) of this dataset (no video)."""
+    yes: bool = False
+    """Skip the confirmation on the real arm (needed without a terminal)."""
+    max_joint_speed: float = 30.0
+    """Real arm: fastest any joint is commanded to move, deg/s."""
+    stream_hz: float = 100.0
+    """Real arm: servo command rate, Hz (at most 250)."""
+    clear_errors: bool = False
+    """Real arm: clear the controller's standing errors and warnings at connect."""
+
+
+def policy_actuation(policy_dir: Path) -> str:
+    """'position' or 'torque': what the policy's actions are, from its config.json (the
+    ``actuation`` field, else its action feature names; position when neither says)."""
+    path = Path(policy_dir) / "config.json"
+    if not path.is_file():
+        raise UserError(f"{path} is missing: --policy must be a folder saved by legible-il train")
+    try:
+        cfg = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as err:
+        raise UserError(f"{path} cannot be read as JSON ({err})") from None
+    actuation = cfg.get("actuation")
+    if isinstance(actuation, str):
+        return actuation
+    names = (cfg.get("output_features") or {}).get("action", {}).get("names") or []
+    return "torque" if any(str(n).endswith(".effort") for n in names) else "position"
+
+
+def validate(cfg: RolloutConfig) -> None:
+    from legible_il.task.viewpoint import Viewpoint, ViewpointError
+
+    if cfg.robot not in ("sim", "xarm6"):
+        raise UserError(f"--robot {cfg.robot!r}: choose 'sim' or 'xarm6' (a real arm)")
+    try:
+        Viewpoint.parse(cfg.viewpoint)
+    except ViewpointError as err:
+        raise UserError(f"--viewpoint: {err}") from None
+    if cfg.episodes < 1 or cfg.max_seconds <= 0:
+        raise UserError("--episodes must be at least 1 and --max-seconds positive")
+    if (cfg.goal is None) != (cfg.distractor is None):
+        raise UserError("give both --goal and --distractor, or neither")
+    if cfg.robot == "xarm6":
+        validate_real_arm(cfg.robot_ip, cfg.max_joint_speed, cfg.stream_hz)
+        if cfg.goal is None:
+            raise UserError(
+                "--robot xarm6 needs --goal X Y Z and --distractor X Y Z: where the physical "
+                "objects stand, in metres from the arm's base"
+            )
+    actuation = policy_actuation(cfg.policy)
+    if actuation != "position" and cfg.robot == "xarm6":
+        raise UserError(
+            f"{cfg.policy}: a {actuation}-action policy cannot run on the real xArm6, which "
+            "legible-il drives in servo mode (joint position targets); run it with --robot sim"
+        )
+
+
+def confirm(
+    cfg: RolloutConfig,
+    ask: Callable[[str], str] = input,
+    interactive: Callable[[], bool] = lambda: sys.stdin.isatty(),
+) -> None:
+    """Ask the operator before the real arm moves; raise UserError unless they type yes."""
+    if cfg.yes:
+        return
+    if not interactive():
+        raise UserError(
+            "refusing to move the real xArm6 without a confirmation: run in a terminal, "
+            "or pass --yes if someone stands at the emergency stop"
+        )
+    answer = ask(
+        f"About to run {cfg.policy} on the real xArm6 at {cfg.robot_ip}: {cfg.episodes} run(s) "
+        f"of {cfg.max_seconds:g} s from home, joints at most {cfg.max_joint_speed:g} deg/s, "
+        f"goal at {cfg.goal}. Keep the emergency stop in reach. Type 'yes' to start: "
+    )
+    if answer.strip().lower() != "yes":
+        raise UserError("not confirmed: nothing moved")
+
+
+def run_rollout(
+    cfg: RolloutConfig,
+    make_api: Callable[[str], Any] | None = None,
+    ask: Callable[[str], str] = input,
+    interactive: Callable[[], bool] = lambda: sys.stdin.isatty(),
+) -> dict[str, Any]:
+    """Run the policy; returns per-run results (and the dataset, if recorded).
+
+    ``make_api`` replaces UFACTORY's ``XArmAPI`` (tests)."""
+    validate(cfg)
+    if cfg.robot == "xarm6":
+        confirm(cfg, ask, interactive)
+
+    import numpy as np
+
+    from legible_il.datasets.schema import EpisodeInfo, Source, as_point
+    from legible_il.policies.rollout import load_policy, rollout
+    from legible_il.task.sampling import Scene, TaskConfig, sample_scene
+    from legible_il.task.viewpoint import Viewpoint
+
+    viewpoint = Viewpoint.parse(cfg.viewpoint)
+    policy = load_policy(str(cfg.policy))
+    robot = _make_robot(cfg, make_api)
+    recorder = None
+    if cfg.dataset is not None:
+        from legible_il.datasets.recorder import Recorder, RecorderConfig
+
+        recorder = Recorder(RecorderConfig(root=cfg.dataset, robot_type=robot.name))
+        recorder.open()
+    stopped: tuple[type[BaseException], ...] = ()
+    if cfg.robot == "xarm6":
+        from legible_il.robots.real import ArmStoppedError
+
+        stopped = (ArmStoppedError,)
+    runs = []
+    try:
+        robot.connect()
+        _enable(robot)
+        for k in range(cfg.episodes):
+            if cfg.goal is not None and cfg.distractor is not None:
+                scene = Scene(
+                    goal=np.asarray(cfg.goal, float),
+                    distractor=np.asarray(cfg.distractor, float),
+                    viewpoint=viewpoint,
+                )
+                seed = -1
+            else:
+                seed = int(np.random.SeedSequence([cfg.seed, k]).generate_state(1)[0])
+                scene = sample_scene(TaskConfig(), viewpoint, seed)
+            info = EpisodeInfo(
+                viewpoint, as_point(scene.goal), as_point(scene.distractor), Source.POLICY, seed
+            )
+            on_step = None
+            if recorder is not None:
+                recorder.start_episode(info)
+                on_step = recorder.add_frame
+            try:
+                result = rollout(policy, robot, scene, cfg.max_seconds, on_step=on_step)
+            except stopped as err:
+                raise UserError(f"{err}; the run was abandoned (nothing more was sent)") from None
+            if recorder is not None:
+                recorder.save_episode(success=result.success)
+            runs.append({"success": result.success, "steps_to_goal": result.steps_to_goal})
+    finally:
+        if robot.is_connected:
+            robot.disconnect()
+        if recorder is not None:
+            recorder.close()
+    out: dict[str, Any] = {"robot": cfg.robot, "runs": runs}
+    if cfg.dataset is not None:
+        out["dataset"] = str(cfg.dataset)
+    return out
+
+
+def _make_robot(cfg: RolloutConfig, make_api: Callable[[str], Any] | None) -> Any:
+    if cfg.robot == "sim":
+        from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
+
+        return XArm6Sim(XArm6SimConfig(seed=cfg.seed))
+    import math
+
+    from legible_il.robots.real import XArm6Real, XArm6RealConfig
+    from legible_il.robots.safety import SafetyConfig
+
+    real = XArm6RealConfig(
+        ip=cfg.robot_ip or "",
+        stream_hz=cfg.stream_hz,
+        clear_errors=cfg.clear_errors,
+        safety=SafetyConfig(max_joint_speed=math.radians(cfg.max_joint_speed)),
+        shadow=True,  # motion is enabled once connected, after the checks of connect()
+    )
+    return XArm6Real(real, make_api=make_api)
+
+
+def _enable(robot: Any) -> None:
+    if hasattr(robot, "enable_motion"):
+        robot.enable_motion()
+
