@@ -80,9 +80,7 @@ Command = (
     | Annotated[TrainConfig, tyro.conf.subcommand("train", description=TrainConfig.__doc__)]
     | Annotated[EvalConfig, tyro.conf.subcommand("eval", description=EvalConfig.__doc__)]
     | Annotated[RecordConfig, tyro.conf.subcommand("record", description=RecordConfig.__doc__)]
-    | Annotated[
-        RolloutConfig, tyro.conf.subcommand("rollout", description=RolloutConfig.__doc__)
-    ]
+    | Annotated[RolloutConfig, tyro.conf.subcommand("rollout", description=RolloutConfig.__doc__)]
 )
 
 _RUNNERS = {

@@ -8,6 +8,7 @@ import os
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any, cast
 
 import numpy as np
 import pytest
@@ -101,13 +102,11 @@ def test_confirmed_run_on_the_fake_arm_is_recorded_as_a_policy_episode(policy_di
     ds = LeRobotDataset("local/runs", root=tmp_path / "runs")
     assert ds.meta.total_episodes == 1 and ds.meta.robot_type == "legible_il_xarm6_real"
     assert ds.num_frames == 12  # 0.4 s at 30 Hz
-    item = ds[0]
+    item = cast(dict[str, Any], ds[0])
     assert item["episode.source"].item() == 2  # policy
     np.testing.assert_allclose(item["observation.goal"].numpy(), GOAL, atol=1e-6)
 
 
 def test_simulated_run_needs_no_confirmation(policy_dir):
-    out = run_rollout(
-        RolloutConfig(policy=policy_dir, max_seconds=0.2), interactive=lambda: False
-    )
+    out = run_rollout(RolloutConfig(policy=policy_dir, max_seconds=0.2), interactive=lambda: False)
     assert len(out["runs"]) == 1 and out["robot"] == "sim"

@@ -115,7 +115,7 @@ def test_bad_record_settings_exit_with_one_line() -> None:
     )
     assert out.returncode == 2
     assert out.stderr.strip().splitlines() == [
-        "legible-il: error: --robot 'xarm': only 'sim' (the simulated xArm6) exists so far"
+        "legible-il: error: --robot 'xarm': choose 'sim' or 'xarm6' (a real arm)"
     ]
 
 

@@ -228,7 +228,7 @@ def test_connect_refuses_standing_errors_unless_asked_to_clear_them(tmp_path):
         return fake
 
     robot = XArm6Real(config(calibration_dir=tmp_path), make_api=erroring)
-    with pytest.raises(ConnectionError, match="error 35 .Safety Boundary Limit"):
+    with pytest.raises(ConnectionError, match=r"error 35 \(Safety Boundary Limit"):
         robot.connect()
     assert not robot.is_connected and "motion_enable(True)" not in fakes.fake.calls
     robot = XArm6Real(config(clear_errors=True, calibration_dir=tmp_path), make_api=erroring)
@@ -257,7 +257,7 @@ def test_unreachable_arm_is_a_clear_error(tmp_path):
         fake.refuse_connect = True
         return fake
 
-    with pytest.raises(ConnectionError, match="cannot reach the xArm at '192.0.2.1'"):
+    with pytest.raises(ConnectionError, match=r"cannot reach the xArm at '192\.0\.2\.1'"):
         XArm6Real(config(calibration_dir=tmp_path), make_api=unreachable).connect()
 
 

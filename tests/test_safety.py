@@ -75,7 +75,7 @@ def test_outside_the_box_only_moves_back_in_are_allowed(safety):
     low = np.array([0.0, 0.6, -0.2, 0.0, 0.0, 0.0])  # flange 7 mm above the table
     bad, why = safety.violation(low)
     assert bad > 0 and why and "flange z" in why
-    q, note = safety.limit(low + [0, 0.1, 0, 0, 0, 0], low, DT)  # deeper: refused
+    q, note = safety.limit(low + np.array([0, 0.1, 0, 0, 0, 0]), low, DT)  # deeper: refused
     assert np.array_equal(q, low) and note and "holding" in note
     q, _ = safety.limit(np.zeros(6), low, DT)  # back towards home: allowed
     assert not np.array_equal(q, low) and safety.violation(q)[0] < bad

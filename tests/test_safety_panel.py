@@ -8,6 +8,7 @@ import json
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any, cast
 
 import numpy as np
 import pytest
@@ -36,17 +37,13 @@ class Fakes:
         return self.made[-1]
 
 
-def make_panel(tmp_path: Path, name: str, fakes: Fakes | None, **overrides) -> Panel:
-    robot = {"robot": "xarm6", "robot_ip": "192.0.2.1"} if fakes is not None else {}
-    if fakes is not None:  # a loaded shared test machine stalls threads for 0.1 s at times
+def make_panel(tmp_path: Path, name: str, fakes: Fakes | None, **overrides: Any) -> Panel:
+    if fakes is not None:
+        overrides = {"robot": "xarm6", "robot_ip": "192.0.2.1"} | overrides
+        # A loaded shared test machine stalls threads for 0.1 s at times.
         overrides.setdefault("max_late", 0.5)
     cfg = RecordConfig(
-        dataset=tmp_path / name,
-        port=free_port(),
-        width=64,
-        height=48,
-        viewpoint="top",
-        **(robot | overrides),
+        dataset=tmp_path / name, port=free_port(), width=64, height=48, viewpoint="top", **overrides
     )
     panel = Panel(cfg, make_api=fakes)
     panel.start()
@@ -154,8 +151,9 @@ def test_the_panel_records_through_the_fake_arm_exactly_as_through_the_simulatio
 
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    infos = {k: json.loads((root / "meta/info.json").read_text()) for k, (root, _, _) in
-             recorded.items()}
+    infos = {
+        k: json.loads((root / "meta/info.json").read_text()) for k, (root, _, _) in recorded.items()
+    }
     assert infos["sim"]["features"] == infos["real"]["features"]
     assert infos["real"]["robot_type"] == "legible_il_xarm6_real"
     for name, (root, repo_id, actions) in recorded.items():
@@ -169,7 +167,7 @@ def test_the_panel_records_through_the_fake_arm_exactly_as_through_the_simulatio
         np.testing.assert_allclose(goals[:, :2], np.tile(goal, (len(goals), 1)), atol=1e-6)
         ee = np.stack([np.asarray(e) for e in cols["observation.ee_pos"]])
         assert np.linalg.norm(ee[-1] - waypoint) < 0.03, name  # the arm got there
-        item = ds[0]
+        item = cast(dict[str, Any], ds[0])
         assert item["episode.source"].item() == 1  # human
         assert item["observation.images.observer"].shape == (3, 48, 64)
 
@@ -186,7 +184,9 @@ def test_emergency_stop_from_the_browser(launch: Callable[[], Browser], tmp_path
         run(panel, lambda: panel.set_target([0.35, 0.1, 0.2]))
         assert panel.wait_until(lambda: len(fakes.fake.servo_calls) > 10, TIMEOUT)
         click(page, "EMERGENCY STOP")
-        assert panel.wait_until(lambda: panel.real is not None and panel.real.robot.fault is not None)
+        assert panel.wait_until(
+            lambda: panel.real is not None and panel.real.robot.fault is not None
+        )
         fault = panel.real.robot.fault
         assert fault is not None and fault.kind is FaultKind.EMERGENCY_STOP
         assert fakes.fake.state == 4

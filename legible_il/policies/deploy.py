@@ -221,4 +221,3 @@ def _make_robot(cfg: RolloutConfig, make_api: Callable[[str], Any] | None) -> An
 def _enable(robot: Any) -> None:
     if hasattr(robot, "enable_motion"):
         robot.enable_motion()
-

@@ -11,11 +11,10 @@ from typing import Any
 
 import numpy as np
 import torch
+from lerobot.robots.robot import Robot
 
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
 from legible_il.policies.mlp import LegibleMLPPolicy
-from lerobot.robots.robot import Robot
-
 from legible_il.robots.xarm6 import JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success
 from legible_il.task.sampling import Scene, TaskConfig

@@ -394,7 +394,9 @@ class XArm6Real(Robot):
             elif pause < -self.config.max_late:
                 if self._motion:
                     late = -1000 * pause
-                    self._trip(Fault(FaultKind.DEADLINE, None, f"the stream ran {late:.0f} ms late"))
+                    self._trip(
+                        Fault(FaultKind.DEADLINE, None, f"the stream ran {late:.0f} ms late")
+                    )
                 next_t = time.perf_counter()  # do not race to catch up
 
     def _cycle(self, now: float, period: float) -> None:
@@ -496,4 +498,3 @@ class XArm6Real(Robot):
         """p50 and p99 of the stream period so far, s."""
         p = np.asarray(self.periods)
         return float(np.percentile(p, 50)), float(np.percentile(p, 99))
-

@@ -34,6 +34,7 @@ from PIL import Image, ImageDraw
 from legible_il.datasets.recorder import Recorder, RecorderConfig
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point
 from legible_il.eval.legibility import DEFAULT_CONFIDENCE, goal_posterior, observer_score
+from legible_il.robots.sim import XArm6Sim
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig, sample_scene
@@ -166,8 +167,11 @@ class Panel:
         self.recorder.open()
         try:
             self.robot.connect()
-            # The real arm's panel draws, renders and places objects in a digital twin.
-            self.sim = self.real.start() if self.real is not None else self.robot.sim
+            if self.real is not None:  # draws, renders and places objects in a digital twin
+                self.sim = self.real.start()
+            else:
+                assert isinstance(self.robot, XArm6Sim)
+                self.sim = self.robot.sim
             # The IK shares the simulation's compiled model (its own data): no second compile.
             self.ik = IKFollower(IKConfig(), model=self.sim.model)
             self._durable_at_start = self._durable()
@@ -346,6 +350,7 @@ class Panel:
         if self.real is not None:
             self.ik.reset(self.real.measured_q())
         else:
+            assert isinstance(self.robot, XArm6Sim)
             self.robot.reset(HOME_QPOS)
             self.ik.reset(HOME_QPOS)
         self._hold_q = self._jog_q = None

@@ -170,8 +170,10 @@ class RealArm:
     def enable_motion(self) -> None:
         self.robot.enable_motion()
         self.follow_measured()
-        self.panel._say("motion enabled: the arm follows the target (at most "
-                        f"{self.panel.cfg.max_joint_speed:g} deg/s per joint)")
+        self.panel._say(
+            "motion enabled: the arm follows the target (at most "
+            f"{self.panel.cfg.max_joint_speed:g} deg/s per joint)"
+        )
 
     def shadow(self) -> None:
         self.robot.disable_motion()
@@ -308,4 +310,3 @@ class RealArm:
         if robot.motion_enabled:
             return f"Real arm at {self.robot.config.ip}: **live**"
         return f"Real arm at {self.robot.config.ip}: **shadow mode** (nothing is sent)"
-
