@@ -157,7 +157,7 @@ def latencies(real: bool, moves: int, root: Path) -> tuple[list[float], list[flo
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description="Real-arm stream jitter and latency (fake).")
     parser.add_argument("--seconds", type=float, default=5.0, help="stream time per rate")
     parser.add_argument("--moves", type=int, default=20, help="gizmo moves per panel")
     args = parser.parse_args()
