@@ -267,3 +267,17 @@ def test_real_arm_contract_in_shadow_mode(tmp_path):
     """On a real arm: connect, read, hold (shadow: nothing moves), disconnect."""
     ip = os.environ["LEGIBLE_IL_XARM_IP"]
     check_robot(XArm6Real(XArm6RealConfig(ip=ip, shadow=True, calibration_dir=tmp_path)))
+
+
+def test_a_camera_that_fails_to_open_leaves_the_arm_stopped_in_position_mode(tmp_path):
+    from lerobot.cameras.opencv import OpenCVCameraConfig
+
+    fakes = Fakes()
+    missing = OpenCVCameraConfig(index_or_path=tmp_path / "none.mp4", fps=30, width=64, height=48)
+    robot = XArm6Real(config(cameras={"observer": missing}), make_api=fakes)
+    assert robot.observation_features["observer"] == (48, 64, 3)
+    with pytest.raises(Exception, match=r"none\.mp4"):
+        robot.connect()
+    assert not robot.is_connected
+    assert fakes.fake.calls[-4:] == ["set_state(4)", "set_mode(0)", "set_state(0)", "disconnect"]
+    assert fakes.fake.servo_calls == []

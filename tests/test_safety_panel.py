@@ -197,3 +197,18 @@ def test_emergency_stop_from_the_browser(launch: Callable[[], Browser], tmp_path
         page.close()
     finally:
         panel.stop()
+
+
+def test_camera_option_configures_lerobots_opencv_camera_at_the_video_size():
+    from lerobot.cameras.opencv import OpenCVCameraConfig
+
+    from legible_il.robots.real import XArm6Real
+    from legible_il.teleop.safety_panel import real_arm_config
+
+    base = {"robot": "xarm6", "robot_ip": "192.0.2.1", "width": 64, "height": 48}
+    by_index = real_arm_config(RecordConfig(camera="2", **base)).cameras["observer"]
+    assert isinstance(by_index, OpenCVCameraConfig) and by_index.index_or_path == 2
+    cfg = real_arm_config(RecordConfig(camera="/dev/video4", **base))
+    assert cfg.cameras["observer"].index_or_path == Path("/dev/video4")
+    assert XArm6Real(cfg).observation_features["observer"] == (48, 64, 3)
+    assert "observer" not in XArm6Real(real_arm_config(RecordConfig(**base))).observation_features

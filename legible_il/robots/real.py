@@ -88,7 +88,7 @@ class XArm6RealConfig(RobotConfig):
     max_late: float = 0.05
     """A stream cycle later than this (s) counts as a missed deadline and stops the arm."""
     cameras: dict[str, CameraConfig] = field(default_factory=dict)
-    """Observer cameras (LeRobot camera configs, with width and height set)."""
+    """Observer cameras (LeRobot camera configs; LeRobot requires width, height and fps)."""
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -99,9 +99,6 @@ class XArm6RealConfig(RobotConfig):
             )
         if not 0 < self.control_hz <= self.stream_hz:
             raise ValueError(f"control_hz = {self.control_hz}: it must lie in (0, stream_hz]")
-        for name, cam in self.cameras.items():
-            if cam.width is None or cam.height is None:
-                raise ValueError(f"camera {name!r}: set its width and height")
 
 
 def _sdk_api(ip: str) -> Any:
@@ -193,6 +190,10 @@ class XArm6Real(Robot):
         try:
             self._start(api)
         except BaseException:
+            if api.connected:  # leave it as disconnect() does: stopped, position mode
+                api.set_state(4)
+                api.set_mode(0)
+                api.set_state(0)
             api.disconnect()
             raise
         self._api = api
@@ -443,7 +444,13 @@ class XArm6Real(Robot):
         obs |= {f"{j}.vel": float(dq[i]) for i, j in enumerate(JOINT_NAMES)}
         obs |= {"ee.x": float(ee[0]), "ee.y": float(ee[1]), "ee.z": float(ee[2])}
         for key, cam in self._cameras.items():
-            obs[key] = cam.async_read()
+            try:
+                frame = np.asarray(cam.async_read(), dtype=np.uint8)
+            except Exception as err:  # the operator must not drive blind: stop
+                fault = Fault(FaultKind.API, None, f"camera {key!r} failed: {err}")
+                self._trip(fault)
+                raise ArmStoppedError(fault) from err
+            obs[key] = frame
         return obs
 
     def send_action(self, action: dict[str, Any]) -> dict[str, Any]:

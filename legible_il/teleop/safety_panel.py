@@ -56,6 +56,7 @@ def real_arm_config(cfg: RecordConfig, *, pace_actions: bool = False) -> Any:
     cameras = {}
     if cfg.camera is not None:
         source: int | Path = int(cfg.camera) if cfg.camera.isdigit() else Path(cfg.camera)
+        # LeRobot sets the camera to the video's size and rate (and fails if it cannot).
         cameras[OBSERVER_CAMERA] = OpenCVCameraConfig(
             index_or_path=source, fps=cfg.fps, width=cfg.width, height=cfg.height
         )
