@@ -25,7 +25,16 @@ USED = [
     "set_servo_angle_j",
     "emergency_stop",
 ]
-PROPERTIES = ["connected", "mode", "state", "error_code", "warn_code", "has_error", "axis"]
+PROPERTIES = [
+    "connected",
+    "mode",
+    "state",
+    "error_code",
+    "warn_code",
+    "has_error",
+    "axis",
+    "realtime_joint_speeds",
+]
 
 
 @pytest.mark.parametrize("name", USED)

@@ -69,6 +69,8 @@ def test_the_real_arm_needs_an_address_and_sane_limits():
         validate(RecordConfig(robot="xarm6"))
     with pytest.raises(UserError, match="--max-joint-speed"):
         validate(RecordConfig(robot="xarm6", robot_ip="10.0.0.2", max_joint_speed=500))
+    with pytest.raises(UserError, match="--robot xarm6"):
+        validate(RecordConfig(camera="0"))
     with pytest.raises(UserError, match="--stream-hz"):
         validate(RecordConfig(robot="xarm6", robot_ip="10.0.0.2", stream_hz=1000))
 

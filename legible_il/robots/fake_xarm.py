@@ -81,6 +81,9 @@ class FakeXArmAPI:
         """Called with ``time.perf_counter()`` as each servo command arrives (benchmarks)."""
         self.refuse_connect = False
         """Make :meth:`connect` fail, as an unreachable address does."""
+        self.joint_states_code = 0
+        """Code ``get_joint_states`` answers while connected (firmware before 1.9.0 has no
+        such command)."""
         if not do_not_open:
             self.connect()
 
@@ -134,9 +137,8 @@ class FakeXArmAPI:
     # -- connection ----------------------------------------------------------------------
 
     def connect(self, port: str | None = None, baudrate=None, timeout=None, axis=None, **kw):
-        if self.refuse_connect:
-            # The SDK raises this when the controller does not answer.
-            raise ConnectionRefusedError(f"connect {port or self.port} failed")
+        if self.refuse_connect:  # what the SDK raises when the controller does not answer
+            raise Exception(f"can not connect to port/ip {port or self.port}")
         with self._lock:
             self._connected = True
             self._t = time.monotonic()
@@ -193,6 +195,12 @@ class FakeXArmAPI:
         with self._lock:
             self._advance()
             return self._deg(self._q, None)
+
+    @property
+    def realtime_joint_speeds(self) -> list[float]:
+        with self._lock:
+            self._advance()
+            return self._deg(self._dq, None)
 
     def get_state(self) -> tuple[int, int]:
         if not self._connected:
@@ -284,7 +292,7 @@ class FakeXArmAPI:
     ) -> tuple[int, list[list[float]]]:
         with self._lock:
             self._advance()
-            code = 0 if self._connected else APIState.NOT_CONNECTED
+            code = self.joint_states_code if self._connected else APIState.NOT_CONNECTED
             result = [self._deg(self._q, is_radian)]
             if num >= 2:
                 result.append(self._deg(self._dq, is_radian))

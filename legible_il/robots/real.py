@@ -433,12 +433,17 @@ class XArm6Real(Robot):
     def get_observation(self) -> dict[str, Any]:
         api = self.api
         code, states = api.get_joint_states(is_radian=True, num=2)
-        if code != 0:
-            fault = self._fault_from_code(code, "get_joint_states")
-            self._trip(fault)
-            raise ArmStoppedError(fault)
-        q = np.asarray(states[0][:6], dtype=float)
-        dq = np.asarray(states[1][:6], dtype=float)
+        if code == 0:
+            q = np.asarray(states[0][:6], dtype=float)
+            dq = np.asarray(states[1][:6], dtype=float)
+        else:  # firmware before 1.9.0: angles by query, speeds from the report
+            code, angles = api.get_servo_angle(is_radian=True)
+            if code != 0:
+                fault = self._fault_from_code(code, "get_servo_angle")
+                self._trip(fault)
+                raise ArmStoppedError(fault)
+            q = np.asarray(angles[:6], dtype=float)
+            dq = np.asarray(api.realtime_joint_speeds[:6], dtype=float)
         ee = self._obs_filter.ee_pos(q)
         obs: dict[str, Any] = {f"{j}.pos": float(q[i]) for i, j in enumerate(JOINT_NAMES)}
         obs |= {f"{j}.vel": float(dq[i]) for i, j in enumerate(JOINT_NAMES)}

@@ -71,6 +71,8 @@ def validate(cfg: RecordConfig) -> None:
         raise UserError(f"--robot {cfg.robot!r}: choose 'sim' or 'xarm6' (a real arm)")
     if cfg.robot == "xarm6":
         validate_real_arm(cfg.robot_ip, cfg.max_joint_speed, cfg.stream_hz)
+    elif cfg.robot_ip is not None or cfg.camera is not None:
+        raise UserError("--robot-ip and --camera are for the real arm: add --robot xarm6")
     if cfg.episodes is not None and cfg.episodes < 1:
         raise UserError(f"--episodes {cfg.episodes}: record at least 1 episode")
     if not 0 <= cfg.port <= 65535:

@@ -9,6 +9,11 @@ IK, physics, record the frame, mirror the scene. Everything that owns state (the
 its EGL renderer, the recorder's episode) is therefore touched by one thread only, in order.
 Saving hands the episode to the recorder's writer thread (``wait=False``), so control never
 waits for parquet or video encoding.
+
+The real arm (``--robot xarm6``): :mod:`legible_il.teleop.safety_panel` builds the robot and
+a digital twin that stands in for the simulation here (drawn, rendered, holding the objects,
+its arm set to the measured joints each tick); ``self.real`` is then set and the few places
+that differ (sending, homing, starting an episode) ask it.
 """
 
 from __future__ import annotations
@@ -173,7 +178,8 @@ class Panel:
                 assert isinstance(self.robot, XArm6Sim)
                 self.sim = self.robot.sim
             # The IK shares the simulation's compiled model (its own data): no second compile.
-            self.ik = IKFollower(IKConfig(), model=self.sim.model)
+            ik_cfg = IKConfig() if self.real is None else self.real.ik_config()
+            self.ik = IKFollower(ik_cfg, model=self.sim.model)
             self._durable_at_start = self._durable()
             self.server = viser.ViserServer(host=cfg.host, port=cfg.port, verbose=False)
         except BaseException:

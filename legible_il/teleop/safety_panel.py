@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -31,6 +32,7 @@ from PIL import Image
 from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.teleop.ik import IKConfig
 from legible_il.teleop.mirror import SceneMirror
 from legible_il.teleop.panel import RecordConfig
 
@@ -131,6 +133,12 @@ class RealArm:
         self._ghost_data = mujoco.MjData(self.twin.model)
         self.measured_q()
         return self.twin
+
+    def ik_config(self) -> IKConfig:
+        """The panel's IK, no faster than the arm may be commanded: the recorded actions
+        (the IK's targets) then stay ones the arm can follow."""
+        limit = self.robot.config.safety.max_joint_speed
+        return replace(IKConfig(), max_joint_speed=min(IKConfig().max_joint_speed, limit))
 
     def close(self) -> None:
         if self.twin is not None:
