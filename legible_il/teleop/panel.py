@@ -126,6 +126,14 @@ def record(cfg: RecordConfig) -> Path:
     panel.start()
     try:
         print(f"legible-il record: open {panel.url} in a browser (Ctrl-C to stop)", flush=True)
+        if cfg.robot == "xarm6":
+            mode = "shadow mode: nothing moves until" if cfg.shadow else "live mode, see"
+            print(
+                f"legible-il record: xArm6 at {cfg.robot_ip} in {mode} 'Enable motion' in the "
+                f"panel; joints at most {cfg.max_joint_speed:g} deg/s; keep the arm's own "
+                "emergency stop in reach (the panel has one too)",
+                flush=True,
+            )
         panel.wait_finished()
     finally:
         panel.stop()
