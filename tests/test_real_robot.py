@@ -291,3 +291,14 @@ def test_old_firmware_without_joint_states_is_read_by_angle_query(arm):
     robot.send_action(action([0.1, 0, 0, 0, 0, 0]))
     assert wait_for(lambda: abs(robot.get_observation()["joint1.pos"] - 0.1) < 1e-3)
     assert robot.fault is None
+
+
+def test_the_1305_revision_gets_its_tighter_sdk_limits(tmp_path):
+    robot = XArm6Real(config(calibration_dir=tmp_path), make_api=Fakes(sn="XI130512345678"))
+    robot.connect()
+    try:
+        margin = robot.config.safety.joint_margin
+        assert robot.safety.hi[1] == pytest.approx(2.024581 - margin)  # joint 2: 116 deg
+        assert robot.safety.lo[2] == pytest.approx(-3.822271 + margin)  # joint 3: -219 deg
+    finally:
+        robot.disconnect()

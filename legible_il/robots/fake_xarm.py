@@ -52,6 +52,7 @@ class FakeXArmAPI:
         start_qpos: Sequence[float] = (0.0,) * 6,
         tau: float = 0.03,
         device_type: int = XCONF.Robot.Type.XARM6_X4,
+        sn: str = "XI130000000000",
         **kwargs: Any,
     ) -> None:
         self.port = port
@@ -70,6 +71,9 @@ class FakeXArmAPI:
         self._error = 0
         self._warn = 0
         self.device_type = device_type
+        self.sn = sn
+        """Serial number; its digits 2 to 6 name the hardware revision (1305 and later have
+        tighter joints 2 and 3, ``XCONF.Robot.Type.XARM6_X4_1305``)."""
         self.axis = 6
         self.version_number = (2, 6, 0)
         self.is_simulation_robot = False

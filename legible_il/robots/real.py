@@ -212,11 +212,17 @@ class XArm6Real(Robot):
         from xarm.core.config.x_config import XCONF
 
         limits = np.array(JOINT_LIMITS)
-        sdk_limits = XCONF.Robot.JOINT_LIMITS[6].get(api.device_type)
+        device_type = api.device_type
+        sn = str(getattr(api, "sn", "") or "")
+        if sn[2:6].isdigit() and 1305 <= int(sn[2:6]) < 8500:  # as the SDK's own range check
+            device_type = int(f"{api.axis}1305")
+        sdk_limits = XCONF.Robot.JOINT_LIMITS[6].get(device_type)
         if sdk_limits is not None:  # e.g. the 1305 variant has tighter joints 2 and 3
             limits[:, 0] = np.maximum(limits[:, 0], np.array(sdk_limits)[:, 0])
             limits[:, 1] = np.minimum(limits[:, 1], np.array(sdk_limits)[:, 1])
-        error, warn = api.error_code, api.warn_code
+        # Asked, not read from the report, which may not have arrived yet.
+        code, (error, warn) = api.get_err_warn_code()
+        self._check(code, "get_err_warn_code")
         if error or warn:
             if not cfg.clear_errors:
                 what = f"error {error} ({error_meaning(error)})" if error else ""
