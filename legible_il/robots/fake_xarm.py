@@ -23,15 +23,20 @@ with :meth:`inject_error`, :meth:`inject_warning` and :meth:`drop_connection`.
 
 from __future__ import annotations
 
+import contextlib
 import math
+import sys
 import threading
 import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
-from xarm.core.config.x_config import XCONF
-from xarm.x3.code import APIState
+
+# The SDK prints its version on import; stdout is for our JSON results.
+with contextlib.redirect_stdout(sys.stderr):
+    from xarm.core.config.x_config import XCONF
+    from xarm.x3.code import APIState
 
 __all__ = ["FakeXArmAPI"]
 

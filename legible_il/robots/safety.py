@@ -10,15 +10,20 @@ short at its boundary (found by bisection along the step).
 
 from __future__ import annotations
 
+import contextlib
 import math
+import sys
 from dataclasses import dataclass
 from enum import StrEnum
 
 import mujoco
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from xarm.core.config.x_code import ControllerErrorCodeMap, ControllerWarnCodeMap
-from xarm.x3.code import APIState
+
+# The SDK prints its version on import; stdout is for our JSON results.
+with contextlib.redirect_stdout(sys.stderr):
+    from xarm.core.config.x_code import ControllerErrorCodeMap, ControllerWarnCodeMap
+    from xarm.x3.code import APIState
 
 from legible_il.robots.xarm6 import EE_SITE, JOINT_LIMITS, xarm6_spec
 
