@@ -13,6 +13,11 @@ the path, the posterior and the status. The recorder is a process of its own
 (:class:`ProcessRecorder`): it renders the observer video from the recorded states and writes
 episodes there, so control never waits for rendering, parquet or video encoding, nor for the
 interpreter lock they would hold.
+
+The real arm (``--robot xarm6``): :mod:`legible_il.teleop.safety_panel` builds the robot and
+a digital twin that stands in for the simulation here (drawn, rendered, holding the objects,
+its arm set to the measured joints each tick); ``self.real`` is then set and the few places
+that differ (sending, homing, starting an episode) ask it.
 """
 
 from __future__ import annotations
@@ -40,8 +45,8 @@ from legible_il.datasets.process_recorder import ProcessRecorder
 from legible_il.datasets.recorder import RecorderConfig
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point
 from legible_il.eval.legibility import DEFAULT_CONFIDENCE, goal_posterior, observer_score
-from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-from legible_il.robots.simulation import Simulation
+from legible_il.robots.sim import XArm6Sim
+from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig, sample_scene
@@ -49,6 +54,7 @@ from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.mirror import SceneMirror
 from legible_il.teleop.panel import RecordConfig
+from legible_il.teleop.safety_panel import ObjectInputs, RealArm, make_robot
 
 __all__ = ["Panel", "Workspace", "clamp_target"]
 
@@ -125,8 +131,17 @@ class Panel:
     """The panel; the constructor only stores, :meth:`start` does the I/O, :meth:`stop`
     finishes (the dataset is finalised)."""
 
-    def __init__(self, cfg: RecordConfig, workspace: Workspace | None = None) -> None:
+    def __init__(
+        self,
+        cfg: RecordConfig,
+        workspace: Workspace | None = None,
+        make_api: Callable[[str], Any] | None = None,
+    ) -> None:
+        """``make_api`` replaces UFACTORY's ``XArmAPI`` for ``--robot xarm6`` (tests)."""
         self.cfg = cfg
+        self._make_api = make_api
+        self.real: RealArm | None = None
+        """The real arm's additions (``--robot xarm6``), else None."""
         self.workspace = workspace or Workspace()
         self.dt = 1.0 / cfg.fps
         self.task = TaskConfig()
@@ -175,22 +190,33 @@ class Panel:
         """Open the recorder, build the simulation, serve the page, start the control loop."""
         cfg = self.cfg
         image_size = (cfg.height, cfg.width) if cfg.video else None
-        self.robot = XArm6Sim(XArm6SimConfig(control_hz=cfg.fps, seed=cfg.seed))
-        self.robot.connect()
-        self.sim = self.robot.sim
-        # The recorder's process renders the observer video from the recorded states.
+        self.robot, self.real = make_robot(cfg, self, self._make_api)
+        # The recorder's process renders the observer video from the recorded states, in the
+        # scene the simulation (or the real arm's digital twin) is built from.
         self.recorder = ProcessRecorder(
-            RecorderConfig(root=cfg.dataset, fps=cfg.fps, image_size=image_size),
-            render=self.sim.cfg,
+            RecorderConfig(
+                root=cfg.dataset, fps=cfg.fps, image_size=image_size, robot_type=self.robot.name
+            ),
+            render=SimulationConfig(control_hz=float(cfg.fps)),
         )
+        self.recorder.open()  # a dataset it cannot record into is refused before the arm moves
         try:
-            self.recorder.open()
+            self.robot.connect()
+            if self.real is not None:  # draws, renders and places objects in a digital twin
+                self.sim = self.real.start()
+            else:
+                assert isinstance(self.robot, XArm6Sim)
+                self.sim = self.robot.sim
             # The IK shares the simulation's compiled model (its own data): no second compile.
-            self.ik = IKFollower(IKConfig(), model=self.sim.model)
+            ik_cfg = IKConfig() if self.real is None else self.real.ik_config()
+            self.ik = IKFollower(ik_cfg, model=self.sim.model)
             self._durable_at_start = self._durable()
             self.server = viser.ViserServer(host=cfg.host, port=cfg.port, verbose=False)
         except BaseException:
-            self.robot.disconnect()
+            if self.robot.is_connected:
+                self.robot.disconnect()
+            if self.real is not None:
+                self.real.close()
             self.recorder.close()
             raise
         self.server.scene.set_up_direction("+z")
@@ -202,6 +228,9 @@ class Panel:
             colors={"goal": _GOAL_RGB, "distractor": _DISTRACTOR_RGB},
         )
         self._build_gui()
+        self.object_inputs = ObjectInputs(self)
+        if self.real is not None:
+            self.real.build_gui()
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
         self._new_scene()
@@ -320,6 +349,8 @@ class Panel:
         finally:
             self._run_ops()  # answer anything still queued
             self.robot.disconnect()  # frees the EGL renderer on the thread that made it
+            if self.real is not None:
+                self.real.close()
 
     def _tick(self) -> None:
         if self._hold_q is not None:
@@ -333,11 +364,20 @@ class Panel:
             self._target = self._target + (step if dist <= limit else step * (limit / dist))
             q_cmd = self.ik.step(self._target, self.dt)
         action = {f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q_cmd, strict=True)}
+        observed = False
         if self.recorder.recording:
-            obs = self.robot.get_observation()
-            self.recorder.add_frame(obs, action)  # its process renders the observer video
-            self._path.append(np.array([obs["ee.x"], obs["ee.y"], obs["ee.z"]]))
-        self.robot.send_action(action)
+            obs = self.robot.get_observation() if self.real is None else self.real.observe()
+            observed = True
+            if obs is not None:
+                # A real observer camera's frame, if any; else the recorder's process renders
+                # the observer's view of the recorded state.
+                image = self.real.observer_image(obs) if self.real is not None else None
+                self.recorder.add_frame(obs, action, image)
+                self._path.append(np.array([obs["ee.x"], obs["ee.y"], obs["ee.z"]]))
+        if self.real is not None:  # sends (unless in shadow mode), follows the measured arm
+            self.real.command(action, observed)
+        else:
+            self.robot.send_action(action)
         self.mirror.update(self.sim.data)
         self._snapshot()
 
@@ -378,9 +418,14 @@ class Panel:
         self._refresh_status()
 
     def _home_now(self) -> None:
-        """Back to the home pose at once (simulation only: the start of every episode)."""
-        self.robot.reset(HOME_QPOS)
-        self.ik.reset(HOME_QPOS)
+        """Back to the home pose at once (simulation only: the start of every episode; the
+        real arm starts where it stands)."""
+        if self.real is not None:
+            self.ik.reset(self.real.measured_q())
+        else:
+            assert isinstance(self.robot, XArm6Sim)
+            self.robot.reset(HOME_QPOS)
+            self.ik.reset(HOME_QPOS)
         self._hold_q = self._jog_q = None
         self._target = self.ik.ee_pos
         self._desired = self._target.copy()
@@ -437,6 +482,8 @@ class Panel:
 
     def start_episode(self) -> None:
         """Home the arm and record from there (a previous unsaved episode is discarded)."""
+        if self.real is not None and not self.real.may_record():
+            return
         self._home_now()
         self._path = []
         self.recorder.start_episode(
@@ -544,6 +591,8 @@ class Panel:
         self.sim.set_objects(goal, distractor)
         self.goal_gizmo.position = self.sim.goal
         self.distractor_gizmo.position = self.sim.distractor
+        if hasattr(self, "object_inputs"):
+            self.object_inputs.show(self.sim.goal, self.sim.distractor)
         self.mirror.update(self.sim.data)
 
     def driver_lost(self) -> None:
@@ -859,7 +908,7 @@ class Panel:
             return
         with self._clients_lock:
             watchers = max(0, len(self._clients) - (self.driver is not None))
-        lines = []
+        lines = [self.real.status()] if self.real is not None else []
         if self.clamp_note:
             lines.append(f"**Target clamped**: {self.clamp_note}")
         if self.message:
