@@ -1,0 +1,161 @@
+"""``legible-il dataset info``: what a legible-il dataset holds, per viewpoint and per source,
+with the legibility of its demonstrations; also the facts the Hub dataset card states.
+
+Each episode is scored from the viewpoint it was recorded for, watched until the arm arrives
+(the first frame within 3 cm of the goal), as ``legible-il eval --dataset`` scores it.
+Reads parquet with pyarrow: no torch.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any
+
+import numpy as np
+import tyro
+
+from legible_il.errors import UserError
+
+__all__ = ["InfoConfig", "dataset_info", "dataset_summary"]
+
+_COLUMNS = (
+    "episode_index",
+    "observation.ee_pos",
+    "observation.goal",
+    "observation.distractor",
+    "episode.viewpoint",
+    "episode.source",
+    "episode.success",
+)
+
+
+@dataclass(frozen=True)
+class InfoConfig:
+    """Describe a dataset: episodes and frames per viewpoint and source, legibility, size."""
+
+    dataset: Annotated[str, tyro.conf.Positional]
+    """Dataset folder, or a Hub repo id (``user/name``), pulled on demand."""
+    revision: str | None = None
+    """For a repo id: branch, tag or commit (default: LeRobot's newest compatible version)."""
+    legibility: bool = True
+    """Score each episode's legibility from its own viewpoint."""
+    progress: bool = True
+    """Show download progress bars when pulling."""
+
+
+def _flat(table: Any, name: str, n: int) -> np.ndarray:
+    col = table.column(name).combine_chunks()
+    values = col.flatten() if hasattr(col, "flatten") else col
+    return np.asarray(values.to_numpy(zero_copy_only=False), dtype=float).reshape(n, -1)
+
+
+def _mean_sem(values: list[float]) -> dict[str, float | None]:
+    vals = [v for v in values if math.isfinite(v)]
+    if not vals:
+        return {"mean": None, "sem": None}
+    sem = float(np.std(vals, ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else None
+    return {"mean": round(float(np.mean(vals)), 4), "sem": None if sem is None else round(sem, 4)}
+
+
+def dataset_summary(root: Path, legibility: bool = True) -> dict[str, Any]:
+    """Counts per viewpoint and per source, fps, features, size and (optionally) legibility."""
+    import pyarrow.parquet as pq
+
+    from legible_il.datasets.schema import Source
+    from legible_il.task.viewpoint import Viewpoint
+
+    info_path = root / "meta" / "info.json"
+    if not info_path.is_file():
+        raise UserError(f"{root}: not a LeRobot dataset (no meta/info.json)")
+    info = json.loads(info_path.read_text())
+    files = sorted((root / "data").glob("*/*.parquet"))
+    try:
+        table = pq.read_table(files, columns=list(_COLUMNS))
+    except Exception as err:  # pyarrow raises several kinds for bad or foreign files
+        raise UserError(
+            f"{root}: cannot read the legible-il columns ({err}); run legible-il dataset "
+            "validate on it"
+        ) from None
+    n = table.num_rows
+    ep = np.asarray(table.column("episode_index").to_numpy(), dtype=np.int64)
+    cols = {c: _flat(table, c, n) for c in _COLUMNS[1:]}
+    fps = float(info["fps"])
+    per_view: dict[str, dict[str, Any]] = {}
+    per_source: dict[str, dict[str, int]] = {}
+    scores: dict[str, dict[str, list[float]]] = {}
+    for e in np.unique(ep).tolist():
+        rows = ep == e
+        az, el = cols["episode.viewpoint"][rows][0]
+        view = Viewpoint(float(az), float(el))
+        key = str(view)
+        src_value = int(cols["episode.source"][rows][0, 0])
+        known = {s.value for s in Source}
+        source = Source(src_value).name.lower() if src_value in known else str(src_value)
+        v = per_view.setdefault(key, {"episodes": 0, "frames": 0, "successes": 0})
+        v["episodes"] += 1
+        v["frames"] += int(rows.sum())
+        v["successes"] += int(bool(cols["episode.success"][rows][-1, 0]))
+        s = per_source.setdefault(source, {"episodes": 0, "frames": 0})
+        s["episodes"] += 1
+        s["frames"] += int(rows.sum())
+        if legibility:
+            _score_episode(scores.setdefault(key, {}), view, cols, rows, 1.0 / fps)
+    for key, v in per_view.items():
+        v["success_rate"] = round(v.pop("successes") / v["episodes"], 4)
+        if legibility:
+            sc = scores.get(key, {})
+            v["legibility"] = {name: _mean_sem(vals) for name, vals in sc.items()}
+    all_files = [p for p in root.rglob("*") if p.is_file() and ".cache" not in p.parts]
+    return {
+        "path": str(root),
+        "codebase_version": info.get("codebase_version"),
+        "robot_type": info.get("robot_type"),
+        "fps": info["fps"],
+        "episodes": len(np.unique(ep)),
+        "frames": int(n),
+        "per_viewpoint": dict(sorted(per_view.items())),
+        "per_source": dict(sorted(per_source.items())),
+        "features": {
+            k: {"dtype": f["dtype"], "shape": list(f["shape"])} for k, f in info["features"].items()
+        },
+        "video": any(f["dtype"] == "video" for f in info["features"].values()),
+        "files": len(all_files),
+        "size_bytes": int(sum(p.stat().st_size for p in all_files)),
+        "tasks": int(info.get("total_tasks", 0)),
+    }
+
+
+def _score_episode(
+    out: dict[str, list[float]], view: Any, cols: dict[str, np.ndarray], rows: np.ndarray, dt: float
+) -> None:
+    from legible_il.eval.legibility import score_trajectories
+
+    radius = 0.03
+    path = cols["observation.ee_pos"][rows]
+    goal = cols["observation.goal"][rows][0]
+    distractor = cols["observation.distractor"][rows][0]
+    reached = np.flatnonzero(np.linalg.norm(path - goal, axis=1) <= radius)
+    watched = path[: int(reached[0]) + 1] if len(reached) else path
+    if len(watched) < 2:
+        watched = path[:2]
+    r = score_trajectories(watched, np.stack([goal, distractor]), view, dt, radius=radius)
+    out.setdefault("observer_score", []).append(float(r["observer_score"]))
+    out.setdefault("dragan_legibility", []).append(float(r["dragan_legibility"]))
+    out.setdefault("min_clearance", []).append(float(r["min_clearance"]))
+    out.setdefault("time_to_goal_s", []).append(
+        float(reached[0] * dt) if len(reached) else float("nan")
+    )
+
+
+def dataset_info(cfg: InfoConfig) -> dict[str, Any]:
+    """The summary of the dataset at ``cfg.dataset`` (a folder, or a repo id pulled first)."""
+    from legible_il.hub.resolve import resolve_dataset
+
+    root = resolve_dataset(cfg.dataset, revision=cfg.revision, progress=cfg.progress)
+    summary = dataset_summary(root, legibility=cfg.legibility)
+    if str(root) != str(cfg.dataset):
+        summary["repo_id"] = cfg.dataset
+    return summary

@@ -1,0 +1,299 @@
+"""``legible-il policy push`` and ``pull``: a trained ``legible_mlp`` to and from the Hub.
+
+The repo takes LeRobot's policy layout (``config.json`` + ``model.safetensors`` at its root,
+so ``LegibleMLPPolicy.from_pretrained(repo_id)`` loads it too), the run's
+``train_summary.json``, ``train_log.jsonl`` and ``loss.png``, the latest ``eval.json`` found
+beside the run, and a model card with the training dataset, the steps and that evaluation.
+LeRobot's own ``push_model_to_hub`` needs a LeRobot ``TrainPipelineConfig``, which
+``legible-il train`` does not use, so the upload is one ``HfApi.upload_folder`` commit.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any
+
+import tyro
+
+from legible_il.errors import UserError
+from legible_il.hub.transfer import check_repo_id
+
+__all__ = [
+    "PolicyPullConfig",
+    "PolicyPushConfig",
+    "find_policy_files",
+    "model_card",
+    "pull_policy",
+    "push_policy",
+]
+
+_RUN_FILES = ("train_summary.json", "train_log.jsonl", "loss.png")
+
+
+@dataclass(frozen=True)
+class PolicyPushConfig:
+    """Push a trained policy (a legible-il train run) to the Hugging Face Hub."""
+
+    run: Annotated[Path, tyro.conf.Positional]
+    """Run folder of legible-il train (or its policy/ folder)."""
+    repo_id: Annotated[str, tyro.conf.Positional]
+    """Hub repo id, ``user/name`` (a model repo)."""
+    private: bool = False
+    """Create the repo private (an existing repo keeps its visibility)."""
+    branch: str | None = None
+    """Push to this branch (created from main if missing) instead of main."""
+    progress: bool = True
+    """Show upload progress bars."""
+
+
+@dataclass(frozen=True)
+class PolicyPullConfig:
+    """Pull a trained legible-il policy from the Hugging Face Hub."""
+
+    repo_id: Annotated[str, tyro.conf.Positional]
+    """Hub repo id, ``user/name``."""
+    output: Annotated[Path | None, tyro.conf.Positional] = None
+    """Folder to put it in (default: $HF_LEROBOT_HOME/policies/REPO_ID). Replaced atomically
+    if it holds an earlier pull of the same repo."""
+    revision: str | None = None
+    """Branch, tag or commit (default main)."""
+    progress: bool = True
+    """Show download progress bars."""
+
+
+def find_policy_files(run: Path) -> tuple[Path, Path, Path | None]:
+    """(run folder, policy folder, latest eval.json or None) of a run or a policy folder."""
+    from legible_il.policies.mlp import POLICY_TYPE
+
+    run = Path(run)
+    policy = run / "policy" if (run / "policy" / "config.json").is_file() else run
+    if policy == run and (run.parent / "train_summary.json").is_file():
+        run = run.parent  # given the policy/ folder of a run
+    config = policy / "config.json"
+    if not config.is_file() or not (policy / "model.safetensors").is_file():
+        raise UserError(
+            f"{run}: no config.json and model.safetensors there or in policy/; give the run "
+            "folder of legible-il train"
+        )
+    try:
+        kind = json.loads(config.read_text()).get("type")
+    except json.JSONDecodeError as err:
+        raise UserError(f"{config} is not valid JSON ({err})") from None
+    if kind != POLICY_TYPE:
+        raise UserError(f"{config}: a {kind!r} policy, not a legible-il {POLICY_TYPE!r} one")
+    evals = []
+    for candidate in [run / "eval.json", *sorted(run.glob("*/eval.json"))]:
+        try:
+            if json.loads(candidate.read_text()).get("source", {}).get("kind") == "policy":
+                evals.append(candidate)
+        except (OSError, json.JSONDecodeError):
+            continue
+    latest = max(evals, key=lambda p: p.stat().st_mtime) if evals else None
+    return run, policy, latest
+
+
+def _eval_table(result: dict[str, Any]) -> str:
+    lines = [
+        "| told (query) | watched from | episodes | success | observer score | Dragan legibility |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+
+    def fmt(stat: dict[str, Any]) -> str:
+        mean, sem = stat.get("mean"), stat.get("sem")
+        if mean is None:
+            return "n/a"
+        return f"{mean:.3f}" + (f" ± {sem:.3f}" if sem else "")
+
+    for c in result.get("conditions", []):
+        lines.append(
+            f"| {c['query_viewpoint']} | {c['observer_viewpoint']} | {c['n']} "
+            f"| {c['success_rate']:.0%} | {fmt(c['observer_score'])} "
+            f"| {fmt(c['dragan_legibility'])} |"
+        )
+    return "\n".join(lines)
+
+
+def model_card(
+    repo_id: str, summary: dict[str, Any] | None, evaluation: dict[str, Any] | None
+) -> Any:
+    """The policy's ModelCard: training dataset, steps, losses, the latest evaluation."""
+    from huggingface_hub import ModelCard, ModelCardData
+
+    from legible_il.hub.transfer import is_repo_id
+
+    dataset = str((summary or {}).get("dataset") or "unknown")
+    on_hub = is_repo_id(dataset) and not Path(dataset).exists()
+    data = ModelCardData(
+        license="apache-2.0",
+        library_name="lerobot",
+        pipeline_tag="robotics",
+        tags=["robotics", "lerobot", "legible_mlp", "legible-il"],
+        model_name="legible_mlp",
+        datasets=[dataset] if on_hub else None,
+    )
+    if summary:
+        cfg = summary.get("config", {})
+        shown = f"[{dataset}](../datasets/{dataset})" if on_hub else dataset
+        training = (
+            f"- **Dataset:** {shown}\n"
+            f"- **Steps:** {summary.get('steps')} (batch {cfg.get('batch_size')}, lr "
+            f"{cfg.get('lr')}, hidden {cfg.get('hidden')}, seed {cfg.get('seed')})\n"
+            f"- **Training frames:** {summary.get('train_frames')}, held-out episodes: "
+            f"{len(summary.get('val_episodes', []))}\n"
+            f"- **Final loss:** train {summary.get('final_train_loss'):.4g}, validation "
+            f"{summary.get('final_val_loss'):.4g} (normalised MSE)\n"
+            f"- **Time:** {summary.get('seconds')} s on {summary.get('processes')} process(es)"
+        )
+    else:
+        training = "No train_summary.json was found beside this policy."
+    if evaluation:
+        ev = (
+            f"From `legible-il eval` ({evaluation.get('episodes_per_condition')} held-out "
+            f"scenes per viewpoint, seed {evaluation.get('seed')}"
+            f"{', cross-view' if evaluation.get('cross_view') else ''}; eval.json in this "
+            f"repo):\n\n{_eval_table(evaluation)}"
+        )
+    else:
+        ev = "Not evaluated yet: run `legible-il eval --policy REPO_ID --output DIR`."
+    content = f"""---
+{data.to_yaml()}
+---
+
+# legible_mlp: viewpoint-aware legible reaching
+
+A behaviour-cloning MLP in LeRobot's policy format, trained with
+legible-il to reach a goal on a simulated UFACTORY
+xArm6 so that an observer at a given viewpoint can tell early which of two objects it reaches
+for. Inputs: joint state, flange position, goal, distractor and the viewpoint encoding; output:
+joint position targets.
+
+## Training
+
+{training}
+
+## Evaluation
+
+{ev}
+
+## Use
+
+```bash
+legible-il policy pull {repo_id} outputs/policy
+legible-il eval --policy {repo_id} --output outputs/eval
+```
+"""
+    return ModelCard(content)
+
+
+def push_policy(cfg: PolicyPushConfig) -> dict[str, Any]:
+    """Push the policy, its run files, the latest eval.json and a model card in one commit."""
+    check_repo_id(cfg.repo_id)
+    run, policy, latest_eval = find_policy_files(cfg.run)
+    from huggingface_hub import HfApi, constants
+
+    from legible_il.hub.transfer import card_validation_at_endpoint, hub_errors, progress_bars
+
+    summary_path = run / "train_summary.json"
+    summary = json.loads(summary_path.read_text()) if summary_path.is_file() else None
+    evaluation = json.loads(latest_eval.read_text()) if latest_eval else None
+    card = model_card(cfg.repo_id, summary, evaluation)
+    with tempfile.TemporaryDirectory(prefix="legible-il-push-") as tmp:
+        staging = Path(tmp)
+        for name in ("config.json", "model.safetensors"):
+            shutil.copy2(policy / name, staging / name)
+        for name in _RUN_FILES:
+            if (run / name).is_file():
+                shutil.copy2(run / name, staging / name)
+        if latest_eval is not None:
+            shutil.copy2(latest_eval, staging / "eval.json")
+        (staging / "README.md").write_text(str(card), encoding="utf-8")
+        sent = sorted(p.name for p in staging.iterdir())
+        with (
+            hub_errors(cfg.repo_id, "policy push", cfg.branch),
+            progress_bars(cfg.progress),
+            card_validation_at_endpoint(),
+        ):
+            card.validate(repo_type="model")
+            api = HfApi()
+            api.create_repo(cfg.repo_id, repo_type="model", private=cfg.private, exist_ok=True)
+            if cfg.branch:
+                api.create_branch(cfg.repo_id, branch=cfg.branch, exist_ok=True)
+            commit = api.upload_folder(
+                repo_id=cfg.repo_id,
+                folder_path=staging,
+                repo_type="model",
+                revision=cfg.branch,
+                commit_message="Upload legible_mlp policy, run files and model card",
+            )
+    return {
+        "repo_id": cfg.repo_id,
+        "url": f"{constants.ENDPOINT}/{cfg.repo_id}",
+        "branch": cfg.branch or "main",
+        "commit": commit.oid,
+        "files": sent,
+        "eval": str(latest_eval) if latest_eval else None,
+        "private": cfg.private,
+    }
+
+
+def _is_policy(folder: Path) -> bool:
+    try:
+        _check_policy(folder)
+    except UserError:
+        return False
+    return True
+
+
+def _check_policy(folder: Path) -> None:
+    from legible_il.policies.mlp import POLICY_TYPE
+
+    config = folder / "config.json"
+    try:
+        kind = json.loads(config.read_text()).get("type")
+    except (OSError, json.JSONDecodeError):
+        kind = None
+    weights = (folder / "model.safetensors").is_file()
+    if kind != POLICY_TYPE or not weights:
+        raise UserError(
+            f"the repo holds no legible-il {POLICY_TYPE!r} policy (config.json type {kind!r}, "
+            f"model.safetensors {'present' if weights else 'missing'}); not kept"
+        )
+
+
+def pull_policy(cfg: PolicyPullConfig) -> dict[str, Any]:
+    """Pull the policy into ``cfg.output``; returns where, the revision and its commit."""
+    check_repo_id(cfg.repo_id)
+    from huggingface_hub import HfApi
+
+    from legible_il.hub.transfer import (
+        atomic_download,
+        hub_errors,
+        lerobot_home,
+        previous_pull,
+        progress_bars,
+        pull_lock,
+    )
+
+    target = cfg.output if cfg.output is not None else lerobot_home() / "policies" / cfg.repo_id
+    revision = cfg.revision or "main"
+    with pull_lock(target):
+        previous = previous_pull(target, cfg.repo_id)
+        with hub_errors(cfg.repo_id, "policy pull", revision), progress_bars(cfg.progress):
+            commit = HfApi().model_info(cfg.repo_id, revision=revision).sha or revision
+            fresh = not (
+                previous is not None and previous.get("commit") == commit and _is_policy(target)
+            )
+            if fresh:
+                atomic_download(cfg.repo_id, "model", commit, revision, target, _check_policy)
+    return {
+        "repo_id": cfg.repo_id,
+        "path": str(target),
+        "revision": revision,
+        "commit": commit,
+        "downloaded": fresh,
+        "files": sorted(p.name for p in target.iterdir() if p.is_file()),
+    }

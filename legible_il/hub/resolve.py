@@ -1,0 +1,90 @@
+"""A path or a Hub repo id to a local folder, pulling on demand: what ``train --dataset``,
+``eval --policy`` / ``--dataset`` and ``rollout --policy`` call.
+
+A local folder wins: an existing path is returned as it is, even if it also reads as a repo
+id. Otherwise ``user/name`` is pulled into LeRobot's home ($HF_LEROBOT_HOME/REPO_ID for a
+dataset, $HF_LEROBOT_HOME/policies/REPO_ID for a policy), or reused there when it is already
+the commit the Hub serves for that revision. With ``HF_HUB_OFFLINE=1`` an earlier pull is used
+without asking the Hub.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from legible_il.errors import UserError
+
+__all__ = ["resolve_dataset", "resolve_policy"]
+
+
+def _offline() -> bool:
+    from huggingface_hub import constants
+
+    return bool(constants.HF_HUB_OFFLINE)
+
+
+def _not_found(value: str, what: str) -> UserError:
+    return UserError(
+        f"{what} {value}: no such folder, and not a Hub repo id (user/name); give the "
+        f"{what}'s folder or its repo id"
+    )
+
+
+def resolve_dataset(
+    path_or_repo_id: str | Path, *, revision: str | None = None, progress: bool = True
+) -> Path:
+    """The local folder of a dataset given as a path or a Hub repo id (pulled if needed).
+
+    ``revision``: for a repo id, a branch, tag or commit (default: LeRobot's newest compatible
+    version tag). Raises UserError (missing, private without a token, network, offline).
+    """
+    from legible_il.hub.transfer import is_repo_id, lerobot_home, read_provenance
+
+    value = str(path_or_repo_id)
+    if Path(value).exists():
+        return Path(value)
+    if not is_repo_id(value):
+        raise _not_found(value, "dataset")
+    target = lerobot_home() / value
+    if _offline():
+        if (read_provenance(target) or {}).get("repo_id") == value:
+            return target
+        raise UserError(
+            f"dataset {value}: HF_HUB_OFFLINE is set and it was never pulled (no {target}); "
+            "pull it online first (legible-il dataset pull) or give a local folder"
+        )
+    from legible_il.hub.dataset import DatasetPullConfig, pull_dataset
+
+    pull_dataset(DatasetPullConfig(repo_id=value, revision=revision, progress=progress))
+    return target
+
+
+def resolve_policy(
+    path_or_repo_id: str | Path, *, revision: str | None = None, progress: bool = True
+) -> Path:
+    """The local folder holding a policy's config.json and model.safetensors.
+
+    A local run folder of ``legible-il train`` gives its ``policy/`` folder, any other local
+    path comes back unchanged (the loader then says what is wrong with it); a Hub repo id is
+    pulled (``revision``: branch, tag or commit, default main). Raises UserError.
+    """
+    from legible_il.hub.transfer import is_repo_id, lerobot_home, read_provenance
+
+    value = str(path_or_repo_id)
+    local = Path(value)
+    if local.exists():
+        return local / "policy" if (local / "policy" / "config.json").is_file() else local
+    if not is_repo_id(value):
+        raise _not_found(value, "policy")
+    target = lerobot_home() / "policies" / value
+    if _offline():
+        if (read_provenance(target) or {}).get("repo_id") == value:
+            return target
+        raise UserError(
+            f"policy {value}: HF_HUB_OFFLINE is set and it was never pulled (no {target}); "
+            "pull it online first (legible-il policy pull) or give a local folder"
+        )
+    from legible_il.hub.policy import PolicyPullConfig, pull_policy
+
+    pull_policy(PolicyPullConfig(repo_id=value, revision=revision, progress=progress))
+    return target
