@@ -14,9 +14,13 @@ from typing import Annotated, Any
 import tyro
 
 from legible_il.datasets.generate import GenerateConfig
+from legible_il.datasets.info import InfoConfig
+from legible_il.datasets.validate import ValidateConfig
 from legible_il.errors import UserError
 from legible_il.eval.evaluate import EvalConfig
 from legible_il.eval.score import ScoreConfig
+from legible_il.hub.dataset import DatasetPullConfig, DatasetPushConfig
+from legible_il.hub.policy import PolicyPullConfig, PolicyPushConfig
 from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
 from legible_il.teleop.panel import RecordConfig
@@ -64,6 +68,66 @@ def _record(cfg: RecordConfig) -> dict[str, Any]:
     return {"dataset": str(record(cfg))}
 
 
+def _dataset_push(cfg: DatasetPushConfig) -> dict[str, Any]:
+    from legible_il.hub.dataset import push_dataset
+
+    return push_dataset(cfg)
+
+
+def _dataset_pull(cfg: DatasetPullConfig) -> dict[str, Any]:
+    from legible_il.hub.dataset import pull_dataset
+
+    return pull_dataset(cfg)
+
+
+def _dataset_info(cfg: InfoConfig) -> dict[str, Any]:
+    from legible_il.datasets.info import dataset_info
+
+    return dataset_info(cfg)
+
+
+def _dataset_validate(cfg: ValidateConfig) -> dict[str, Any]:
+    from legible_il.datasets.validate import validate
+
+    report = validate(cfg)
+    if not report["ok"]:
+        print(json.dumps(report, indent=2))  # the full report, then one line and exit 2
+        named = "; ".join(f"{f['kind']} ({f['where']})" for f in report["faults"])
+        raise UserError(f"{cfg.dataset}: {len(report['faults'])} fault(s): {named}")
+    return report
+
+
+def _policy_push(cfg: PolicyPushConfig) -> dict[str, Any]:
+    from legible_il.hub.policy import push_policy
+
+    return push_policy(cfg)
+
+
+def _policy_pull(cfg: PolicyPullConfig) -> dict[str, Any]:
+    from legible_il.hub.policy import pull_policy
+
+    return pull_policy(cfg)
+
+
+DatasetCommand = (
+    Annotated[
+        DatasetPushConfig, tyro.conf.subcommand("push", description=DatasetPushConfig.__doc__)
+    ]
+    | Annotated[
+        DatasetPullConfig, tyro.conf.subcommand("pull", description=DatasetPullConfig.__doc__)
+    ]
+    | Annotated[InfoConfig, tyro.conf.subcommand("info", description=InfoConfig.__doc__)]
+    | Annotated[
+        ValidateConfig, tyro.conf.subcommand("validate", description=ValidateConfig.__doc__)
+    ]
+)
+PolicyCommand = (
+    Annotated[PolicyPushConfig, tyro.conf.subcommand("push", description=PolicyPushConfig.__doc__)]
+    | Annotated[
+        PolicyPullConfig, tyro.conf.subcommand("pull", description=PolicyPullConfig.__doc__)
+    ]
+)
+
 Command = (
     Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
     | Annotated[ScoreConfig, tyro.conf.subcommand("score", description=ScoreConfig.__doc__)]
@@ -73,6 +137,11 @@ Command = (
     | Annotated[TrainConfig, tyro.conf.subcommand("train", description=TrainConfig.__doc__)]
     | Annotated[EvalConfig, tyro.conf.subcommand("eval", description=EvalConfig.__doc__)]
     | Annotated[RecordConfig, tyro.conf.subcommand("record", description=RecordConfig.__doc__)]
+    | Annotated[
+        DatasetCommand,
+        tyro.conf.subcommand("dataset", description="Datasets: push, pull, info, validate."),
+    ]
+    | Annotated[PolicyCommand, tyro.conf.subcommand("policy", description="Policies: push, pull.")]
 )
 
 _RUNNERS = {
@@ -82,6 +151,12 @@ _RUNNERS = {
     TrainConfig: _train,
     EvalConfig: _eval,
     RecordConfig: _record,
+    DatasetPushConfig: _dataset_push,
+    DatasetPullConfig: _dataset_pull,
+    InfoConfig: _dataset_info,
+    ValidateConfig: _dataset_validate,
+    PolicyPushConfig: _policy_push,
+    PolicyPullConfig: _policy_pull,
 }
 
 

@@ -32,9 +32,11 @@ class EvalConfig:
     output: Path
     """Folder for eval.json, report.md and the plots."""
     policy: str | None = None
-    """A trained policy: the run folder of legible-il train, or its policy/ folder."""
+    """A trained policy: the run folder of legible-il train, its policy/ folder, or a Hub
+    repo id (user/name), pulled on demand."""
     dataset: str | None = None
-    """A recorded dataset: its episodes are scored as they were recorded."""
+    """A recorded dataset (a folder or a Hub repo id): its episodes are scored as they were
+    recorded."""
     demonstrator: bool = False
     """Evaluate the scripted legible demonstrator."""
     viewpoints: tuple[str, ...] = ("top", "side")
@@ -284,9 +286,10 @@ def _rollout_demonstrator(scenes: list[Any]) -> list[tuple[np.ndarray, np.ndarra
 def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
     import pyarrow.parquet as pq
 
+    from legible_il.hub.resolve import resolve_dataset
     from legible_il.task.viewpoint import Viewpoint
 
-    root = Path(cfg.dataset or "")
+    root = resolve_dataset(cfg.dataset or "", progress=cfg.progress)
     if not (root / "meta" / "info.json").is_file():
         raise UserError(f"--dataset {cfg.dataset}: not a LeRobot dataset (no meta/info.json)")
     cols = [
@@ -358,7 +361,12 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         runs = episodes
         source = {"kind": "dataset", "path": cfg.dataset}
     else:
-        policy = _load_policy(cfg.policy) if cfg.policy else None
+        if cfg.policy:
+            from legible_il.hub.resolve import resolve_policy
+
+            policy = _load_policy(str(resolve_policy(cfg.policy, progress=cfg.progress)))
+        else:
+            policy = None
         runs = []
         bar = tqdm(views, desc="rollouts", unit="viewpoint", disable=not cfg.progress)
         for query in bar:

@@ -20,7 +20,8 @@ class TrainConfig:
     """Train the behaviour-cloning MLP on legible demonstrations."""
 
     dataset: str
-    """Dataset folder (a LeRobotDataset recorded by legible-il)."""
+    """Dataset folder (a LeRobotDataset recorded by legible-il), or a Hub repo id
+    (user/name), pulled on demand into $HF_LEROBOT_HOME/REPO_ID."""
     output: Path
     """Run folder: the policy (safetensors + config.json), train_log.jsonl, loss.png."""
     steps: int = 1000
@@ -101,11 +102,13 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
     from torch.utils.data import DataLoader, TensorDataset
     from tqdm import tqdm
 
+    from legible_il.hub.resolve import resolve_dataset
     from legible_il.policies.data import load_demonstrations
     from legible_il.policies.mlp import INPUT_KEYS, LegibleMLPConfig, LegibleMLPPolicy
 
     keys = (*INPUT_KEYS, "action")
-    demos = load_demonstrations(cfg.dataset, keys)
+    root = resolve_dataset(cfg.dataset, progress=cfg.progress)
+    demos = load_demonstrations(root, keys)
     episodes = demos.episodes
     if len(episodes) <= cfg.val_episodes:
         raise UserError(
@@ -245,6 +248,7 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
             **result,
             "config": {**asdict(cfg), "output": str(cfg.output)},
             "dataset": str(cfg.dataset),
+            "dataset_path": str(root),
         }
         (cfg.output / "train_summary.json").write_text(json.dumps(summary, indent=2))
     accelerator.wait_for_everyone()
