@@ -26,3 +26,13 @@ def trained_policy(demos_60, tmp_path_factory):
     out = tmp_path_factory.mktemp("run") / "bc"
     result = train(TrainConfig(dataset=str(demos_60), output=out, progress=False))
     return out, result
+
+
+@pytest.fixture(scope="session")
+def demos_video(tmp_path_factory):
+    """2 scripted demonstrations (top, side) with a small 64x48 observer video."""
+    from legible_il.datasets.generate import GenerateConfig, generate
+
+    root = tmp_path_factory.mktemp("demos_video") / "demos2v"
+    generate(GenerateConfig(dataset=root, episodes=2, width=64, height=48, progress=False))
+    return root

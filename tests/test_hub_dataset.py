@@ -1,0 +1,278 @@
+"""Datasets to and from the Hub: the real huggingface_hub client and LeRobot's push_to_hub
+against FakeHub on 127.0.0.1 (the real Hub is unreachable here)."""
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from fake_hub import FakeHub, point_client_at
+
+from legible_il.errors import UserError
+from legible_il.hub.dataset import (
+    DatasetPullConfig,
+    DatasetPushConfig,
+    pull_dataset,
+    push_dataset,
+)
+
+ALICE, BOB = "tok-alice", "tok-bob"
+
+
+@pytest.fixture
+def hub(monkeypatch, tmp_path):
+    fake = FakeHub({ALICE: "alice", BOB: "bob"}).start()
+    point_client_at(fake, monkeypatch, ALICE, tmp_path / "lerobot-home")
+    yield fake
+    fake.stop()
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """3 scripted episodes, no video: a dataset cheap to push and to grow."""
+    from legible_il.datasets.generate import GenerateConfig, generate
+
+    root = tmp_path_factory.mktemp("small") / "small"
+    generate(GenerateConfig(dataset=root, episodes=3, video=False, progress=False))
+    return root
+
+
+def _files(root: Path) -> dict[str, bytes]:
+    return {
+        str(p.relative_to(root)): p.read_bytes()
+        for p in sorted(root.rglob("*"))
+        if p.is_file() and p.relative_to(root).parts[0] in ("data", "meta", "videos")
+    }
+
+
+def push(root, repo_id, **kw):
+    return push_dataset(DatasetPushConfig(dataset=root, repo_id=repo_id, progress=False, **kw))
+
+
+def pull(repo_id, path=None, **kw):
+    return pull_dataset(DatasetPullConfig(repo_id=repo_id, path=path, progress=False, **kw))
+
+
+def test_push_then_pull_gives_the_same_files_and_a_dataset_that_trains(hub, demos_60, tmp_path):
+    from legible_il.policies.train import TrainConfig, train
+
+    sent = push(demos_60, "alice/demos", tags=("reaching",))
+    repo = hub.repo("dataset", "alice/demos")
+    assert repo is not None and not repo.private
+    assert repo.tags["v3.0"] == repo.branches["main"] == sent["commit"]
+    assert sent["episodes"] == 60
+    # Uploaded through the LFS path (batch, PUT, verify), not Xet.
+    paths = [p for _, p in hub.requests]
+    assert any(p.endswith(".git/info/lfs/objects/batch") for p in paths)
+    assert any(p.startswith("/lfs-upload/") for p in paths)
+
+    card = hub.files_at("dataset", "alice/demos", "v3.0")["README.md"].decode()
+    assert "| top | -90, 90 | 30 |" in card and "| side | -90, 0 | 30 |" in card
+    assert "| scripted | 60 |" in card
+    assert "**fps:** 30" in card and "`observation.viewpoint`" in card
+    assert "legible-il generate" in card  # how it was recorded
+    assert "- reaching" in card and "- legible-il" in card  # card tags
+
+    got = pull("alice/demos", tmp_path / "pulled")
+    assert got["revision"] == "v3.0" and got["commit"] == sent["commit"] and got["downloaded"]
+    assert _files(tmp_path / "pulled") == _files(demos_60)
+    again = pull("alice/demos", tmp_path / "pulled")
+    assert not again["downloaded"]  # already the commit the Hub serves
+
+    # train pulls a repo id on demand into LeRobot's home and trains on it.
+    out = train(
+        TrainConfig(dataset="alice/demos", output=tmp_path / "bc", steps=30, progress=False)
+    )
+    assert out["train_frames"] > 1000
+    summary = json.loads((tmp_path / "bc" / "train_summary.json").read_text())
+    assert summary["dataset"] == "alice/demos"
+    home = Path(os.environ["HF_LEROBOT_HOME"])
+    assert summary["dataset_path"] == str(home / "alice" / "demos")
+    assert _files(home / "alice" / "demos") == _files(demos_60)
+
+
+def test_video_dataset_round_trip_loads_in_stock_lerobot(hub, demos_video, tmp_path):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    push(demos_video, "alice/video")
+    stored = hub.files_at("dataset", "alice/video", "v3.0")
+    assert sum(p.endswith(".mp4") for p in stored) == 2
+    pull("alice/video", tmp_path / "v")
+    assert _files(tmp_path / "v") == _files(demos_video)
+    ds = LeRobotDataset("alice/video", root=tmp_path / "v")
+    assert ds.meta.total_episodes == 2 and "observation.images.observer" in ds.meta.video_keys
+
+
+def test_tags_branches_and_revisions(hub, small, tmp_path):
+    from legible_il.datasets.generate import GenerateConfig, generate
+
+    grown = tmp_path / "grown"
+    shutil.copytree(small, grown)
+    first = push(grown, "alice/reach")
+    generate(GenerateConfig(dataset=grown, episodes=2, video=False, progress=False))
+    second = push(grown, "alice/reach", branch="more")
+    repo = hub.repo("dataset", "alice/reach")
+    assert repo is not None
+    # LeRobot moves the v3.0 tag to the branch it pushed last; main keeps the first push.
+    assert repo.tags["v3.0"] == repo.branches["more"] == second["commit"]
+    assert repo.branches["main"] == first["commit"] != second["commit"]
+
+    def episodes(path):
+        return json.loads((path / "meta" / "info.json").read_text())["total_episodes"]
+
+    assert episodes(Path(pull("alice/reach", tmp_path / "default")["path"])) == 5
+    assert episodes(Path(pull("alice/reach", tmp_path / "main", revision="main")["path"])) == 3
+    by_sha = pull("alice/reach", tmp_path / "sha", revision=first["commit"])
+    assert episodes(Path(by_sha["path"])) == 3 and by_sha["commit"] == first["commit"]
+    with pytest.raises(UserError, match="revision 'nope' does not exist"):
+        pull("alice/reach", tmp_path / "nope", revision="nope")
+    assert not (tmp_path / "nope").exists()
+
+
+def test_repo_without_a_version_tag_is_refused_unless_a_branch_is_named(hub, small, tmp_path):
+    from huggingface_hub import HfApi
+
+    push(small, "alice/untagged")
+    HfApi().delete_tag("alice/untagged", tag="v3.0", repo_type="dataset")
+    with pytest.raises(UserError, match="no LeRobot version tag"):
+        pull("alice/untagged", tmp_path / "a")
+    assert pull("alice/untagged", tmp_path / "b", revision="main")["revision"] == "main"
+
+
+def test_private_repo_is_refused_without_a_token(hub, small, tmp_path, monkeypatch):
+    push(small, "alice/secret", private=True)
+    repo = hub.repo("dataset", "alice/secret")
+    assert repo is not None and repo.private
+    monkeypatch.delenv("HF_TOKEN")
+    with pytest.raises(UserError, match=r"private.*no token is set: set HF_TOKEN"):
+        pull("alice/secret", tmp_path / "anon")
+    monkeypatch.setenv("HF_TOKEN", BOB)
+    with pytest.raises(UserError, match=r"not found.*may not have access"):
+        pull("alice/secret", tmp_path / "bob")
+    assert not (tmp_path / "anon").exists() and not (tmp_path / "bob").exists()
+    monkeypatch.setenv("HF_TOKEN", ALICE)
+    assert pull("alice/secret", tmp_path / "alice")["downloaded"]
+
+
+def test_push_needs_write_access(hub, small, monkeypatch):
+    with pytest.raises(UserError, match=r"forbids this \(403\)"):
+        push(small, "bob/not-yours")
+    monkeypatch.setenv("HF_TOKEN", "tok-wrong")
+    with pytest.raises(UserError, match=r"refused the credentials \(401\)"):
+        push(small, "alice/again")
+    assert hub.repo("dataset", "bob/not-yours") is None
+
+
+def test_missing_repo_and_unreachable_hub(hub, tmp_path, monkeypatch):
+    with pytest.raises(UserError, match="alice/nothing: not found"):
+        pull("alice/nothing", tmp_path / "x")
+    with socket.socket() as s:  # a port nothing listens on
+        s.bind(("127.0.0.1", 0))
+        closed = f"http://127.0.0.1:{s.getsockname()[1]}"
+    point_client_at(closed, monkeypatch, ALICE, tmp_path / "home")
+    with pytest.raises(UserError, match=r"cannot reach|network error"):
+        pull("alice/nothing", tmp_path / "y")
+    assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
+
+
+def test_a_dropped_connection_leaves_the_good_copy(hub, small, tmp_path):
+    from legible_il.datasets.generate import GenerateConfig, generate
+    from legible_il.datasets.validate import find_faults
+
+    grown = tmp_path / "grown"
+    shutil.copytree(small, grown)
+    push(grown, "alice/flaky")
+    target = tmp_path / "copy"
+    pull("alice/flaky", target)
+    before = _files(target)
+    generate(GenerateConfig(dataset=grown, episodes=1, video=False, progress=False))
+    push(grown, "alice/flaky")
+    # Every download of the new episode's data file is cut half-way: the pull fails...
+    hub.drop_downloads["data/chunk-000/file-003.parquet"] = -1
+    with pytest.raises(UserError, match="network error"):
+        pull("alice/flaky", target)
+    # ... and leaves the previous good copy, whole, and no staging folder.
+    assert _files(target) == before and not find_faults(target)
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".copy")) == [
+        ".copy.lock"
+    ]
+    # A connection cut once is resumed (HTTP Range) and the pull completes.
+    hub.drop_downloads["data/chunk-000/file-003.parquet"] = 1
+    assert pull("alice/flaky", target)["downloaded"]
+    assert _files(target) == _files(grown)
+
+
+def test_offline_mode(hub, small, monkeypatch):
+    from huggingface_hub import constants
+
+    from legible_il.hub.resolve import resolve_dataset
+
+    push(small, "alice/off")
+    cached = resolve_dataset("alice/off", progress=False)
+    monkeypatch.setattr(constants, "HF_HUB_OFFLINE", True)
+    served = len(hub.requests)
+    assert resolve_dataset("alice/off", progress=False) == cached  # no request made
+    assert len(hub.requests) == served
+    with pytest.raises(UserError, match="HF_HUB_OFFLINE is set and it was never pulled"):
+        resolve_dataset("alice/other", progress=False)
+    with pytest.raises(UserError, match="HF_HUB_OFFLINE is set"):
+        pull("alice/off", cached.parent / "elsewhere")
+
+
+def test_pull_refuses_a_folder_holding_something_else(hub, small, tmp_path):
+    push(small, "alice/mine")
+    (tmp_path / "busy").mkdir()
+    (tmp_path / "busy" / "notes.txt").write_text("mine")
+    with pytest.raises(UserError, match="already holds something other"):
+        pull("alice/mine", tmp_path / "busy")
+    assert (tmp_path / "busy" / "notes.txt").read_text() == "mine"
+
+
+def test_pull_refuses_a_dataset_that_is_not_legible_il(hub, small, tmp_path):
+    from huggingface_hub import HfApi
+
+    push(small, "alice/foreign")
+    info = json.loads((small / "meta" / "info.json").read_text())
+    del info["features"]["episode.viewpoint"]
+    HfApi().upload_file(
+        path_or_fileobj=json.dumps(info).encode(),
+        path_in_repo="meta/info.json",
+        repo_id="alice/foreign",
+        repo_type="dataset",
+    )
+    with pytest.raises(UserError, match=r"not a sound legible-il dataset.*episode.viewpoint"):
+        pull("alice/foreign", tmp_path / "f", revision="main")
+    assert not (tmp_path / "f").exists()
+
+
+def _cli(*args, env=None):
+    return subprocess.run(
+        [sys.executable, "-m", "legible_il.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=180,
+        env={**os.environ, **(env or {})},
+    )
+
+
+def test_cli_push_pull_and_failures(hub, small, tmp_path):
+    out = _cli("dataset", "push", str(small), "alice/cli", "--private", "--no-progress")
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["tag"] == "v3.0"
+    # The card was validated at HF_ENDPOINT, not at huggingface.co.
+    assert ("POST", "/api/validate-yaml") in hub.requests
+    for args, env, message in [
+        (["dataset", "pull", "alice/cli", str(tmp_path / "a")], {"HF_TOKEN": ""}, "private"),
+        (["dataset", "pull", "not a repo"], {}, "namespace/name"),
+    ]:
+        bad = _cli(*args, env=env)
+        assert bad.returncode == 2, bad.stderr
+        assert message in bad.stderr and "Traceback" not in bad.stderr
+        assert len(bad.stderr.strip().splitlines()) == 1
+    good = _cli("dataset", "pull", "alice/cli", str(tmp_path / "c"), "--no-progress")
+    assert good.returncode == 0, good.stderr
+    assert _files(tmp_path / "c") == _files(small)
