@@ -1,0 +1,51 @@
+"""legible-il dataset info on real datasets, local and pulled from FakeHub."""
+
+import pytest
+from fake_hub import FakeHub, point_client_at
+
+from legible_il.datasets.info import InfoConfig, dataset_info
+from legible_il.errors import UserError
+
+
+def test_counts_and_legibility_match_eval(demos_60, tmp_path):
+    from legible_il.eval.evaluate import EvalConfig, evaluate
+
+    info = dataset_info(InfoConfig(dataset=str(demos_60)))
+    assert info["episodes"] == 60 and info["fps"] == 30 and not info["video"]
+    views = info["per_viewpoint"]
+    assert set(views) == {"top", "side"}
+    assert views["top"]["episodes"] == views["side"]["episodes"] == 30
+    assert views["top"]["frames"] + views["side"]["frames"] == info["frames"]
+    assert info["per_source"] == {"scripted": {"episodes": 60, "frames": info["frames"]}}
+    assert info["features"]["observation.state"] == {"dtype": "float32", "shape": [12]}
+    assert info["size_bytes"] > 100_000 and info["files"] > 100
+    # Scored as eval --dataset scores the same episodes.
+    ev = evaluate(
+        EvalConfig(dataset=str(demos_60), output=tmp_path / "ev", episodes=30, progress=False)
+    )
+    for cond in ev["conditions"]:
+        mine = views[cond["query_viewpoint"]]["legibility"]["observer_score"]["mean"]
+        assert mine == pytest.approx(cond["observer_score"]["mean"], abs=1e-4)
+        assert views[cond["query_viewpoint"]]["success_rate"] == cond["success_rate"]
+
+
+def test_info_of_a_repo_id_pulls_it(demos_video, tmp_path, monkeypatch):
+    from legible_il.hub.dataset import DatasetPushConfig, push_dataset
+
+    hub = FakeHub({"tok": "alice"}).start()
+    try:
+        point_client_at(hub, monkeypatch, "tok", tmp_path / "home")
+        push_dataset(DatasetPushConfig(dataset=demos_video, repo_id="alice/v", progress=False))
+        info = dataset_info(InfoConfig(dataset="alice/v", legibility=False, progress=False))
+    finally:
+        hub.stop()
+    assert info["repo_id"] == "alice/v" and info["path"] == str(tmp_path / "home" / "alice" / "v")
+    assert info["video"] and info["episodes"] == 2
+    assert "legibility" not in info["per_viewpoint"]["top"]
+
+
+def test_a_folder_that_is_no_dataset(tmp_path):
+    with pytest.raises(UserError, match="not a LeRobot dataset"):
+        dataset_info(InfoConfig(dataset=str(tmp_path)))
+    with pytest.raises(UserError, match="no such folder, and not a Hub repo id"):
+        dataset_info(InfoConfig(dataset=str(tmp_path / "a" / "b" / "c")))

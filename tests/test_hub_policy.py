@@ -1,0 +1,125 @@
+"""Policies to and from the Hub: the real huggingface_hub client against FakeHub."""
+
+import json
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+from fake_hub import FakeHub, point_client_at
+
+from legible_il.errors import UserError
+from legible_il.hub.policy import (
+    PolicyPullConfig,
+    PolicyPushConfig,
+    find_policy_files,
+    pull_policy,
+    push_policy,
+)
+
+
+@pytest.fixture
+def hub(monkeypatch, tmp_path):
+    fake = FakeHub({"tok-alice": "alice"}).start()
+    point_client_at(fake, monkeypatch, "tok-alice", tmp_path / "lerobot-home")
+    yield fake
+    fake.stop()
+
+
+@pytest.fixture
+def run(trained_policy, tmp_path):
+    """A copy of the trained run with a small evaluation beside it (eval/eval.json)."""
+    from legible_il.eval.evaluate import EvalConfig, evaluate
+
+    out = tmp_path / "bc"
+    shutil.copytree(trained_policy[0], out)
+    evaluate(
+        EvalConfig(
+            policy=str(out), output=out / "eval", viewpoints=("top",), episodes=2, progress=False
+        )
+    )
+    return out
+
+
+def test_push_then_pull_and_evaluate_by_repo_id(hub, run, tmp_path):
+    from legible_il.eval.evaluate import EvalConfig, evaluate
+
+    sent = push_policy(PolicyPushConfig(run=run, repo_id="alice/bc", progress=False))
+    assert sent["eval"] == str(run / "eval" / "eval.json")
+    stored = hub.files_at("model", "alice/bc")
+    for name in ("config.json", "model.safetensors"):
+        assert stored[name] == (run / "policy" / name).read_bytes()
+    assert stored["eval.json"] == (run / "eval" / "eval.json").read_bytes()
+    assert stored["train_summary.json"] == (run / "train_summary.json").read_bytes()
+
+    card = stored["README.md"].decode()
+    summary = json.loads((run / "train_summary.json").read_text())
+    assert f"**Steps:** {summary['steps']}" in card
+    assert f"**Dataset:** {summary['dataset']}" in card
+    assert "| top | top | 2 |" in card  # the evaluation summary
+    assert "library_name: lerobot" in card and "- legible-il" in card
+
+    got = pull_policy(PolicyPullConfig(repo_id="alice/bc", output=tmp_path / "p", progress=False))
+    assert got["commit"] == sent["commit"]
+    for name in ("config.json", "model.safetensors"):
+        assert (tmp_path / "p" / name).read_bytes() == (run / "policy" / name).read_bytes()
+
+    # eval --policy with a repo id pulls it into LeRobot's home and rolls it out.
+    result = evaluate(
+        EvalConfig(
+            policy="alice/bc",
+            output=tmp_path / "ev",
+            viewpoints=("top",),
+            episodes=2,
+            progress=False,
+        )
+    )
+    assert result["source"] == {"kind": "policy", "path": "alice/bc"}
+    assert result["conditions"][0]["success_rate"] == 1.0
+    cached = Path(os.environ["HF_LEROBOT_HOME"]) / "policies" / "alice" / "bc"
+    assert (cached / "model.safetensors").read_bytes() == stored["model.safetensors"]
+
+
+def test_resolve_policy_paths(run):
+    from legible_il.hub.resolve import resolve_policy
+
+    assert resolve_policy(run) == run / "policy"
+    assert resolve_policy(run / "policy") == run / "policy"
+    with pytest.raises(UserError, match="no such folder, and not a Hub repo id"):
+        resolve_policy("/no/such/policy")
+
+
+def test_find_policy_files_picks_the_latest_policy_eval(run):
+    import time
+
+    newer = run / "eval2"
+    newer.mkdir()
+    time.sleep(0.01)
+    (newer / "eval.json").write_text(json.dumps({"source": {"kind": "policy"}}))
+    (run / "eval3").mkdir()
+    (run / "eval3" / "eval.json").write_text(json.dumps({"source": {"kind": "demonstrator"}}))
+    assert find_policy_files(run) == (run, run / "policy", newer / "eval.json")
+    assert find_policy_files(run / "policy")[0] == run
+
+
+def test_pull_refuses_a_repo_that_holds_no_legible_il_policy(hub, tmp_path):
+    from huggingface_hub import HfApi
+
+    api = HfApi()
+    api.create_repo("alice/act", repo_type="model")
+    api.upload_file(
+        path_or_fileobj=json.dumps({"type": "act"}).encode(),
+        path_in_repo="config.json",
+        repo_id="alice/act",
+    )
+    with pytest.raises(UserError, match="holds no legible-il 'legible_mlp' policy"):
+        pull_policy(PolicyPullConfig(repo_id="alice/act", output=tmp_path / "a", progress=False))
+    assert not (tmp_path / "a").exists()
+    with pytest.raises(UserError, match="alice/none: not found"):
+        pull_policy(PolicyPullConfig(repo_id="alice/none", output=tmp_path / "b", progress=False))
+
+
+def test_push_refuses_a_folder_without_a_policy(hub, tmp_path):
+    with pytest.raises(UserError, match=r"no config.json and model.safetensors"):
+        push_policy(PolicyPushConfig(run=tmp_path, repo_id="alice/empty", progress=False))
+    assert hub.repo("model", "alice/empty") is None

@@ -1,0 +1,113 @@
+"""legible-il dataset validate on real datasets, whole and corrupted by hand."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from legible_il.datasets.validate import ValidateConfig, find_faults, validate
+
+
+def _corrupt_truncate(root: Path) -> str:
+    path = root / "data" / "chunk-000" / "file-001.parquet"
+    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+    return "data/chunk-000/file-001.parquet"
+
+
+def _corrupt_missing_video(root: Path) -> str:
+    rel = "videos/observation.images.observer/chunk-000/file-000.mp4"
+    (root / rel).unlink()
+    return rel
+
+
+def _corrupt_episode_gap(root: Path) -> str:
+    # Episode 1 gone from the data and the episode metadata: indices 0, 2 remain of 0..2.
+    (root / "data" / "chunk-000" / "file-001.parquet").unlink()
+    (root / "meta" / "episodes" / "chunk-000" / "file-001.parquet").unlink()
+    return "meta/episodes"
+
+
+def _corrupt_video_frames(root: Path) -> str:
+    # Episode 0's video swapped for episode 1's, which has another frame count.
+    folder = root / "videos" / "observation.images.observer" / "chunk-000"
+    shutil.copy(folder / "file-001.mp4", folder / "file-000.mp4")
+    return "videos/observation.images.observer/chunk-000/file-000.mp4"
+
+
+def _corrupt_stats(root: Path) -> str:
+    stats = json.loads((root / "meta" / "stats.json").read_text())
+    del stats["action"]
+    (root / "meta" / "stats.json").write_text(json.dumps(stats))
+    return "meta/stats.json"
+
+
+def _corrupt_schema(root: Path) -> str:
+    info = json.loads((root / "meta" / "info.json").read_text())
+    info["features"]["observation.goal"]["shape"] = [2]
+    (root / "meta" / "info.json").write_text(json.dumps(info))
+    return "meta/info.json"
+
+
+CORRUPTIONS = [
+    (_corrupt_truncate, "data-file"),
+    (_corrupt_missing_video, "video-missing"),
+    (_corrupt_episode_gap, "episode-index"),
+    (_corrupt_video_frames, "video-frames"),
+    (_corrupt_stats, "stats"),
+    (_corrupt_schema, "schema"),
+]
+
+
+@pytest.fixture(scope="module")
+def three_with_video(demos_video, tmp_path_factory):
+    """demos_video plus a third episode: an index gap in the middle is possible."""
+    from legible_il.datasets.generate import GenerateConfig, generate
+
+    root = tmp_path_factory.mktemp("validate") / "three"
+    shutil.copytree(demos_video, root)
+    generate(GenerateConfig(dataset=root, episodes=1, width=64, height=48, progress=False))
+    return root
+
+
+def test_sound_datasets_have_no_faults(three_with_video, demos_60):
+    assert find_faults(three_with_video) == []
+    assert validate(ValidateConfig(dataset=demos_60))["ok"] is True
+
+
+@pytest.mark.parametrize(("corrupt", "kind"), CORRUPTIONS, ids=[k for _, k in CORRUPTIONS])
+def test_each_corruption_is_named_and_exits_non_zero(three_with_video, tmp_path, corrupt, kind):
+    root = tmp_path / "ds"
+    shutil.copytree(three_with_video, root)
+    where = corrupt(root)
+    faults = find_faults(root)
+    assert any(f.kind == kind and f.where == where for f in faults), faults
+    out = subprocess.run(
+        [sys.executable, "-m", "legible_il.cli", "dataset", "validate", str(root)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={**os.environ},
+    )
+    assert out.returncode == 2
+    assert f"{kind} ({where})" in out.stderr and "Traceback" not in out.stderr
+    report = json.loads(out.stdout)
+    assert not report["ok"] and {"kind": kind, "where": where} in [
+        {"kind": f["kind"], "where": f["where"]} for f in report["faults"]
+    ]
+
+
+def test_gap_names_the_missing_episode(three_with_video, tmp_path):
+    root = tmp_path / "ds"
+    shutil.copytree(three_with_video, root)
+    _corrupt_episode_gap(root)
+    messages = [f.message for f in find_faults(root) if f.kind == "episode-index"]
+    assert messages and all("missing [1]" in m for m in messages)
+
+
+def test_not_a_dataset(tmp_path):
+    faults = find_faults(tmp_path)
+    assert [(f.kind, f.where) for f in faults] == [("info", "meta/info.json")]
