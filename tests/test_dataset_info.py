@@ -6,6 +6,9 @@ from fake_hub import FakeHub, point_client_at
 from legible_il.datasets.info import InfoConfig, dataset_info
 from legible_il.errors import UserError
 
+# huggingface_hub's LFS upload hands httpx a file object (its way, not ours to change).
+pytestmark = pytest.mark.filterwarnings("ignore:Use 'content=<...>':DeprecationWarning")
+
 
 def test_counts_and_legibility_match_eval(demos_60, tmp_path):
     from legible_il.eval.evaluate import EvalConfig, evaluate

@@ -20,6 +20,9 @@ from legible_il.hub.dataset import (
     push_dataset,
 )
 
+# huggingface_hub's LFS upload hands httpx a file object (its way, not ours to change).
+pytestmark = pytest.mark.filterwarnings("ignore:Use 'content=<...>':DeprecationWarning")
+
 ALICE, BOB = "tok-alice", "tok-bob"
 
 

@@ -17,6 +17,9 @@ from legible_il.hub.policy import (
     push_policy,
 )
 
+# huggingface_hub's LFS upload hands httpx a file object (its way, not ours to change).
+pytestmark = pytest.mark.filterwarnings("ignore:Use 'content=<...>':DeprecationWarning")
+
 
 @pytest.fixture
 def hub(monkeypatch, tmp_path):

@@ -108,7 +108,10 @@ def dataset_summary(root: Path, legibility: bool = True) -> dict[str, Any]:
         if legibility:
             sc = scores.get(key, {})
             v["legibility"] = {name: _mean_sem(vals) for name, vals in sc.items()}
-    all_files = [p for p in root.rglob("*") if p.is_file() and ".cache" not in p.parts]
+    # huggingface_hub's local-dir cache of a pulled copy is not part of the dataset.
+    all_files = [
+        p for p in root.rglob("*") if p.is_file() and p.relative_to(root).parts[0] != ".cache"
+    ]
     return {
         "path": str(root),
         "codebase_version": info.get("codebase_version"),

@@ -81,7 +81,7 @@ def _token_hint() -> str:
 
     if get_token() is None:
         return "no token is set: set HF_TOKEN or run `hf auth login`"
-    return "the token in use (HF_TOKEN or `hf auth login`) may not have access"
+    return "the token in use (HF_TOKEN or `hf auth login`) is invalid or may not have access"
 
 
 @contextlib.contextmanager
@@ -125,8 +125,7 @@ def hub_errors(repo_id: str, what: str, revision: str | None = None) -> Iterator
         status = err.response.status_code if err.response is not None else None
         if status == 401:
             raise UserError(
-                f"{what} {repo_id}: {where} refused the credentials (401); set a valid HF_TOKEN "
-                "or run `hf auth login`"
+                f"{what} {repo_id}: {where} refused the credentials (401): {_token_hint()}"
             ) from None
         if status == 403:
             raise UserError(
