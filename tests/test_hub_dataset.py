@@ -136,6 +136,20 @@ def test_tags_branches_and_revisions(hub, small, tmp_path):
     assert not (tmp_path / "nope").exists()
 
 
+def test_a_smaller_version_replaces_the_files_of_the_larger(hub, small, tmp_path):
+    from legible_il.datasets.generate import GenerateConfig, generate
+    from legible_il.datasets.validate import find_faults
+
+    grown = tmp_path / "grown"
+    shutil.copytree(small, grown)
+    generate(GenerateConfig(dataset=grown, episodes=1, video=False, progress=False))
+    push(grown, "alice/redo")
+    push(small, "alice/redo")  # re-recorded with fewer episodes
+    assert "data/chunk-000/file-003.parquet" not in hub.files_at("dataset", "alice/redo", "v3.0")
+    got = Path(pull("alice/redo", tmp_path / "p")["path"])
+    assert _files(got) == _files(small) and not find_faults(got)
+
+
 def test_repo_without_a_version_tag_is_refused_unless_a_branch_is_named(hub, small, tmp_path):
     from huggingface_hub import HfApi
 

@@ -181,6 +181,29 @@ def _validated_summary(root: Path) -> dict[str, Any]:
     return dataset_summary(root)
 
 
+def _remove_stale_files(api: Any, cfg: DatasetPushConfig, root: Path) -> None:
+    """Delete the branch's dataset files that this version no longer has.
+
+    LeRobot's push_to_hub uploads with ``upload_folder`` and deletes nothing, so a version
+    with fewer files (a re-recorded dataset) would leave the old episodes' files beside the
+    new metadata. They go in a commit of their own before the upload; the v3.0 tag, which
+    default pulls follow, keeps pointing at the previous whole version until LeRobot moves it.
+    """
+    from huggingface_hub import CommitOperationDelete
+
+    kept = ("data", "meta", "videos") if cfg.videos else ("data", "meta")
+    remote = api.list_repo_files(cfg.repo_id, repo_type="dataset", revision=cfg.branch)
+    stale = [f for f in remote if f.split("/")[0] in kept and not (root / f).is_file()]
+    if stale:
+        api.create_commit(
+            cfg.repo_id,
+            repo_type="dataset",
+            revision=cfg.branch,
+            operations=[CommitOperationDelete(path_in_repo=f) for f in stale],
+            commit_message=f"Remove {len(stale)} file(s) the new version no longer has",
+        )
+
+
 def push_dataset(cfg: DatasetPushConfig) -> dict[str, Any]:
     """Push the dataset; returns the repo, branch, the v3.0 tag's commit and what was sent."""
     check_repo_id(cfg.repo_id)
@@ -216,6 +239,7 @@ def push_dataset(cfg: DatasetPushConfig) -> dict[str, Any]:
                 repo_type="dataset",
                 exist_ok=True,
             )
+        _remove_stale_files(api, cfg, root)
         dataset.push_to_hub(
             branch=cfg.branch,
             tags=["legible-il", *cfg.tags],
