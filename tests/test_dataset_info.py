@@ -50,5 +50,5 @@ def test_info_of_a_repo_id_pulls_it(demos_video, tmp_path, monkeypatch):
 def test_a_folder_that_is_no_dataset(tmp_path):
     with pytest.raises(UserError, match="not a LeRobot dataset"):
         dataset_info(InfoConfig(dataset=str(tmp_path)))
-    with pytest.raises(UserError, match="no such folder, and not a Hub repo id"):
+    with pytest.raises(UserError, match="does not exist"):
         dataset_info(InfoConfig(dataset=str(tmp_path / "a" / "b" / "c")))

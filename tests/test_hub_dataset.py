@@ -185,8 +185,12 @@ def test_push_needs_write_access(hub, small, monkeypatch):
 
 
 def test_missing_repo_and_unreachable_hub(hub, tmp_path, monkeypatch):
+    from legible_il.hub.resolve import resolve_dataset
+
     with pytest.raises(UserError, match="alice/nothing: not found"):
         pull("alice/nothing", tmp_path / "x")
+    with pytest.raises(UserError, match="alice/nothing is no local folder, and as a Hub"):
+        resolve_dataset("alice/nothing", progress=False)
     with socket.socket() as s:  # a port nothing listens on
         s.bind(("127.0.0.1", 0))
         closed = f"http://127.0.0.1:{s.getsockname()[1]}"

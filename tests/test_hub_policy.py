@@ -88,8 +88,7 @@ def test_resolve_policy_paths(run):
 
     assert resolve_policy(run) == run / "policy"
     assert resolve_policy(run / "policy") == run / "policy"
-    with pytest.raises(UserError, match="no such folder, and not a Hub repo id"):
-        resolve_policy("/no/such/policy")
+    assert resolve_policy("/no/such/policy") == Path("/no/such/policy")
 
 
 def test_find_policy_files_picks_the_latest_policy_eval(run):

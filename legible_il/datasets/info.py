@@ -68,6 +68,8 @@ def dataset_summary(root: Path, legibility: bool = True) -> dict[str, Any]:
     from legible_il.task.viewpoint import Viewpoint
 
     info_path = root / "meta" / "info.json"
+    if not root.exists():
+        raise UserError(f"{root}: does not exist; give a dataset folder or a Hub repo id")
     if not info_path.is_file():
         raise UserError(f"{root}: not a LeRobot dataset (no meta/info.json)")
     info = json.loads(info_path.read_text())

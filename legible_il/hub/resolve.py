@@ -23,28 +23,21 @@ def _offline() -> bool:
     return bool(constants.HF_HUB_OFFLINE)
 
 
-def _not_found(value: str, what: str) -> UserError:
-    return UserError(
-        f"{what} {value}: no such folder, and not a Hub repo id (user/name); give the "
-        f"{what}'s folder or its repo id"
-    )
-
-
 def resolve_dataset(
     path_or_repo_id: str | Path, *, revision: str | None = None, progress: bool = True
 ) -> Path:
     """The local folder of a dataset given as a path or a Hub repo id (pulled if needed).
 
-    ``revision``: for a repo id, a branch, tag or commit (default: LeRobot's newest compatible
-    version tag). Raises UserError (missing, private without a token, network, offline).
+    An existing path, or one that cannot be a repo id, comes back unchanged (the loader then
+    says what is wrong with it). ``revision``: for a repo id, a branch, tag or commit (default:
+    LeRobot's newest compatible version tag). Raises UserError (missing repo, private without
+    a token, network, offline without an earlier pull).
     """
     from legible_il.hub.transfer import is_repo_id, lerobot_home, read_provenance
 
     value = str(path_or_repo_id)
-    if Path(value).exists():
+    if Path(value).exists() or not is_repo_id(value):
         return Path(value)
-    if not is_repo_id(value):
-        raise _not_found(value, "dataset")
     target = lerobot_home() / value
     if _offline():
         if (read_provenance(target) or {}).get("repo_id") == value:
@@ -55,7 +48,10 @@ def resolve_dataset(
         )
     from legible_il.hub.dataset import DatasetPullConfig, pull_dataset
 
-    pull_dataset(DatasetPullConfig(repo_id=value, revision=revision, progress=progress))
+    try:
+        pull_dataset(DatasetPullConfig(repo_id=value, revision=revision, progress=progress))
+    except UserError as err:
+        raise UserError(f"{value} is no local folder, and as a Hub repo id: {err}") from None
     return target
 
 
@@ -64,18 +60,17 @@ def resolve_policy(
 ) -> Path:
     """The local folder holding a policy's config.json and model.safetensors.
 
-    A local run folder of ``legible-il train`` gives its ``policy/`` folder, any other local
-    path comes back unchanged (the loader then says what is wrong with it); a Hub repo id is
-    pulled (``revision``: branch, tag or commit, default main). Raises UserError.
+    A local run folder of ``legible-il train`` gives its ``policy/`` folder; any other existing
+    path, or one that cannot be a repo id, comes back unchanged (the loader then says what is
+    wrong with it); a Hub repo id is pulled (``revision``: branch, tag or commit, default
+    main). Raises UserError.
     """
     from legible_il.hub.transfer import is_repo_id, lerobot_home, read_provenance
 
     value = str(path_or_repo_id)
     local = Path(value)
-    if local.exists():
+    if local.exists() or not is_repo_id(value):
         return local / "policy" if (local / "policy" / "config.json").is_file() else local
-    if not is_repo_id(value):
-        raise _not_found(value, "policy")
     target = lerobot_home() / "policies" / value
     if _offline():
         if (read_provenance(target) or {}).get("repo_id") == value:
@@ -86,5 +81,8 @@ def resolve_policy(
         )
     from legible_il.hub.policy import PolicyPullConfig, pull_policy
 
-    pull_policy(PolicyPullConfig(repo_id=value, revision=revision, progress=progress))
+    try:
+        pull_policy(PolicyPullConfig(repo_id=value, revision=revision, progress=progress))
+    except UserError as err:
+        raise UserError(f"{value} is no local folder, and as a Hub repo id: {err}") from None
     return target
