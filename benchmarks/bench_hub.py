@@ -28,7 +28,6 @@ def main() -> None:
     args = parser.parse_args()
     os.environ["HF_HUB_DISABLE_PROGRESS_BARS"] = "1"
     import pytest
-    from fake_hub import FakeHub, point_client_at
 
     from legible_il.datasets.validate import find_faults
     from legible_il.hub.dataset import (
@@ -42,6 +41,9 @@ def main() -> None:
     lerobot_dataset = importlib.import_module("lerobot.datasets.lerobot_dataset")
     assert lerobot_dataset is not None
 
+    # The tests' FakeHub (tests/ is put on sys.path above; pyright does not see it).
+    fake_hub = importlib.import_module("fake_hub")
+    FakeHub, point_client_at = fake_hub.FakeHub, fake_hub.point_client_at
     hub = FakeHub({"tok": "bench"}).start()
     patch = pytest.MonkeyPatch()
     with tempfile.TemporaryDirectory() as tmp:
