@@ -27,7 +27,8 @@ class RolloutConfig:
     IL run), after a confirmation on the real arm."""
 
     policy: Path
-    """Policy folder (holding config.json and model.safetensors), e.g. outputs/bc/policy."""
+    """Policy folder (holding config.json and model.safetensors, e.g. outputs/bc/policy, or a
+    train run folder), or a Hub repo id (user/name), pulled on demand."""
     robot: str = "sim"
     """'sim' (the simulated xArm6) or 'xarm6' (a real one, at --robot-ip)."""
     robot_ip: str | None = None
@@ -133,6 +134,11 @@ def run_rollout(
     """Run the policy; returns per-run results (and the dataset, if recorded).
 
     ``make_api`` replaces UFACTORY's ``XArmAPI`` (tests)."""
+    from dataclasses import replace
+
+    from legible_il.hub.resolve import resolve_policy
+
+    cfg = replace(cfg, policy=resolve_policy(cfg.policy))  # a Hub repo id is pulled first
     validate(cfg)
     if cfg.robot == "xarm6":
         confirm(cfg, ask, interactive)
