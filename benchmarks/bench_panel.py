@@ -24,6 +24,7 @@ ratio of their worst ticks while saving is printed.
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import os
 import socket
@@ -114,6 +115,24 @@ class _InProcessRecorder(Recorder):
         super().add_frame(obs, action, image)
 
 
+class _GCPauses:
+    """Durations of the interpreter's garbage collections (they stop every thread)."""
+
+    def __init__(self) -> None:
+        self.ms: list[float] = []
+        self._t0 = 0.0
+        gc.callbacks.append(self)
+
+    def __call__(self, phase: str, info: dict) -> None:
+        if phase == "start":
+            self._t0 = time.perf_counter()
+        else:
+            self.ms.append(1e3 * (time.perf_counter() - self._t0))
+
+
+GC = _GCPauses()
+
+
 def bench(video: bool, seconds: float, browser: Browser | None, baseline: bool) -> float:
     """One session; the worst tick (ms) while saving."""
     real_recorder = panel_app.ProcessRecorder
@@ -132,6 +151,7 @@ def bench(video: bool, seconds: float, browser: Browser | None, baseline: bool) 
                 page.goto(panel.url, wait_until="commit")
                 page.get_by_role("button", name="Start", exact=True).wait_for(timeout=60_000)
             label = ("video" if video else "no video") + (", thread" if baseline else "")
+            _move(panel, 2.0)  # warm-up: first IK solves, first frames to the page
             _report(f"idle, arm moving ({label})", _move(panel, seconds / 2), seconds / 2)
             panel.submit(panel.start_episode).result()
             _report(f"recording {seconds:g} s ({label})", _move(panel, seconds), seconds)
@@ -143,6 +163,8 @@ def bench(video: bool, seconds: float, browser: Browser | None, baseline: bool) 
             took = time.perf_counter() - t0
             _report(f"while saving ({label})", ms, took)
             print(f"  save of {frames} frames ({label}): durable after {took:.2f} s")
+            pauses = np.asarray(GC.ms or [0.0])
+            print(f"  GC pauses so far: {len(GC.ms)}, worst {pauses.max():.1f} ms")
             return max(ms[0])
         finally:
             if page is not None:
