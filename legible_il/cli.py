@@ -19,6 +19,7 @@ from legible_il.eval.evaluate import EvalConfig
 from legible_il.eval.score import ScoreConfig
 from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
+from legible_il.rl.config import RLCommand, RLTrainConfig
 from legible_il.teleop.panel import RecordConfig
 
 __all__ = ["main"]
@@ -64,6 +65,16 @@ def _record(cfg: RecordConfig) -> dict[str, Any]:
     return {"dataset": str(record(cfg))}
 
 
+def _rl(cfg: RLCommand) -> dict[str, Any]:
+    if isinstance(cfg.command, RLTrainConfig):
+        from legible_il.rl.train import train as rl_train
+
+        return rl_train(cfg.command)
+    from legible_il.rl.export import export_run
+
+    return {"policy": str(export_run(cfg.command))}
+
+
 Command = (
     Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
     | Annotated[ScoreConfig, tyro.conf.subcommand("score", description=ScoreConfig.__doc__)]
@@ -73,6 +84,7 @@ Command = (
     | Annotated[TrainConfig, tyro.conf.subcommand("train", description=TrainConfig.__doc__)]
     | Annotated[EvalConfig, tyro.conf.subcommand("eval", description=EvalConfig.__doc__)]
     | Annotated[RecordConfig, tyro.conf.subcommand("record", description=RecordConfig.__doc__)]
+    | Annotated[RLCommand, tyro.conf.subcommand("rl", description=RLCommand.__doc__)]
 )
 
 _RUNNERS = {
@@ -82,6 +94,7 @@ _RUNNERS = {
     TrainConfig: _train,
     EvalConfig: _eval,
     RecordConfig: _record,
+    RLCommand: _rl,
 }
 
 

@@ -1,0 +1,78 @@
+"""SAC training throughput with 1 and with K environments, measured side by side in one run.
+
+    uv run python benchmarks/bench_rl.py [--n-envs 4] [--steps 3000] [--updates-per-step 0.5]
+
+For each environment count: environment steps per second of sampling alone (random torques
+through the vectorised env) and of training (SAC with the settings of ``legible-il rl train``,
+timed after ``learning_starts``), then the K/1 ratios and the projected wall time of a 200K
+step run. The machine's load average is printed with the figures: on a shared machine they
+are noisy.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import tempfile
+import time
+from dataclasses import replace
+from pathlib import Path
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description="SAC training steps/s with 1 and K envs")
+    parser.add_argument("--n-envs", type=int, default=4)
+    parser.add_argument("--steps", type=int, default=3000)
+    parser.add_argument("--updates-per-step", type=float, default=0.5)
+    parser.add_argument("--hidden", type=int, nargs="+", default=[128, 128])
+    parser.add_argument("--batch-size", type=int, default=256)
+    args = parser.parse_args()
+
+    import numpy as np
+    import torch
+
+    from legible_il.rl.config import RLTrainConfig
+    from legible_il.rl.train import build_model, make_vec_env
+
+    torch.set_num_threads(1)
+    base = RLTrainConfig(
+        output=Path(tempfile.mkdtemp()),
+        hidden=tuple(args.hidden),
+        batch_size=args.batch_size,
+        updates_per_step=args.updates_per_step,
+        learning_starts=1000,
+        progress=False,
+    )
+    results = {}
+    for n in (1, args.n_envs):
+        cfg = replace(base, n_envs=n)
+        env = make_vec_env(cfg, 0)
+        env.reset()
+        actions = np.random.default_rng(0).uniform(-1, 1, (500, n, 6)).astype(np.float32)
+        t = time.perf_counter()
+        for a in actions:
+            env.step(a)
+        sample = 500 * n / (time.perf_counter() - t)
+        model = build_model(cfg, env)
+        model.learn(cfg.learning_starts)  # fill the buffer (uniform actions, no updates)
+        t = time.perf_counter()
+        model.learn(args.steps, reset_num_timesteps=False)
+        trained = args.steps / (time.perf_counter() - t)
+        results[n] = (sample, trained)
+        env.close()
+        print(
+            f"{n} env(s): sampling {sample:8.0f} env steps/s, "
+            f"training {trained:6.1f} env steps/s "
+            f"(200K steps in {200_000 / trained / 60:5.1f} min)",
+            flush=True,
+        )
+    (s1, t1), (sk, tk) = results[1], results[args.n_envs]
+    print(
+        f"ratio {args.n_envs} envs / 1 env: sampling {sk / s1:.2f}x, training {tk / t1:.2f}x; "
+        f"hidden {args.hidden}, batch {args.batch_size}, {args.updates_per_step} updates/step, "
+        f"1 torch thread; load average {os.getloadavg()[0]:.2f}"
+    )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,106 @@
+"""Typed configuration of ``legible-il rl train``: the reward variant and the SAC settings."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Annotated, Literal
+
+import tyro
+
+__all__ = ["RLCommand", "RLExportConfig", "RLTrainConfig", "ShapingConfig"]
+
+
+@dataclass(frozen=True)
+class ShapingConfig:
+    """Terms added to the paper's Eq. 1 (all zero: Eq. 1 exactly as the paper writes it).
+
+    Eq. 1 measures the goal distance in the viewpoint's 2D projection, so hovering anywhere on
+    the observer's line of sight through the goal already earns the best reward: nothing pays
+    the arm to close the depth (side view) or height (top view) gap that 3D success needs.
+    """
+
+    reach3d: float = 0.0
+    """Weight of the 3D distance to the goal, per metre (a penalty)."""
+    success_bonus: float = 0.0
+    """Reward on the step that reaches the goal (3 cm in 3D), which ends the episode."""
+    action_cost: float = 0.0
+    """Weight of the mean squared normalised torque (smoothness), per step."""
+
+
+@dataclass(frozen=True)
+class RLTrainConfig:
+    """Train SAC on joint torques with the viewpoint-aware legibility reward."""
+
+    output: Path
+    """Run folder: checkpoints/, progress.csv, episodes.csv, TensorBoard events,
+    learning_curve.png and the exported policy/ (safetensors + config.json)."""
+    steps: int = 200_000
+    """Environment steps in total (summed over the vectorised environments)."""
+    viewpoints: tuple[str, ...] = ("top", "side")
+    """Viewpoints sampled per episode: each 'top', 'side' or 'AZ,EL'."""
+    seed: int = 0
+    """Seed of the networks, the exploration and the scenes."""
+    n_envs: int = 4
+    """Environments stepped together (in this process: stepping is cheap next to SAC updates)."""
+    device: Literal["auto", "cpu", "cuda"] = "auto"
+    """Where the networks train; auto takes a GPU when there is one."""
+    shaping: ShapingConfig = field(default_factory=ShapingConfig)
+    """Terms added to Eq. 1 (none by default: the paper's reward)."""
+    hidden: tuple[int, ...] = (128, 128)
+    """Hidden widths of the actor and of each critic."""
+    batch_size: int = 256
+    """Transitions per gradient step."""
+    updates_per_step: float = 0.5
+    """Gradient steps per environment step (SAC's usual 1.0 doubles the cost of a run; 0.5
+    reaches the same success here, see the README)."""
+    learning_starts: int = 5000
+    """Environment steps of uniform random actions before learning."""
+    buffer_size: int = 200_000
+    """Replay buffer capacity, transitions."""
+    lr: float = 3e-4
+    """Adam learning rate of actor, critics and temperature."""
+    gamma: float = 0.99
+    """Discount factor."""
+    episode_seconds: float = 6.0
+    """Time limit of a training episode, s (30 Hz control)."""
+    checkpoint_every: int = 20_000
+    """Environment steps between checkpoints (the model and its replay buffer)."""
+    log_every: int = 5000
+    """Environment steps between log rows (progress.csv, TensorBoard, a log line)."""
+    torch_threads: int = 1
+    """CPU threads of torch (small networks gain nothing from more on a shared machine)."""
+    resume: bool = True
+    """Continue from the newest checkpoint in the output folder, if there is one."""
+    progress: bool = True
+    """Show a progress bar with the success rate and the mean episode reward."""
+
+
+@dataclass(frozen=True)
+class RLExportConfig:
+    """Export the actor of a run's newest checkpoint (or of --checkpoint) as a policy folder."""
+
+    run: Path
+    """Run folder of legible-il rl train."""
+    checkpoint: Path | None = None
+    """A checkpoint zip; default: the newest in RUN/checkpoints."""
+    output: Path | None = None
+    """Policy folder to write; default: RUN/policy."""
+
+
+@dataclass(frozen=True)
+class RLCommand:
+    """Reinforcement learning of legible reaching (SAC on joint torques)."""
+
+    # No prefixes: `legible-il rl train --output DIR --reach3d 1`, not `--command.output`.
+    command: tyro.conf.OmitArgPrefixes[
+        Annotated[
+            RLTrainConfig,
+            tyro.conf.subcommand("train", prefix_name=False, description=RLTrainConfig.__doc__),
+        ]
+        | Annotated[
+            RLExportConfig,
+            tyro.conf.subcommand("export", prefix_name=False, description=RLExportConfig.__doc__),
+        ]
+    ]
+    """train or export."""

@@ -1,0 +1,51 @@
+"""Export a trained SB3 SAC actor as a ``legible_sac`` policy folder (config.json +
+model.safetensors): what ``legible-il eval --policy`` loads, no pickles involved."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from legible_il.errors import UserError
+from legible_il.rl.config import RLExportConfig, RLTrainConfig
+
+__all__ = ["export_policy", "export_run"]
+
+
+def export_policy(model: Any, folder: Path, cfg: RLTrainConfig | None = None) -> Path:
+    """Copy ``model.actor``'s deterministic path into a :class:`LegibleSACPolicy`; save it."""
+    from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+    from legible_il.robots.xarm6 import EFFORT_LIMITS
+
+    actor = model.actor
+    hidden = tuple(int(m.out_features) for m in actor.latent_pi if hasattr(m, "out_features"))
+    config = LegibleSACConfig(
+        hidden=hidden,
+        action_scale=tuple(float(v) for v in EFFORT_LIMITS),
+        lr=cfg.lr if cfg is not None else 3e-4,
+        device="cpu",
+    )
+    policy = LegibleSACPolicy(config)
+    policy.latent_pi.load_state_dict(actor.latent_pi.state_dict())
+    policy.mu.load_state_dict(actor.mu.state_dict())
+    policy.save_pretrained(folder)
+    return folder
+
+
+def export_run(cfg: RLExportConfig) -> Path:
+    """``legible-il rl export``: the actor of a checkpoint into a policy folder."""
+    from stable_baselines3 import SAC
+
+    from legible_il.rl.train import latest_checkpoint
+
+    ckpt = cfg.checkpoint or latest_checkpoint(cfg.run)
+    if ckpt is None or not ckpt.is_file():
+        raise UserError(
+            f"--run {cfg.run}: no checkpoint there (checkpoints/sac_*.zip); train first "
+            "or give --checkpoint"
+        )
+    try:
+        model = SAC.load(ckpt, device="cpu")
+    except Exception as err:  # not an SB3 SAC zip
+        raise UserError(f"--checkpoint {ckpt}: not a SAC checkpoint ({err})") from None
+    return export_policy(model, cfg.output or cfg.run / "policy")

@@ -1,0 +1,41 @@
+"""The reward SAC optimises: Eq. 1 from the environment, plus optional shaping terms."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from numpy.typing import NDArray
+
+from legible_il.rl.config import ShapingConfig
+
+__all__ = ["ShapedReward"]
+
+
+class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, Any]):
+    """Adds :class:`ShapingConfig`'s terms to the environment's Eq. 1 reward.
+
+    ``info["reward_terms"]`` keeps Eq. 1's parts; ``info["shaping"]`` holds the added ones.
+    With every weight zero the reward passes through unchanged.
+    """
+
+    def __init__(self, env: gym.Env, shaping: ShapingConfig) -> None:
+        super().__init__(env)
+        self.shaping = shaping
+
+    def step(
+        self, action: NDArray[np.float32]
+    ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        s = self.shaping
+        extra = {"reach3d": 0.0, "success_bonus": 0.0, "action_cost": 0.0}
+        if s.reach3d:
+            extra["reach3d"] = -s.reach3d * float(np.linalg.norm(info["ee_pos"] - info["goal"]))
+        if s.success_bonus and info["is_success"]:
+            extra["success_bonus"] = s.success_bonus
+        if s.action_cost:
+            a = np.clip(np.asarray(action, dtype=float), -1.0, 1.0)
+            extra["action_cost"] = -s.action_cost * float(np.mean(a**2))
+        info["shaping"] = extra
+        return obs, float(reward) + sum(extra.values()), terminated, truncated, info

@@ -1,0 +1,199 @@
+"""``legible-il rl train``: SAC on joint torques with the viewpoint-aware legibility reward.
+
+One policy for every viewpoint (the viewpoint encoding is in the observation), a viewpoint
+drawn per episode, ``n_envs`` environments stepped in lockstep. Resumes from the newest
+checkpoint in the run folder; ends by exporting the actor as a ``legible_sac`` policy.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+from legible_il.errors import UserError
+from legible_il.rl.config import RLTrainConfig
+
+__all__ = [
+    "build_model",
+    "latest_checkpoint",
+    "make_env",
+    "make_vec_env",
+    "train",
+    "update_schedule",
+]
+
+
+def _validate(cfg: RLTrainConfig) -> None:
+    from legible_il.task.viewpoint import Viewpoint, ViewpointError
+
+    for name in ("steps", "n_envs", "batch_size", "buffer_size"):
+        if getattr(cfg, name) < 1:
+            raise UserError(f"--{name.replace('_', '-')} {getattr(cfg, name)}: it must be >= 1")
+    for name in ("checkpoint_every", "log_every", "torch_threads"):
+        if getattr(cfg, name) < 1:
+            raise UserError(f"--{name.replace('_', '-')} {getattr(cfg, name)}: it must be >= 1")
+    if cfg.learning_starts < 0:
+        raise UserError(f"--learning-starts {cfg.learning_starts}: it must be >= 0")
+    if not (cfg.updates_per_step > 0 and math.isfinite(cfg.updates_per_step)):
+        raise UserError(f"--updates-per-step {cfg.updates_per_step}: it must be > 0")
+    if not (cfg.lr > 0 and math.isfinite(cfg.lr)):
+        raise UserError(f"--lr {cfg.lr}: it must be a positive number")
+    if not 0 < cfg.gamma <= 1:
+        raise UserError(f"--gamma {cfg.gamma}: it must be in (0, 1]")
+    if not cfg.hidden or min(cfg.hidden) < 1:
+        raise UserError(f"--hidden {cfg.hidden}: give one or more positive layer widths")
+    if not cfg.viewpoints:
+        raise UserError("--viewpoints: give at least one viewpoint")
+    try:
+        for v in cfg.viewpoints:
+            Viewpoint.parse(v)
+    except ViewpointError as err:
+        raise UserError(f"--viewpoints: {err}") from None
+    if cfg.output.exists() and not cfg.output.is_dir():
+        raise UserError(f"--output {cfg.output} is a file; give a folder for the run")
+
+
+def make_env(cfg: RLTrainConfig) -> Any:
+    """One training environment: LegibleReach in torque mode, reward Eq. 1 plus shaping."""
+    from legible_il.rl.reward import ShapedReward
+    from legible_il.task.env import LegibleReachEnv
+
+    env = LegibleReachEnv(
+        actuation="torque", viewpoints=cfg.viewpoints, episode_seconds=cfg.episode_seconds
+    )
+    return ShapedReward(env, cfg.shaping)
+
+
+def make_vec_env(cfg: RLTrainConfig, seed: int) -> Any:
+    """``n_envs`` monitored environments in this process, env i seeded ``seed + i``."""
+    from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    return sb3_make_vec_env(
+        lambda: make_env(cfg), n_envs=cfg.n_envs, seed=seed, vec_env_cls=DummyVecEnv
+    )
+
+
+def latest_checkpoint(output: Path) -> Path | None:
+    """The newest checkpoint zip in ``output/checkpoints`` (with its replay buffer), if any."""
+    found = sorted(
+        p
+        for p in (output / "checkpoints").glob("sac_*.zip")
+        if p.with_suffix(".buffer.pkl").is_file()
+    )
+    return found[-1] if found else None
+
+
+def _truncate_csv(path: Path, step: int) -> None:
+    """Drop rows logged after ``step``: they came from the run that did not reach a checkpoint."""
+    if not path.is_file():
+        return
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+        fields = rows[0].keys() if rows else None
+    if fields is None:
+        return
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, list(fields))
+        w.writeheader()
+        w.writerows(r for r in rows if int(r["step"]) <= step)
+
+
+def update_schedule(n_envs: int, updates_per_step: float) -> tuple[int, int]:
+    """SB3's (train_freq, gradient_steps), in steps of all ``n_envs`` environments, that give
+    ``updates_per_step`` gradient steps per environment step (as near as integers allow)."""
+    per_vec_step = n_envs * updates_per_step
+    if per_vec_step >= 1:
+        return 1, round(per_vec_step)
+    return max(1, round(1 / per_vec_step)), 1
+
+
+def build_model(cfg: RLTrainConfig, env: Any) -> Any:
+    from stable_baselines3 import SAC
+
+    train_freq, gradient_steps = update_schedule(cfg.n_envs, cfg.updates_per_step)
+    return SAC(
+        "MlpPolicy",
+        env,
+        learning_rate=cfg.lr,
+        buffer_size=cfg.buffer_size,
+        learning_starts=cfg.learning_starts,
+        batch_size=cfg.batch_size,
+        gamma=cfg.gamma,
+        train_freq=train_freq,
+        gradient_steps=gradient_steps,
+        policy_kwargs={"net_arch": list(cfg.hidden)},
+        seed=cfg.seed,
+        device=cfg.device,
+        verbose=0,
+    )
+
+
+def train(cfg: RLTrainConfig) -> dict[str, Any]:
+    """Train (or resume) in ``cfg.output``; export the actor; return a summary."""
+    _validate(cfg)
+    import torch
+    from stable_baselines3 import SAC
+    from stable_baselines3.common.logger import configure
+
+    from legible_il.rl.callbacks import TrainingLog
+    from legible_il.rl.curve import plot_learning_curve
+    from legible_il.rl.export import export_policy
+
+    torch.set_num_threads(cfg.torch_threads)
+    out = cfg.output
+    out.mkdir(parents=True, exist_ok=True)
+    ckpt = latest_checkpoint(out) if cfg.resume else None
+    saved = out / "train_config.json"
+    if ckpt is None and (out / "checkpoints").is_dir() and any((out / "checkpoints").iterdir()):
+        raise UserError(
+            f"--output {out} holds checkpoints; resume there (the default) or choose a new folder"
+        )
+    if ckpt is not None:
+        model = SAC.load(ckpt, device=cfg.device)
+        start = int(model.num_timesteps)
+        # Fresh scenes after a resume: the envs are re-seeded from where training stopped.
+        env = make_vec_env(cfg, cfg.seed + start)
+        model.set_env(env)
+        model.load_replay_buffer(ckpt.with_suffix(".buffer.pkl"))
+        for name in ("episodes.csv", "progress.csv"):
+            _truncate_csv(out / name, start)
+    else:
+        start = 0
+        env = make_vec_env(cfg, cfg.seed)
+        model = build_model(cfg, env)
+    saved.write_text(json.dumps(_jsonable(asdict(cfg)), indent=2))
+    model.set_logger(configure(str(out / "tensorboard"), ["tensorboard"]))
+    log = TrainingLog(out, cfg.steps, cfg.log_every, cfg.checkpoint_every, cfg.progress)
+    t0 = time.perf_counter()
+    if cfg.steps > start:
+        model.learn(cfg.steps - start, callback=log, reset_num_timesteps=False)
+        log.save_checkpoint()
+    wall = time.perf_counter() - t0
+    env.close()
+    policy_dir = export_policy(model, out / "policy", cfg)
+    curve = plot_learning_curve(out / "episodes.csv", out / "learning_curve.png")
+    return {
+        "output": str(out),
+        "policy": str(policy_dir),
+        "steps": int(model.num_timesteps),
+        "resumed_from": start,
+        "wall_s": round(wall, 1),
+        "steps_per_s": round((model.num_timesteps - start) / wall, 1) if wall > 0 else None,
+        **curve,
+    }
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, Path):
+        return str(value)
+    return value
