@@ -161,7 +161,7 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
 
 
 def _load_policy(path: str) -> Any:
-    from legible_il.policies.mlp import POLICY_TYPE
+    from legible_il.policies.rollout import POLICY_CLASSES
 
     root = Path(path)
     folder = root / "policy" if (root / "policy" / "config.json").is_file() else root
@@ -175,10 +175,10 @@ def _load_policy(path: str) -> Any:
         kind = json.loads(config.read_text()).get("type")
     except json.JSONDecodeError as err:
         raise UserError(f"{config} is not valid JSON ({err})") from None
-    if kind != POLICY_TYPE:
+    if kind not in POLICY_CLASSES:
         raise UserError(
             f"--policy {path}: {config} holds a {kind!r} policy, not a legible-il "
-            f"{POLICY_TYPE!r} one"
+            f"one ({', '.join(sorted(POLICY_CLASSES))})"
         )
     from legible_il.policies.mlp import INPUT_KEYS
     from legible_il.policies.rollout import load_policy
@@ -211,13 +211,15 @@ def _rollout_policy(
     import torch
 
     from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
+    from legible_il.policies.rollout import clip_command, policy_actuation
     from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-    from legible_il.robots.xarm6 import JOINT_LIMITS
 
+    # Joint targets for BC, torques for SAC: the robot takes what the policy outputs.
+    actuation = policy_actuation(policy)
     paths: list[tuple[np.ndarray, np.ndarray]] = []
     for first in range(0, len(scenes), cfg.batch):
         chunk = scenes[first : first + cfg.batch]
-        robots = [XArm6Sim(XArm6SimConfig()) for _ in chunk]
+        robots = [XArm6Sim(XArm6SimConfig(actuation=str(actuation))) for _ in chunk]
         for robot in robots:
             robot.connect()
         infos = [
@@ -240,7 +242,7 @@ def _rollout_policy(
             ]
             batch = {k: torch.from_numpy(np.stack([r[k] for r in rows])) for k in rows[0]}
             q = policy.select_action(batch).numpy().astype(float)
-            q = np.clip(q, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
+            q = clip_command(q, actuation)
             for k, (robot, target, scene) in enumerate(zip(robots, q, chunk, strict=True)):
                 if done[k]:
                     continue

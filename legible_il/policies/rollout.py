@@ -2,19 +2,38 @@
 
 from __future__ import annotations
 
+import importlib
+import json
 from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
+from lerobot.policies.pretrained import PreTrainedPolicy
 
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
-from legible_il.policies.mlp import LegibleMLPPolicy
 from legible_il.robots.sim import XArm6Sim
-from legible_il.robots.xarm6 import JOINT_LIMITS, JOINT_NAMES
+from legible_il.robots.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, Actuation
 from legible_il.task.reward import success
 from legible_il.task.sampling import Scene
 
-__all__ = ["Rollout", "load_policy", "rollout"]
+__all__ = [
+    "POLICY_CLASSES",
+    "Rollout",
+    "clip_command",
+    "load_policy",
+    "policy_actuation",
+    "policy_type",
+    "robot_actuation",
+    "rollout",
+]
+
+POLICY_CLASSES = {
+    "legible_mlp": ("legible_il.policies.mlp", "LegibleMLPPolicy"),
+    "legible_sac": ("legible_il.rl.policy", "LegibleSACPolicy"),
+}
+"""The saved config's ``type`` -> (module, class): behaviour cloning and the SAC actor."""
 
 
 @dataclass(frozen=True)
@@ -29,20 +48,59 @@ class Rollout:
     """Control steps until the goal was first reached."""
 
 
-def load_policy(path: str, device: str = "cpu") -> LegibleMLPPolicy:
-    """A saved policy (the folder holding config.json and model.safetensors)."""
-    policy = LegibleMLPPolicy.from_pretrained(path)
+def policy_type(path: str | Path) -> str | None:
+    """The ``type`` in a policy folder's config.json."""
+    return json.loads((Path(path) / "config.json").read_text()).get("type")
+
+
+def load_policy(path: str, device: str = "cpu") -> Any:
+    """A saved policy (the folder holding config.json and model.safetensors), of the class
+    its config's ``type`` names (see :data:`POLICY_CLASSES`)."""
+    kind = policy_type(path)
+    if kind not in POLICY_CLASSES:
+        raise ValueError(f"{path}: a {kind!r} policy; legible-il runs {sorted(POLICY_CLASSES)}")
+    module, name = POLICY_CLASSES[kind]
+    cls: type[PreTrainedPolicy] = getattr(importlib.import_module(module), name)
+    # strict: a checkpoint missing a weight must fail, not run with a fresh initialisation.
+    policy = cls.from_pretrained(path, strict=True)
     return policy.to(device).eval()
 
 
+def policy_actuation(policy: Any) -> Actuation:
+    """What the policy's action is: joint position targets (BC) or torques (SAC)."""
+    return Actuation(getattr(policy.config, "actuation", Actuation.POSITION))
+
+
+def robot_actuation(robot: Any) -> Actuation:
+    """What the robot's ``send_action`` takes, from its action feature names."""
+    torque = all(k.endswith(".effort") for k in robot.action_features)
+    return Actuation.TORQUE if torque else Actuation.POSITION
+
+
+def clip_command(command: np.ndarray, actuation: Actuation) -> np.ndarray:
+    """Into the joint limits (position) or the effort limits (torque)."""
+    if actuation is Actuation.TORQUE:
+        return np.clip(command, -EFFORT_LIMITS, EFFORT_LIMITS)
+    return np.clip(command, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
+
+
 def rollout(
-    policy: LegibleMLPPolicy,
+    policy: Any,
     robot: XArm6Sim,
     scene: Scene,
     max_seconds: float = 8.0,
     stop_at_goal: bool = True,
 ) -> Rollout:
-    """Reset the arm to home in ``scene`` and let ``policy`` drive it (told ``scene.viewpoint``)."""
+    """Reset the arm to home in ``scene`` and let ``policy`` drive it (told ``scene.viewpoint``).
+
+    The robot must take the policy's kind of action (``XArm6SimConfig(actuation=...)``).
+    """
+    actuation = policy_actuation(policy)
+    if robot_actuation(robot) is not actuation:
+        raise ValueError(
+            f"the policy outputs {actuation} commands but the robot takes "
+            f"{list(robot.action_features)}; connect it with actuation='{actuation}'"
+        )
     robot.reset()
     robot.set_scene(scene.goal, scene.distractor)
     policy.reset()
@@ -57,8 +115,8 @@ def rollout(
         values = observation_values(robot.get_observation(), info)
         batch = {k: torch.from_numpy(v).unsqueeze(0).to(device) for k, v in values.items()}
         q = policy.select_action(batch)[0].cpu().numpy().astype(float)
-        q = np.clip(q, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
-        robot.send_action({f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q, strict=True)})
+        q = clip_command(q, actuation)
+        robot.send_action(dict(zip(robot.action_features, q.tolist(), strict=True)))
         path.append(robot.sim.ee_pos)
         if reached is None and success(path[-1], scene.goal, radius):
             reached = step + 1

@@ -49,11 +49,11 @@ class RLTrainConfig:
     """Terms added to Eq. 1 (none by default: the paper's reward)."""
     hidden: tuple[int, ...] = (128, 128)
     """Hidden widths of the actor and of each critic."""
-    batch_size: int = 256
+    batch_size: int = 128
     """Transitions per gradient step."""
-    updates_per_step: float = 0.5
-    """Gradient steps per environment step (SAC's usual 1.0 doubles the cost of a run; 0.5
-    reaches the same success here, see the README)."""
+    updates_per_step: float = 0.25
+    """Gradient steps per environment step. SAC's usual 1.0 costs four times as much: on 2
+    shared cores the updates, not the physics, bound a run (benchmarks/bench_rl.py)."""
     learning_starts: int = 5000
     """Environment steps of uniform random actions before learning."""
     buffer_size: int = 200_000

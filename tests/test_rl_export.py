@@ -1,0 +1,93 @@
+"""The exported actor is SB3's deterministic SAC action, in safetensors, torques in N m."""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from legible_il.errors import UserError
+from legible_il.policies.rollout import load_policy
+from legible_il.rl.config import RLExportConfig, RLTrainConfig
+from legible_il.rl.export import export_policy, export_run
+from legible_il.rl.policy import LegibleSACPolicy
+from legible_il.rl.train import build_model, make_vec_env
+from legible_il.robots.xarm6 import EFFORT_LIMITS
+
+
+@pytest.fixture(scope="module")
+def model(tmp_path_factory):
+    cfg = RLTrainConfig(
+        output=tmp_path_factory.mktemp("m"), n_envs=2, hidden=(16, 8), learning_starts=100
+    )
+    env = make_vec_env(cfg, 0)
+    m = build_model(cfg, env)
+    m.learn(300)  # some updates, so the weights are not the initial ones
+    env.close()
+    return m
+
+
+def _batch(obs: np.ndarray) -> dict[str, torch.Tensor]:
+    o = torch.from_numpy(obs)
+    return {
+        "observation.state": o[:, :12],
+        "observation.ee_pos": o[:, 12:15],
+        "observation.goal": o[:, 15:18],
+        "observation.distractor": o[:, 18:21],
+        "observation.viewpoint": o[:, 21:24],
+    }
+
+
+def test_exported_actor_matches_sb3_deterministic_action(model, tmp_path):
+    folder = export_policy(model, tmp_path / "policy")
+    assert sorted(p.name for p in folder.iterdir()) == ["config.json", "model.safetensors"]
+    config = json.loads((folder / "config.json").read_text())
+    assert config["type"] == "legible_sac" and config["hidden"] == [16, 8]
+    policy = load_policy(str(folder))
+    assert isinstance(policy, LegibleSACPolicy)
+    obs = np.random.default_rng(0).normal(0, 0.5, (64, 24)).astype(np.float32)
+    expected, _ = model.predict(obs, deterministic=True)
+    torques = policy.select_action(_batch(obs)).numpy()
+    np.testing.assert_allclose(torques, expected * EFFORT_LIMITS, rtol=1e-5, atol=1e-4)
+    assert np.abs(expected).max() > 0.01  # a real, non-zero action was compared
+
+
+def test_fine_tuning_loss_is_zero_on_its_own_actions(model, tmp_path):
+    policy = load_policy(str(export_policy(model, tmp_path / "p")))
+    obs = np.random.default_rng(1).normal(0, 0.5, (8, 24)).astype(np.float32)
+    batch = _batch(obs)
+    batch["action"] = policy.select_action(batch)
+    loss, _ = policy.forward(batch)
+    assert float(loss.detach()) < 1e-10
+    batch["action"] = batch["action"] + 1.0
+    assert float(policy.forward(batch)[0].detach()) > 1e-4
+
+
+def test_export_run_picks_the_newest_checkpoint(model, tmp_path):
+    (tmp_path / "checkpoints").mkdir()
+    for step in (100, 300):
+        path = tmp_path / "checkpoints" / f"sac_{step:09d}.zip"
+        model.save(path)
+        path.with_suffix(".buffer.pkl").write_bytes(b"")
+    folder = export_run(RLExportConfig(run=tmp_path))
+    assert folder == tmp_path / "policy" and (folder / "model.safetensors").is_file()
+    with pytest.raises(UserError, match="no checkpoint there"):
+        export_run(RLExportConfig(run=tmp_path / "empty"))
+    (tmp_path / "bad.zip").write_text("not a zip")
+    with pytest.raises(UserError, match="not a SAC checkpoint"):
+        export_run(RLExportConfig(run=tmp_path, checkpoint=tmp_path / "bad.zip"))
+
+
+def test_cli_export_reports_a_missing_run_in_one_line(tmp_path):
+    out = subprocess.run(
+        [sys.executable, "-m", "legible_il.cli", "rl", "export", "--run", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={**os.environ, "MUJOCO_GL": "egl"},
+    )
+    assert out.returncode == 2
+    assert "no checkpoint there" in out.stderr and "Traceback" not in out.stderr

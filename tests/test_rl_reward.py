@@ -1,0 +1,96 @@
+"""The reward SAC learns from: Eq. 1 in the episode's viewpoint projection, plus shaping."""
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from legible_il.rl.config import RLTrainConfig, ShapingConfig
+from legible_il.rl.reward import ShapedReward
+from legible_il.rl.train import build_model, make_env, make_vec_env
+from legible_il.robots.simulation import Simulation, SimulationConfig
+from legible_il.robots.xarm6 import Actuation
+from legible_il.task.env import LegibleReachEnv
+from legible_il.task.reward import legibility_reward
+from legible_il.task.sampling import Scene
+from legible_il.task.viewpoint import Viewpoint
+
+GOAL = np.array([0.50, 0.12, 0.05])
+DISTRACTOR = np.array([0.45, -0.02, 0.05])
+
+
+def _eq1_from_obs(sim: Simulation, obs: np.ndarray, view: Viewpoint) -> float:
+    """Eq. 1 recomputed from a stored observation (flange rotation by forward kinematics).
+
+    MuJoCo's kinematics after mj_step are those at the start of the last 2 ms substep, so the
+    joints are taken back by one (semi-implicit Euler) substep: qpos - dt * qvel.
+    """
+    sim.data.qpos[:] = obs[:6] - sim.model.opt.timestep * obs[6:12]
+    mujoco.mj_forward(sim.model, sim.data)
+    return legibility_reward(obs[12:15], sim.ee_rot, obs[15:18], obs[18:21], view).reward
+
+
+def test_replay_buffer_rewards_are_eq1_in_the_episode_viewpoint_projection(tmp_path):
+    cfg = RLTrainConfig(output=tmp_path, n_envs=2, hidden=(8,), learning_starts=10_000)
+    env = make_vec_env(cfg, 3)
+    model = build_model(cfg, env)
+    model.learn(600)  # random torques only (before learning_starts), stored as SAC stores them
+    buf = model.replay_buffer
+    n = buf.pos
+    next_obs = buf.next_observations[:n].reshape(-1, 24)
+    rewards = buf.rewards[:n].reshape(-1)
+    sim = Simulation.build(SimulationConfig(actuation=Actuation.TORQUE))
+    views = {"top": Viewpoint.top(), "side": Viewpoint.side()}
+    seen, other_differs = set(), 0
+    for obs, r in zip(next_obs, rewards, strict=True):
+        name = min(views, key=lambda k: np.linalg.norm(views[k].encoding() - obs[21:24]))
+        seen.add(name)
+        assert r == pytest.approx(_eq1_from_obs(sim, obs, views[name]), abs=1e-4)
+        other = views["side" if name == "top" else "top"]
+        other_differs += abs(r - _eq1_from_obs(sim, obs, other)) > 1e-3
+    sim.close()
+    env.close()
+    assert seen == {"top", "side"}  # viewpoints drawn per episode, both trained on
+    assert other_differs > 0.9 * len(rewards)  # the projection changes the reward
+
+
+def test_shaping_adds_exactly_its_terms():
+    shaping = ShapingConfig(reach3d=2.0, success_bonus=5.0, action_cost=0.5)
+    plain = LegibleReachEnv(actuation="torque")
+    shaped = ShapedReward(LegibleReachEnv(actuation="torque"), shaping)
+    scene = Scene(GOAL, DISTRACTOR, Viewpoint.side())
+    plain.reset(options={"scene": scene})
+    shaped.reset(options={"scene": scene})
+    action = np.array([0.3, -0.2, 0.1, 0.0, 0.5, -0.4], np.float32)
+    for _ in range(5):
+        _, r0, *_ = plain.step(action)
+        _, r1, _, _, info = shaped.step(action)
+        d3 = np.linalg.norm(info["ee_pos"] - GOAL)
+        expected = r0 - 2.0 * d3 - 0.5 * float(np.mean(action.astype(float) ** 2))
+        assert r1 == pytest.approx(expected, abs=1e-9)
+        assert info["shaping"]["success_bonus"] == 0.0  # not at the goal yet
+    plain.close()
+    shaped.close()
+
+
+def test_success_bonus_on_the_step_that_reaches_the_goal():
+    env = ShapedReward(LegibleReachEnv(actuation="torque"), ShapingConfig(success_bonus=7.0))
+    env.reset(options={"scene": Scene(GOAL, DISTRACTOR, Viewpoint.top())})
+    base = env.unwrapped
+    assert isinstance(base, LegibleReachEnv)
+    # Put the goal where the flange is: the next step succeeds.
+    ee = base.sim.ee_pos
+    env.reset(options={"scene": Scene(ee, DISTRACTOR, Viewpoint.top())})
+    _, r, terminated, _, info = env.step(np.zeros(6, np.float32))
+    assert terminated and info["is_success"]
+    assert r == pytest.approx(info["reward_terms"].reward + 7.0)
+
+
+def test_no_shaping_passes_eq1_through(tmp_path: Path):
+    env = make_env(RLTrainConfig(output=tmp_path, viewpoints=("top",)))
+    env.reset(seed=1)
+    _, r, _, _, info = env.step(np.full(6, 0.2, np.float32))
+    assert r == info["reward_terms"].reward
+    assert all(v == 0.0 for v in info["shaping"].values())
+    env.close()

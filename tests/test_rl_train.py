@@ -1,0 +1,105 @@
+"""A short SAC run end to end: it completes, resumes where it stopped, repeats with its seed."""
+
+import csv
+import json
+from dataclasses import replace
+
+import pytest
+from safetensors.torch import load_file
+
+from legible_il.errors import UserError
+from legible_il.rl.config import RLTrainConfig, ShapingConfig
+from legible_il.rl.train import latest_checkpoint, train, update_schedule
+
+
+def tiny(output, **kw) -> RLTrainConfig:
+    base = RLTrainConfig(
+        output=output,
+        steps=600,
+        n_envs=2,
+        hidden=(16, 16),
+        batch_size=32,
+        learning_starts=200,
+        checkpoint_every=300,
+        log_every=200,
+        device="cpu",
+        progress=False,
+        shaping=ShapingConfig(reach3d=1.0, success_bonus=10.0),
+    )
+    return replace(base, **kw)
+
+
+def rows(path):
+    with path.open(newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_short_run_writes_its_outputs_and_resumes_from_its_checkpoint(tmp_path):
+    out = tmp_path / "run"
+    first = train(tiny(out))
+    assert first["steps"] == 600 and first["resumed_from"] == 0
+    for name in ("progress.csv", "episodes.csv", "learning_curve.png", "train_config.json"):
+        assert (out / name).is_file(), name
+    assert list((out / "tensorboard").glob("events.out.tfevents.*"))
+    assert (out / "policy" / "model.safetensors").is_file()
+    assert json.loads((out / "policy" / "config.json").read_text())["type"] == "legible_sac"
+    ckpt = latest_checkpoint(out)
+    assert ckpt is not None and ckpt.name == "sac_000000600.zip"
+    # Episodes of 180 steps, 2 envs: 600 steps (300 per env) finish one per env, at step 360.
+    eps = rows(out / "episodes.csv")
+    assert [int(r["step"]) for r in eps] == [360, 360] and {r["viewpoint"] for r in eps} <= {
+        "top",
+        "side",
+    }
+    assert [int(r["step"]) for r in rows(out / "progress.csv")] == [200, 400, 600]
+
+    second = train(tiny(out, steps=1000))
+    assert second["resumed_from"] == 600 and second["steps"] == 1000
+    steps = [int(r["step"]) for r in rows(out / "progress.csv")]
+    assert steps == [200, 400, 600, 800, 1000]  # the log continues, the step count too
+    assert latest_checkpoint(out).name == "sac_000001000.zip"  # type: ignore[union-attr]
+    # Only the two newest checkpoints (and their replay buffers) are kept.
+    assert len(list((out / "checkpoints").glob("*.zip"))) == 2
+    assert len(list((out / "checkpoints").glob("*.buffer.pkl"))) == 2
+
+
+def test_same_seed_same_weights_on_cpu(tmp_path):
+    a = train(tiny(tmp_path / "a", steps=500, checkpoint_every=1000))
+    b = train(tiny(tmp_path / "b", steps=500, checkpoint_every=1000))
+    c = train(tiny(tmp_path / "c", steps=500, checkpoint_every=1000, seed=1))
+    wa, wb, wc = (load_file(f"{r['policy']}/model.safetensors") for r in (a, b, c))
+    assert wa.keys() == wb.keys()
+    assert all((wa[k] == wb[k]).all() for k in wa)
+    assert any((wa[k] != wc[k]).any() for k in wa if k != "action_scale")
+    assert rows(tmp_path / "a" / "episodes.csv") == rows(tmp_path / "b" / "episodes.csv")
+
+
+def test_update_schedule():
+    assert update_schedule(4, 0.5) == (1, 2)
+    assert update_schedule(1, 0.5) == (2, 1)
+    assert update_schedule(1, 1.0) == (1, 1)
+    assert update_schedule(2, 0.25) == (2, 1)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"steps": 0}, "--steps 0"),
+        ({"n_envs": 0}, "--n-envs 0"),
+        ({"updates_per_step": 0.0}, "--updates-per-step"),
+        ({"viewpoints": ("front",)}, "unknown viewpoint 'front'"),
+        ({"viewpoints": ()}, "at least one viewpoint"),
+        ({"hidden": ()}, "--hidden"),
+        ({"gamma": 1.5}, "--gamma"),
+    ],
+)
+def test_bad_input(tmp_path, change, message):
+    with pytest.raises(UserError, match=message):
+        train(tiny(tmp_path / "x", **change))
+
+
+def test_output_with_checkpoints_refused_without_resume(tmp_path):
+    out = tmp_path / "run"
+    train(tiny(out, steps=300))
+    with pytest.raises(UserError, match="holds checkpoints"):
+        train(tiny(out, steps=600, resume=False))
