@@ -74,6 +74,10 @@ def test_export_run_picks_the_newest_checkpoint(model, tmp_path):
         path.with_suffix(".buffer.pkl").write_bytes(b"")
     folder = export_run(RLExportConfig(run=tmp_path))
     assert folder == tmp_path / "policy" and (folder / "model.safetensors").is_file()
+    # The run's torque scale (train_config.json) sets the exported action scale.
+    (tmp_path / "train_config.json").write_text(json.dumps({"torque_scale": 0.5}))
+    policy = load_policy(str(export_run(RLExportConfig(run=tmp_path, output=tmp_path / "half"))))
+    np.testing.assert_allclose(policy.action_scale.numpy(), 0.5 * EFFORT_LIMITS)
     with pytest.raises(UserError, match="no checkpoint there"):
         export_run(RLExportConfig(run=tmp_path / "empty"))
     (tmp_path / "bad.zip").write_text("not a zip")

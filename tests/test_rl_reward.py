@@ -94,3 +94,21 @@ def test_no_shaping_passes_eq1_through(tmp_path: Path):
     assert r == info["reward_terms"].reward
     assert all(v == 0.0 for v in info["shaping"].values())
     env.close()
+
+
+def test_torque_scale_commands_that_fraction_of_the_effort_limits(tmp_path: Path):
+    from legible_il.rl.reward import ScaledTorque
+
+    scene = Scene(GOAL, DISTRACTOR, Viewpoint.top())
+    full = LegibleReachEnv(actuation="torque")
+    scaled = make_env(RLTrainConfig(output=tmp_path, torque_scale=0.2))
+    assert isinstance(scaled.env, ScaledTorque)
+    full.reset(options={"scene": scene})
+    scaled.reset(options={"scene": scene})
+    a = np.array([0.5, -1.0, 0.25, 0.0, 1.0, -0.5], np.float32)
+    for _ in range(3):
+        full.step(0.2 * a)
+        scaled.step(a)
+    np.testing.assert_allclose(scaled.unwrapped.sim.qpos, full.sim.qpos, atol=1e-9)  # type: ignore[attr-defined]
+    full.close()
+    scaled.close()

@@ -98,8 +98,10 @@ def test_bad_input(tmp_path, change, message):
         train(tiny(tmp_path / "x", **change))
 
 
-def test_output_with_checkpoints_refused_without_resume(tmp_path):
+def test_output_with_checkpoints_refused_without_resume_or_with_other_settings(tmp_path):
     out = tmp_path / "run"
     train(tiny(out, steps=300))
     with pytest.raises(UserError, match="holds checkpoints"):
         train(tiny(out, steps=600, resume=False))
+    with pytest.raises(UserError, match="trained with shaping"):
+        train(tiny(out, steps=600, shaping=ShapingConfig()))

@@ -45,6 +45,9 @@ class RLTrainConfig:
     """Environments stepped together (in this process: stepping is cheap next to SAC updates)."""
     device: Literal["auto", "cpu", "cuda"] = "auto"
     """Where the networks train; auto takes a GPU when there is one."""
+    torque_scale: float = 1.0
+    """Torque of action 1.0 as a fraction of the xArm6's effort limits (the environment's
+    scale, 50 N m at the shoulder, when 1.0)."""
     shaping: ShapingConfig = field(default_factory=ShapingConfig)
     """Terms added to Eq. 1 (none by default: the paper's reward)."""
     hidden: tuple[int, ...] = (128, 128)

@@ -3,17 +3,21 @@ model.safetensors): what ``legible-il eval --policy`` loads, no pickles involved
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any
 
 from legible_il.errors import UserError
-from legible_il.rl.config import RLExportConfig, RLTrainConfig
+from legible_il.rl.config import RLExportConfig
 
 __all__ = ["export_policy", "export_run"]
 
 
-def export_policy(model: Any, folder: Path, cfg: RLTrainConfig | None = None) -> Path:
-    """Copy ``model.actor``'s deterministic path into a :class:`LegibleSACPolicy`; save it."""
+def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
+    """Copy ``model.actor``'s deterministic path into a :class:`LegibleSACPolicy`; save it.
+
+    ``torque_scale``: the run's (action 1.0 = that fraction of the effort limits).
+    """
     from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
     from legible_il.robots.xarm6 import EFFORT_LIMITS
 
@@ -21,8 +25,8 @@ def export_policy(model: Any, folder: Path, cfg: RLTrainConfig | None = None) ->
     hidden = tuple(int(m.out_features) for m in actor.latent_pi if hasattr(m, "out_features"))
     config = LegibleSACConfig(
         hidden=hidden,
-        action_scale=tuple(float(v) for v in EFFORT_LIMITS),
-        lr=cfg.lr if cfg is not None else 3e-4,
+        action_scale=tuple(float(v) * torque_scale for v in EFFORT_LIMITS),
+        lr=float(model.learning_rate) if isinstance(model.learning_rate, float) else 3e-4,
         device="cpu",
     )
     policy = LegibleSACPolicy(config)
@@ -48,4 +52,6 @@ def export_run(cfg: RLExportConfig) -> Path:
         model = SAC.load(ckpt, device="cpu")
     except Exception as err:  # not an SB3 SAC zip
         raise UserError(f"--checkpoint {ckpt}: not a SAC checkpoint ({err})") from None
-    return export_policy(model, cfg.output or cfg.run / "policy")
+    saved = cfg.run / "train_config.json"
+    scale = json.loads(saved.read_text()).get("torque_scale", 1.0) if saved.is_file() else 1.0
+    return export_policy(model, cfg.output or cfg.run / "policy", float(scale))

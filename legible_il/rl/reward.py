@@ -1,4 +1,5 @@
-"""The reward SAC optimises: Eq. 1 from the environment, plus optional shaping terms."""
+"""The reward SAC optimises: Eq. 1 from the environment, plus optional shaping terms; and the
+torque scale of its actions."""
 
 from __future__ import annotations
 
@@ -10,7 +11,18 @@ from numpy.typing import NDArray
 
 from legible_il.rl.config import ShapingConfig
 
-__all__ = ["ShapedReward"]
+__all__ = ["ScaledTorque", "ShapedReward"]
+
+
+class ScaledTorque(gym.ActionWrapper[NDArray[np.float32], NDArray[np.float32], Any]):
+    """Action 1.0 commands ``scale`` times the effort limits (the env clips to [-1, 1] first)."""
+
+    def __init__(self, env: gym.Env, scale: float) -> None:
+        super().__init__(env)
+        self.scale = scale
+
+    def action(self, action: NDArray[np.float32]) -> NDArray[np.float32]:
+        return np.clip(action, -1.0, 1.0) * np.float32(self.scale)
 
 
 class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, Any]):

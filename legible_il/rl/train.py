@@ -43,6 +43,8 @@ def _validate(cfg: RLTrainConfig) -> None:
         raise UserError(f"--updates-per-step {cfg.updates_per_step}: it must be > 0")
     if not (cfg.lr > 0 and math.isfinite(cfg.lr)):
         raise UserError(f"--lr {cfg.lr}: it must be a positive number")
+    if not 0 < cfg.torque_scale <= 1:
+        raise UserError(f"--torque-scale {cfg.torque_scale}: it must be in (0, 1]")
     if not 0 < cfg.gamma <= 1:
         raise UserError(f"--gamma {cfg.gamma}: it must be in (0, 1]")
     if not cfg.hidden or min(cfg.hidden) < 1:
@@ -60,12 +62,15 @@ def _validate(cfg: RLTrainConfig) -> None:
 
 def make_env(cfg: RLTrainConfig) -> Any:
     """One training environment: LegibleReach in torque mode, reward Eq. 1 plus shaping."""
-    from legible_il.rl.reward import ShapedReward
+    from legible_il.rl.reward import ScaledTorque, ShapedReward
     from legible_il.task.env import LegibleReachEnv
 
     env = LegibleReachEnv(
         actuation="torque", viewpoints=cfg.viewpoints, episode_seconds=cfg.episode_seconds
     )
+    if cfg.torque_scale != 1.0:
+        env = ScaledTorque(env, cfg.torque_scale)
+    # Outermost, so the action cost sees the policy's own action in [-1, 1].
     return ShapedReward(env, cfg.shaping)
 
 
@@ -155,6 +160,7 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
             f"--output {out} holds checkpoints; resume there (the default) or choose a new folder"
         )
     if ckpt is not None:
+        _check_same_run(cfg, saved)
         model = SAC.load(ckpt, device=cfg.device)
         start = int(model.num_timesteps)
         # Fresh scenes after a resume: the envs are re-seeded from where training stopped.
@@ -176,7 +182,7 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
         log.save_checkpoint()
     wall = time.perf_counter() - t0
     env.close()
-    policy_dir = export_policy(model, out / "policy", cfg)
+    policy_dir = export_policy(model, out / "policy", cfg.torque_scale)
     curve = plot_learning_curve(out / "episodes.csv", out / "learning_curve.png")
     return {
         "output": str(out),
@@ -187,6 +193,24 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
         "steps_per_s": round((model.num_timesteps - start) / wall, 1) if wall > 0 else None,
         **curve,
     }
+
+
+RESUMABLE_CHANGES = ("steps", "device", "progress", "resume", "log_every", "checkpoint_every")
+"""Settings a resumed run may change; any other would silently mix two experiments."""
+
+
+def _check_same_run(cfg: RLTrainConfig, saved: Path) -> None:
+    if not saved.is_file():
+        return
+    before = json.loads(saved.read_text())
+    now = _jsonable(asdict(cfg))
+    changed = [k for k in now if k not in RESUMABLE_CHANGES and before.get(k) != now[k]]
+    if changed:
+        k = changed[0]
+        raise UserError(
+            f"--output {cfg.output} was trained with {k} = {before.get(k)!r} ({saved}), not "
+            f"{now[k]!r}; resume with the same settings or choose a new folder"
+        )
 
 
 def _jsonable(value: Any) -> Any:
