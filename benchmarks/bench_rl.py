@@ -1,6 +1,6 @@
 """SAC training throughput with 1 and with K environments, measured side by side in one run.
 
-    uv run python benchmarks/bench_rl.py [--n-envs 4] [--steps 3000] [--updates-per-step 0.5]
+    uv run python benchmarks/bench_rl.py [--n-envs 4] [--steps 3000] [--updates-per-step 0.25]
 
 For each environment count: environment steps per second of sampling alone (random torques
 through the vectorised env) and of training (SAC with the settings of ``legible-il rl train``,
@@ -20,18 +20,20 @@ from pathlib import Path
 
 
 def main() -> None:
+    from legible_il.rl.config import RLTrainConfig
+
+    defaults = RLTrainConfig(output=Path("."))  # the settings of `legible-il rl train`
     parser = argparse.ArgumentParser(description="SAC training steps/s with 1 and K envs")
-    parser.add_argument("--n-envs", type=int, default=4)
+    parser.add_argument("--n-envs", type=int, default=defaults.n_envs)
     parser.add_argument("--steps", type=int, default=3000)
-    parser.add_argument("--updates-per-step", type=float, default=0.5)
-    parser.add_argument("--hidden", type=int, nargs="+", default=[128, 128])
-    parser.add_argument("--batch-size", type=int, default=256)
+    parser.add_argument("--updates-per-step", type=float, default=defaults.updates_per_step)
+    parser.add_argument("--hidden", type=int, nargs="+", default=list(defaults.hidden))
+    parser.add_argument("--batch-size", type=int, default=defaults.batch_size)
     args = parser.parse_args()
 
     import numpy as np
     import torch
 
-    from legible_il.rl.config import RLTrainConfig
     from legible_il.rl.train import build_model, make_vec_env
 
     torch.set_num_threads(1)
