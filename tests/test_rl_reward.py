@@ -56,7 +56,7 @@ def test_replay_buffer_rewards_are_eq1_in_the_episode_viewpoint_projection(tmp_p
 
 
 def test_shaping_adds_exactly_its_terms():
-    shaping = ShapingConfig(reach3d=2.0, success_bonus=5.0, action_cost=0.5)
+    shaping = ShapingConfig(reach3d=2.0, success_bonus=5.0, action_cost=0.5, precision=3.0)
     plain = LegibleReachEnv(actuation="torque")
     shaped = ShapedReward(LegibleReachEnv(actuation="torque"), shaping)
     scene = Scene(GOAL, DISTRACTOR, Viewpoint.side())
@@ -68,6 +68,7 @@ def test_shaping_adds_exactly_its_terms():
         _, r1, _, _, info = shaped.step(action)
         d3 = np.linalg.norm(info["ee_pos"] - GOAL)
         expected = r0 - 2.0 * d3 - 0.5 * float(np.mean(action.astype(float) ** 2))
+        expected -= 3.0 * (1 - np.exp(-d3 / 0.02))
         assert r1 == pytest.approx(expected, abs=1e-9)
         assert info["shaping"]["success_bonus"] == 0.0  # not at the goal yet
     plain.close()

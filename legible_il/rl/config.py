@@ -24,6 +24,10 @@ class ShapingConfig:
     """Weight of the 3D distance to the goal, per metre (a penalty)."""
     success_bonus: float = 0.0
     """Reward on the step that reaches the goal (3 cm in 3D), which ends the episode."""
+    precision: float = 0.0
+    """Weight of the penalty 1 - exp(-d3 / 2 cm), d3 the 3D goal distance: a pull over the
+    last centimetres, where the linear reach term is weak. A penalty, not a reward, so that
+    hovering near the goal never pays more than reaching it (which ends the episode)."""
     action_cost: float = 0.0
     """Weight of the mean squared normalised torque (smoothness), per step."""
 

@@ -11,7 +11,10 @@ from numpy.typing import NDArray
 
 from legible_il.rl.config import ShapingConfig
 
-__all__ = ["ScaledTorque", "ShapedReward"]
+__all__ = ["PRECISION_SCALE", "ScaledTorque", "ShapedReward"]
+
+PRECISION_SCALE = 0.02
+"""Length scale of the precision term, m."""
 
 
 class ScaledTorque(gym.ActionWrapper[NDArray[np.float32], NDArray[np.float32], Any]):
@@ -41,9 +44,12 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
     ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
         obs, reward, terminated, truncated, info = self.env.step(action)
         s = self.shaping
-        extra = {"reach3d": 0.0, "success_bonus": 0.0, "action_cost": 0.0}
+        extra = {"reach3d": 0.0, "success_bonus": 0.0, "action_cost": 0.0, "precision": 0.0}
+        d3 = float(np.linalg.norm(info["ee_pos"] - info["goal"]))
         if s.reach3d:
-            extra["reach3d"] = -s.reach3d * float(np.linalg.norm(info["ee_pos"] - info["goal"]))
+            extra["reach3d"] = -s.reach3d * d3
+        if s.precision:
+            extra["precision"] = -s.precision * (1.0 - float(np.exp(-d3 / PRECISION_SCALE)))
         if s.success_bonus and info["is_success"]:
             extra["success_bonus"] = s.success_bonus
         if s.action_cost:
