@@ -24,6 +24,7 @@ from legible_il.hub.policy import PolicyPullConfig, PolicyPushConfig
 from legible_il.policies.deploy import RolloutConfig
 from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
+from legible_il.rl.config import RLCommand, RLTrainConfig
 from legible_il.teleop.panel import RecordConfig
 
 __all__ = ["main"]
@@ -135,6 +136,17 @@ PolicyCommand = (
     ]
 )
 
+
+def _rl(cfg: RLCommand) -> dict[str, Any]:
+    if isinstance(cfg.command, RLTrainConfig):
+        from legible_il.rl.train import train as rl_train
+
+        return rl_train(cfg.command)
+    from legible_il.rl.export import export_run
+
+    return {"policy": str(export_run(cfg.command))}
+
+
 Command = (
     Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
     | Annotated[ScoreConfig, tyro.conf.subcommand("score", description=ScoreConfig.__doc__)]
@@ -150,6 +162,7 @@ Command = (
         tyro.conf.subcommand("dataset", description="Datasets: push, pull, info, validate."),
     ]
     | Annotated[PolicyCommand, tyro.conf.subcommand("policy", description="Policies: push, pull.")]
+    | Annotated[RLCommand, tyro.conf.subcommand("rl", description=RLCommand.__doc__)]
 )
 
 _RUNNERS = {
@@ -166,6 +179,7 @@ _RUNNERS = {
     ValidateConfig: _dataset_validate,
     PolicyPushConfig: _policy_push,
     PolicyPullConfig: _policy_pull,
+    RLCommand: _rl,
 }
 
 

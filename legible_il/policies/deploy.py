@@ -208,7 +208,8 @@ def _make_robot(cfg: RolloutConfig, make_api: Callable[[str], Any] | None) -> An
     if cfg.robot == "sim":
         from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 
-        return XArm6Sim(XArm6SimConfig(seed=cfg.seed))
+        # Joint targets for a BC policy, torques for an RL one (the simulation takes both).
+        return XArm6Sim(XArm6SimConfig(seed=cfg.seed, actuation=policy_actuation(cfg.policy)))
     import math
 
     from legible_il.robots.real import XArm6Real, XArm6RealConfig
