@@ -22,6 +22,7 @@ that differ (sending, homing, starting an episode) ask it.
 
 from __future__ import annotations
 
+import gc
 import ipaddress
 import math
 import re
@@ -240,6 +241,10 @@ class Panel:
         # Python threads hand over the interpreter every 5 ms by default; the control loop
         # should not wait that long behind the display thread.
         sys.setswitchinterval(_SWITCH_INTERVAL_S)
+        # Everything built so far lives as long as the panel: out of the collector's sight, a
+        # full collection (which stops every thread) takes milliseconds instead of 100 ms.
+        gc.collect()
+        gc.freeze()
         self._thread = threading.Thread(target=self._run, name="legible-il-panel", daemon=True)
         self._thread.start()
         self._display = threading.Thread(
