@@ -23,7 +23,15 @@ from lerobot.optim.optimizers import AdamConfig
 from lerobot.policies.pretrained import PreTrainedPolicy
 from torch import Tensor, nn
 
-__all__ = ["INPUT_KEYS", "POLICY_TYPE", "LegibleMLPConfig", "LegibleMLPPolicy"]
+__all__ = [
+    "INPUT_KEYS",
+    "POLICY_TYPE",
+    "FramePolicyPresets",
+    "LegibleMLPConfig",
+    "LegibleMLPPolicy",
+    "default_input_features",
+    "default_output_features",
+]
 
 POLICY_TYPE = "legible_mlp"
 INPUT_KEYS = (
@@ -40,28 +48,29 @@ RELATIVE_SIZE = 6
 """goal - ee and distractor - ee, appended to the inputs."""
 
 
-@PreTrainedConfig.register_subclass(POLICY_TYPE)
-@dataclass
-class LegibleMLPConfig(PreTrainedConfig):
-    """The behaviour-cloning MLP."""
+def default_input_features() -> dict[str, PolicyFeature]:
+    """The recorder's observation features, as every legible-il policy reads them."""
+    return {
+        "observation.state": PolicyFeature(FeatureType.STATE, (12,)),
+        "observation.ee_pos": PolicyFeature(FeatureType.STATE, (3,)),
+        "observation.goal": PolicyFeature(FeatureType.ENV, (3,)),
+        "observation.distractor": PolicyFeature(FeatureType.ENV, (3,)),
+        "observation.viewpoint": PolicyFeature(FeatureType.ENV, (3,)),
+    }
 
-    hidden: tuple[int, ...] = (256, 256)
-    """Widths of the hidden layers."""
-    lr: float = 1e-3
-    """Adam learning rate."""
-    input_features: dict[str, PolicyFeature] | None = field(
-        default_factory=lambda: {
-            "observation.state": PolicyFeature(FeatureType.STATE, (12,)),
-            "observation.ee_pos": PolicyFeature(FeatureType.STATE, (3,)),
-            "observation.goal": PolicyFeature(FeatureType.ENV, (3,)),
-            "observation.distractor": PolicyFeature(FeatureType.ENV, (3,)),
-            "observation.viewpoint": PolicyFeature(FeatureType.ENV, (3,)),
-        }
-    )
-    output_features: dict[str, PolicyFeature] | None = field(
-        default_factory=lambda: {ACTION_KEY: PolicyFeature(FeatureType.ACTION, (JOINTS,))}
-    )
-    push_to_hub: bool = False  # a local training run; the Hub is opt-in
+
+def default_output_features() -> dict[str, PolicyFeature]:
+    """One action of the six joints (position targets or torques)."""
+    return {ACTION_KEY: PolicyFeature(FeatureType.ACTION, (JOINTS,))}
+
+
+class FramePolicyPresets:
+    """What LeRobot asks of the config of a policy that reads one frame at a time and trains
+    with plain Adam at ``lr`` (both legible-il policies; mixed in before PreTrainedConfig)."""
+
+    lr: float
+    input_features: dict[str, PolicyFeature] | None
+    output_features: dict[str, PolicyFeature] | None
 
     @property
     def observation_delta_indices(self) -> None:
@@ -84,7 +93,24 @@ class LegibleMLPConfig(PreTrainedConfig):
     def validate_features(self) -> None:
         missing = [k for k in INPUT_KEYS if k not in (self.input_features or {})]
         if missing or ACTION_KEY not in (self.output_features or {}):
-            raise ValueError(f"legible_mlp needs input features {missing} and '{ACTION_KEY}'")
+            name = getattr(self, "type", type(self).__name__)
+            raise ValueError(f"{name} needs input features {missing} and '{ACTION_KEY}'")
+
+
+@PreTrainedConfig.register_subclass(POLICY_TYPE)
+@dataclass
+class LegibleMLPConfig(FramePolicyPresets, PreTrainedConfig):
+    """The behaviour-cloning MLP."""
+
+    hidden: tuple[int, ...] = (256, 256)
+    """Widths of the hidden layers."""
+    lr: float = 1e-3
+    """Adam learning rate."""
+    input_features: dict[str, PolicyFeature] | None = field(default_factory=default_input_features)
+    output_features: dict[str, PolicyFeature] | None = field(
+        default_factory=default_output_features
+    )
+    push_to_hub: bool = False  # a local training run; the Hub is opt-in
 
     @property
     def raw_input_size(self) -> int:

@@ -13,12 +13,16 @@ from typing import Any
 
 import torch
 from lerobot.configs.policies import PreTrainedConfig
-from lerobot.configs.types import FeatureType, PolicyFeature
-from lerobot.optim.optimizers import AdamConfig
+from lerobot.configs.types import PolicyFeature
 from lerobot.policies.pretrained import PreTrainedPolicy
 from torch import Tensor, nn
 
-from legible_il.policies.mlp import INPUT_KEYS
+from legible_il.policies.mlp import (
+    INPUT_KEYS,
+    FramePolicyPresets,
+    default_input_features,
+    default_output_features,
+)
 
 __all__ = ["POLICY_TYPE", "LegibleSACConfig", "LegibleSACPolicy"]
 
@@ -31,7 +35,7 @@ EFFORT_LIMITS = (50.0, 50.0, 32.0, 32.0, 32.0, 20.0)
 
 @PreTrainedConfig.register_subclass(POLICY_TYPE)
 @dataclass
-class LegibleSACConfig(PreTrainedConfig):
+class LegibleSACConfig(FramePolicyPresets, PreTrainedConfig):
     """The SAC actor: an MLP from the observation to the mean action, squashed by tanh."""
 
     hidden: tuple[int, ...] = (128, 128)
@@ -42,42 +46,14 @@ class LegibleSACConfig(PreTrainedConfig):
     """How the robot must be driven for this policy's action."""
     lr: float = 3e-4
     """Adam learning rate, for fine-tuning through forward()."""
-    input_features: dict[str, PolicyFeature] | None = field(
-        default_factory=lambda: {
-            "observation.state": PolicyFeature(FeatureType.STATE, (12,)),
-            "observation.ee_pos": PolicyFeature(FeatureType.STATE, (3,)),
-            "observation.goal": PolicyFeature(FeatureType.ENV, (3,)),
-            "observation.distractor": PolicyFeature(FeatureType.ENV, (3,)),
-            "observation.viewpoint": PolicyFeature(FeatureType.ENV, (3,)),
-        }
-    )
+    input_features: dict[str, PolicyFeature] | None = field(default_factory=default_input_features)
     output_features: dict[str, PolicyFeature] | None = field(
-        default_factory=lambda: {ACTION_KEY: PolicyFeature(FeatureType.ACTION, (JOINTS,))}
+        default_factory=default_output_features
     )
     push_to_hub: bool = False  # a local training run; the Hub is opt-in
 
-    @property
-    def observation_delta_indices(self) -> None:
-        return None
-
-    @property
-    def action_delta_indices(self) -> None:
-        return None
-
-    @property
-    def reward_delta_indices(self) -> None:
-        return None
-
-    def get_optimizer_preset(self) -> AdamConfig:
-        return AdamConfig(lr=self.lr)
-
-    def get_scheduler_preset(self) -> None:
-        return None
-
     def validate_features(self) -> None:
-        missing = [k for k in INPUT_KEYS if k not in (self.input_features or {})]
-        if missing or ACTION_KEY not in (self.output_features or {}):
-            raise ValueError(f"legible_sac needs input features {missing} and '{ACTION_KEY}'")
+        super().validate_features()
         if len(self.action_scale) != JOINTS:
             raise ValueError(f"action_scale must have {JOINTS} values, got {self.action_scale}")
 
