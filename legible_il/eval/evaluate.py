@@ -163,10 +163,9 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
 
 
 def _load_policy(path: str) -> Any:
-    from legible_il.policies.rollout import POLICY_CLASSES
+    from legible_il.policies.kinds import POLICY_CLASSES, policy_folder
 
-    root = Path(path)
-    folder = root / "policy" if (root / "policy" / "config.json").is_file() else root
+    folder = policy_folder(path)
     config = folder / "config.json"
     if not config.is_file():
         raise UserError(

@@ -67,10 +67,11 @@ class PolicyPullConfig:
 
 def find_policy_files(run: Path) -> tuple[Path, Path, Path | None]:
     """(run folder, policy folder, latest eval.json or None) of a run or a policy folder."""
+    from legible_il.policies.kinds import policy_folder
     from legible_il.policies.mlp import POLICY_TYPE
 
     run = Path(run)
-    policy = run / "policy" if (run / "policy" / "config.json").is_file() else run
+    policy = policy_folder(run)
     if policy == run and (run.parent / "train_summary.json").is_file():
         run = run.parent  # given the policy/ folder of a run
     config = policy / "config.json"

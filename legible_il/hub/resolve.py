@@ -10,7 +10,9 @@ without asking the Hub.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from legible_il.errors import UserError
 
@@ -23,6 +25,24 @@ def _offline() -> bool:
     return bool(constants.HF_HUB_OFFLINE)
 
 
+def _pull_on_demand(kind: str, repo_id: str, target: Path, pull: Callable[[], Any]) -> Path:
+    """``target`` after pulling ``repo_id`` into it (or, offline, an earlier pull there)."""
+    from legible_il.hub.transfer import read_provenance
+
+    if _offline():
+        if (read_provenance(target) or {}).get("repo_id") == repo_id:
+            return target
+        raise UserError(
+            f"{kind} {repo_id}: HF_HUB_OFFLINE is set and it was never pulled (no {target}); "
+            f"pull it online first (legible-il {kind} pull) or give a local folder"
+        )
+    try:
+        pull()
+    except UserError as err:
+        raise UserError(f"{repo_id} is no local folder, and as a Hub repo id: {err}") from None
+    return target
+
+
 def resolve_dataset(
     path_or_repo_id: str | Path, *, revision: str | None = None, progress: bool = True
 ) -> Path:
@@ -33,26 +53,21 @@ def resolve_dataset(
     LeRobot's newest compatible version tag). Raises UserError (missing repo, private without
     a token, network, offline without an earlier pull).
     """
-    from legible_il.hub.transfer import is_repo_id, lerobot_home, read_provenance
+    from legible_il.hub.transfer import is_repo_id, lerobot_home
 
     value = str(path_or_repo_id)
     if Path(value).exists() or not is_repo_id(value):
         return Path(value)
-    target = lerobot_home() / value
-    if _offline():
-        if (read_provenance(target) or {}).get("repo_id") == value:
-            return target
-        raise UserError(
-            f"dataset {value}: HF_HUB_OFFLINE is set and it was never pulled (no {target}); "
-            "pull it online first (legible-il dataset pull) or give a local folder"
-        )
     from legible_il.hub.dataset import DatasetPullConfig, pull_dataset
 
-    try:
-        pull_dataset(DatasetPullConfig(repo_id=value, revision=revision, progress=progress))
-    except UserError as err:
-        raise UserError(f"{value} is no local folder, and as a Hub repo id: {err}") from None
-    return target
+    return _pull_on_demand(
+        "dataset",
+        value,
+        lerobot_home() / value,
+        lambda: pull_dataset(
+            DatasetPullConfig(repo_id=value, revision=revision, progress=progress)
+        ),
+    )
 
 
 def resolve_policy(
@@ -65,24 +80,17 @@ def resolve_policy(
     wrong with it); a Hub repo id is pulled (``revision``: branch, tag or commit, default
     main). Raises UserError.
     """
-    from legible_il.hub.transfer import is_repo_id, lerobot_home, read_provenance
+    from legible_il.hub.transfer import is_repo_id, lerobot_home
+    from legible_il.policies.kinds import policy_folder
 
     value = str(path_or_repo_id)
-    local = Path(value)
-    if local.exists() or not is_repo_id(value):
-        return local / "policy" if (local / "policy" / "config.json").is_file() else local
-    target = lerobot_home() / "policies" / value
-    if _offline():
-        if (read_provenance(target) or {}).get("repo_id") == value:
-            return target
-        raise UserError(
-            f"policy {value}: HF_HUB_OFFLINE is set and it was never pulled (no {target}); "
-            "pull it online first (legible-il policy pull) or give a local folder"
-        )
+    if Path(value).exists() or not is_repo_id(value):
+        return policy_folder(value)
     from legible_il.hub.policy import PolicyPullConfig, pull_policy
 
-    try:
-        pull_policy(PolicyPullConfig(repo_id=value, revision=revision, progress=progress))
-    except UserError as err:
-        raise UserError(f"{value} is no local folder, and as a Hub repo id: {err}") from None
-    return target
+    return _pull_on_demand(
+        "policy",
+        value,
+        lerobot_home() / "policies" / value,
+        lambda: pull_policy(PolicyPullConfig(repo_id=value, revision=revision, progress=progress)),
+    )

@@ -18,6 +18,7 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.robots.robot import Robot
 
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
+from legible_il.policies.kinds import POLICY_CLASSES
 from legible_il.robots.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, Actuation
 from legible_il.task.reward import success
 from legible_il.task.sampling import Scene, TaskConfig
@@ -32,12 +33,6 @@ __all__ = [
     "robot_actuation",
     "rollout",
 ]
-
-POLICY_CLASSES = {
-    "legible_mlp": ("legible_il.policies.mlp", "LegibleMLPPolicy"),
-    "legible_sac": ("legible_il.rl.policy", "LegibleSACPolicy"),
-}
-"""The saved config's ``type`` -> (module, class): behaviour cloning and the SAC actor."""
 
 
 @dataclass(frozen=True)
