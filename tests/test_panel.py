@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import socket
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, cast
@@ -278,15 +279,30 @@ def test_one_operator_disconnect_discards_and_out_of_reach_is_clamped(
     assert panel.wait_until(lambda: not panel.recorder.recording, TIMEOUT)
     assert panel.wait_until(lambda: "disconnected" in panel.message, TIMEOUT)
     assert panel.driver == watcher
-    ticks = panel.tick_count
-    assert panel.wait_until(lambda: panel.tick_count >= ticks + 10, TIMEOUT)  # it settles
+    # It was moving when the tab closed, so it settles onto the pose it had then (the
+    # servos take a few ticks, more when the machine is loaded) and then stays there.
+    hold = panel.sim.qpos
+    assert settled(panel)
     q0 = panel.sim.qpos
+    np.testing.assert_allclose(q0, hold, atol=0.05)
     ticks = panel.tick_count
-    assert panel.wait_until(lambda: panel.tick_count >= ticks + 10, TIMEOUT)
+    assert panel.wait_until(lambda: panel.tick_count >= ticks + 30, TIMEOUT)
     np.testing.assert_allclose(panel.sim.qpos, q0, atol=1e-3)
     assert panel.recorder.num_episodes == 0 and panel.saves_issued == 0
     assert not panel.recorder.root.exists()  # nothing was ever saved, nothing was written
     watcher_page.close()
+
+
+def settled(panel: Panel, ticks: int = 10, tol: float = 2e-4) -> bool:
+    """Wait until the arm moves less than ``tol`` (rad, per joint) over ``ticks`` ticks."""
+    deadline = time.monotonic() + TIMEOUT
+    while time.monotonic() < deadline:
+        q, start = panel.sim.qpos, panel.tick_count
+        if not panel.wait_until(lambda: panel.tick_count >= start + ticks, TIMEOUT):
+            return False
+        if np.max(np.abs(panel.sim.qpos - q)) < tol:
+            return True
+    return False
 
 
 def project(camera: viser.CameraHandle, point: Any) -> np.ndarray:
