@@ -120,7 +120,7 @@ def test_pull_refuses_a_repo_that_holds_no_legible_il_policy(hub, tmp_path):
         path_in_repo="config.json",
         repo_id="alice/act",
     )
-    with pytest.raises(UserError, match="holds no legible-il 'legible_mlp' policy"):
+    with pytest.raises(UserError, match="holds no legible-il policy"):
         pull_policy(PolicyPullConfig(repo_id="alice/act", output=tmp_path / "a", progress=False))
     assert not (tmp_path / "a").exists()
     with pytest.raises(UserError, match="alice/none: not found"):
@@ -131,3 +131,62 @@ def test_push_refuses_a_folder_without_a_policy(hub, tmp_path):
     with pytest.raises(UserError, match=r"no config.json and model.safetensors"):
         push_policy(PolicyPushConfig(run=tmp_path, repo_id="alice/empty", progress=False))
     assert hub.repo("model", "alice/empty") is None
+
+
+def test_a_sac_run_pushes_with_its_own_card_and_pulls_into_eval(hub, tmp_path):
+    """``legible_sac`` (``legible-il rl train``) goes to the Hub like a BC policy: its run's
+    small files beside it (never the pickled checkpoints), a card that says SAC, the reward
+    and the torque actuation, and ``eval --policy REPO_ID`` drives it in torque mode."""
+    from legible_il.eval.evaluate import EvalConfig, evaluate
+    from legible_il.rl.config import RLTrainConfig, ShapingConfig
+    from legible_il.rl.train import train
+
+    run = tmp_path / "sac"
+    train(
+        RLTrainConfig(
+            output=run,
+            steps=400,
+            n_envs=2,
+            hidden=(16, 16),
+            batch_size=32,
+            learning_starts=200,
+            checkpoint_every=400,
+            log_every=200,
+            device="cpu",
+            progress=False,
+            shaping=ShapingConfig(reach3d=1.0, success_bonus=10.0),
+        )
+    )
+    sent = push_policy(PolicyPushConfig(run=run / "policy", repo_id="alice/sac", progress=False))
+    stored = hub.files_at("model", "alice/sac")
+    assert set(sent["files"]) <= set(stored) and not any(".zip" in n or ".pkl" in n for n in stored)
+    assert sent["files"] == [
+        "README.md",
+        "config.json",
+        "learning_curve.png",
+        "model.safetensors",
+        "progress.csv",
+        "train_config.json",
+    ]
+    card = stored["README.md"].decode()
+    assert "# legible_sac:" in card and "- legible_sac" in card
+    assert "shaping terms added: reach3d 1, success_bonus 10" in card
+    assert "**Steps:** 400 (2 environments" in card and "joint torques in N m" in card
+
+    got = pull_policy(PolicyPullConfig(repo_id="alice/sac", output=tmp_path / "p", progress=False))
+    assert got["commit"] == sent["commit"]
+    assert (tmp_path / "p" / "model.safetensors").read_bytes() == (
+        run / "policy" / "model.safetensors"
+    ).read_bytes()
+    result = evaluate(
+        EvalConfig(
+            policy="alice/sac",
+            output=tmp_path / "ev",
+            viewpoints=("side",),
+            episodes=1,
+            max_seconds=0.5,
+            progress=False,
+        )
+    )
+    assert result["source"] == {"kind": "policy", "path": "alice/sac"}
+    assert result["conditions"][0]["n"] == 1

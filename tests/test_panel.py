@@ -298,7 +298,7 @@ def settled(panel: Panel, ticks: int = 10, tol: float = 2e-4) -> bool:
     deadline = time.monotonic() + TIMEOUT
     while time.monotonic() < deadline:
         q, start = panel.sim.qpos, panel.tick_count
-        if not panel.wait_until(lambda: panel.tick_count >= start + ticks, TIMEOUT):
+        if not panel.wait_until(lambda s=start: panel.tick_count >= s + ticks, TIMEOUT):
             return False
         if np.max(np.abs(panel.sim.qpos - q)) < tol:
             return True

@@ -1,9 +1,12 @@
-"""``legible-il policy push`` and ``pull``: a trained ``legible_mlp`` to and from the Hub.
+"""``legible-il policy push`` and ``pull``: a trained policy to and from the Hub.
 
-The repo takes LeRobot's policy layout (``config.json`` + ``model.safetensors`` at its root,
-so ``LegibleMLPPolicy.from_pretrained(repo_id)`` loads it too), the run's
-``train_summary.json``, ``train_log.jsonl`` and ``loss.png``, the latest ``eval.json`` found
-beside the run, and a model card with the training dataset, the steps and that evaluation.
+Either kind legible-il trains: a behaviour-cloning ``legible_mlp`` (``legible-il train``) or
+the SAC actor ``legible_sac`` (``legible-il rl train``). The repo takes LeRobot's policy
+layout (``config.json`` + ``model.safetensors`` at its root, so the policy class's
+``from_pretrained(repo_id)`` loads it too), the run's small files (BC: ``train_summary.json``,
+``train_log.jsonl``, ``loss.png``; RL: ``train_config.json``, ``progress.csv``,
+``learning_curve.png``), the latest ``eval.json`` found beside the run, and a model card with
+what it was trained on, the steps and that evaluation.
 LeRobot's own ``push_model_to_hub`` needs a LeRobot ``TrainPipelineConfig``, which
 ``legible-il train`` does not use, so the upload is one ``HfApi.upload_folder`` commit.
 """
@@ -27,19 +30,25 @@ __all__ = [
     "PolicyPushConfig",
     "find_policy_files",
     "model_card",
+    "policy_kind",
     "pull_policy",
     "push_policy",
 ]
 
-_RUN_FILES = ("train_summary.json", "train_log.jsonl", "loss.png")
+_RUN_FILES = {
+    "legible_mlp": ("train_summary.json", "train_log.jsonl", "loss.png"),
+    "legible_sac": ("train_config.json", "progress.csv", "learning_curve.png"),
+}
+"""The small files of a run, per policy kind, pushed beside the policy (never checkpoints)."""
+_RUN_MARKERS = ("train_summary.json", "train_config.json")
 
 
 @dataclass(frozen=True)
 class PolicyPushConfig:
-    """Push a trained policy (a legible-il train run) to the Hugging Face Hub."""
+    """Push a trained policy (a legible-il train or rl train run) to the Hugging Face Hub."""
 
     run: Annotated[Path, tyro.conf.Positional]
-    """Run folder of legible-il train (or its policy/ folder)."""
+    """Run folder of legible-il train or rl train (or its policy/ folder)."""
     repo_id: Annotated[str, tyro.conf.Positional]
     """Hub repo id, ``user/name`` (a model repo)."""
     private: bool = False
@@ -65,27 +74,41 @@ class PolicyPullConfig:
     """Show download progress bars."""
 
 
+def _kinds() -> str:
+    from legible_il.policies.kinds import POLICY_CLASSES
+
+    return " or ".join(repr(k) for k in POLICY_CLASSES)
+
+
+def policy_kind(policy: Path) -> str:
+    """The ``type`` of the legible-il policy in ``policy`` (its config.json)."""
+    from legible_il.policies.kinds import POLICY_CLASSES
+
+    config = policy / "config.json"
+    try:
+        kind = json.loads(config.read_text()).get("type")
+    except json.JSONDecodeError as err:
+        raise UserError(f"{config} is not valid JSON ({err})") from None
+    if kind not in POLICY_CLASSES:
+        raise UserError(f"{config}: a {kind!r} policy, not a legible-il one ({_kinds()})")
+    return kind
+
+
 def find_policy_files(run: Path) -> tuple[Path, Path, Path | None]:
     """(run folder, policy folder, latest eval.json or None) of a run or a policy folder."""
     from legible_il.policies.kinds import policy_folder
-    from legible_il.policies.mlp import POLICY_TYPE
 
     run = Path(run)
     policy = policy_folder(run)
-    if policy == run and (run.parent / "train_summary.json").is_file():
+    if policy == run and any((run.parent / m).is_file() for m in _RUN_MARKERS):
         run = run.parent  # given the policy/ folder of a run
     config = policy / "config.json"
     if not config.is_file() or not (policy / "model.safetensors").is_file():
         raise UserError(
             f"{run}: no config.json and model.safetensors there or in policy/; give the run "
-            "folder of legible-il train"
+            "folder of legible-il train or legible-il rl train"
         )
-    try:
-        kind = json.loads(config.read_text()).get("type")
-    except json.JSONDecodeError as err:
-        raise UserError(f"{config} is not valid JSON ({err})") from None
-    if kind != POLICY_TYPE:
-        raise UserError(f"{config}: a {kind!r} policy, not a legible-il {POLICY_TYPE!r} one")
+    policy_kind(policy)
     evals = []
     for candidate in [run / "eval.json", *sorted(run.glob("*/eval.json"))]:
         try:
@@ -118,24 +141,12 @@ def _eval_table(result: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def model_card(
-    repo_id: str, summary: dict[str, Any] | None, evaluation: dict[str, Any] | None
-) -> Any:
-    """The policy's ModelCard: training dataset, steps, losses, the latest evaluation."""
-    from huggingface_hub import ModelCard, ModelCardData
-
+def _bc_training(summary: dict[str, Any] | None) -> tuple[str, str | None]:
+    """(the card's Training section, the dataset's Hub id if it came from the Hub)."""
     from legible_il.hub.transfer import is_repo_id
 
     dataset = str((summary or {}).get("dataset") or "unknown")
     on_hub = is_repo_id(dataset) and not Path(dataset).exists()
-    data = ModelCardData(
-        license="apache-2.0",
-        library_name="lerobot",
-        pipeline_tag="robotics",
-        tags=["robotics", "lerobot", "legible_mlp", "legible-il"],
-        model_name="legible_mlp",
-        datasets=[dataset] if on_hub else None,
-    )
     if summary:
         cfg = summary.get("config", {})
         shown = f"[{dataset}](../datasets/{dataset})" if on_hub else dataset
@@ -151,6 +162,79 @@ def model_card(
         )
     else:
         training = "No train_summary.json was found beside this policy."
+    return training, dataset if on_hub else None
+
+
+def _rl_training(config: dict[str, Any] | None, progress: list[dict[str, str]]) -> str:
+    """The card's Training section of a SAC run: reward, steps, SAC settings, last success."""
+    if not config:
+        return "No train_config.json was found beside this policy."
+    shaping = config.get("shaping") or {}
+    added = ", ".join(f"{k} {v:g}" for k, v in shaping.items() if v) or "none (Eq. 1 as written)"
+    lines = [
+        "- **Algorithm:** Stable-Baselines3 SAC on joint torques (`legible-il rl train`)",
+        "- **Reward:** the paper's Eq. 1 in the episode's viewpoint projection; shaping terms "
+        f"added: {added}",
+        f"- **Viewpoints:** {', '.join(config.get('viewpoints') or [])} (one drawn per episode)",
+        f"- **Steps:** {config.get('steps')} ({config.get('n_envs')} environments, seed "
+        f"{config.get('seed')}, hidden {config.get('hidden')}, batch {config.get('batch_size')}, "
+        f"{config.get('updates_per_step')} updates per step, torque scale "
+        f"{config.get('torque_scale')})",
+    ]
+    if progress:
+        last = progress[-1]
+        lines.append(
+            f"- **Training success** (last 100 episodes, exploring) at step {last.get('step')}: "
+            f"{float(last.get('success_rate', 'nan')):.0%}, mean episode reward "
+            f"{float(last.get('mean_reward', 'nan')):.1f}"
+        )
+    return "\n".join(lines)
+
+
+_ABOUT = {
+    "legible_mlp": (
+        "A behaviour-cloning MLP in LeRobot's policy format, trained with legible-il on "
+        "demonstrations",
+        "joint position targets",
+    ),
+    "legible_sac": (
+        "The actor of a SAC policy in LeRobot's policy format, trained with legible-il by "
+        "reinforcement learning with the viewpoint-aware legibility reward",
+        "joint torques in N m (drive the arm in torque mode: `legible-il eval` and "
+        "`legible-il rollout --robot sim` do; the real arm refuses torque policies)",
+    ),
+}
+
+
+def model_card(
+    repo_id: str,
+    kind: str,
+    run_files: dict[str, Any],
+    evaluation: dict[str, Any] | None,
+) -> Any:
+    """The policy's ModelCard: what it was trained on, the steps, the latest evaluation.
+
+    ``run_files``: the run's parsed files, ``train_summary.json`` for BC or
+    ``train_config.json`` and ``progress.csv`` (a list of rows) for SAC.
+    """
+    from huggingface_hub import ModelCard, ModelCardData
+
+    dataset = None
+    if kind == "legible_sac":
+        training = _rl_training(
+            run_files.get("train_config.json"), run_files.get("progress.csv") or []
+        )
+    else:
+        training, dataset = _bc_training(run_files.get("train_summary.json"))
+    data = ModelCardData(
+        license="apache-2.0",
+        library_name="lerobot",
+        pipeline_tag="robotics",
+        tags=["robotics", "lerobot", kind, "legible-il"],
+        model_name=kind,
+        datasets=[dataset] if dataset else None,
+    )
+    what, outputs = _ABOUT[kind]
     if evaluation:
         ev = (
             f"From `legible-il eval` ({evaluation.get('episodes_per_condition')} held-out "
@@ -164,13 +248,12 @@ def model_card(
 {data.to_yaml()}
 ---
 
-# legible_mlp: viewpoint-aware legible reaching
+# {kind}: viewpoint-aware legible reaching
 
-A behaviour-cloning MLP in LeRobot's policy format, trained with
-legible-il to reach a goal on a simulated UFACTORY
+{what} to reach a goal on a simulated UFACTORY
 xArm6 so that an observer at a given viewpoint can tell early which of two objects it reaches
 for. Inputs: joint state, flange position, goal, distractor and the viewpoint encoding; output:
-joint position targets.
+{outputs}.
 
 ## Training
 
@@ -198,15 +281,15 @@ def push_policy(cfg: PolicyPushConfig) -> dict[str, Any]:
 
     from legible_il.hub.transfer import card_validation_at_endpoint, hub_errors, progress_bars
 
-    summary_path = run / "train_summary.json"
-    summary = json.loads(summary_path.read_text()) if summary_path.is_file() else None
+    kind = policy_kind(policy)
+    run_files = _read_run_files(run, kind)
     evaluation = json.loads(latest_eval.read_text()) if latest_eval else None
-    card = model_card(cfg.repo_id, summary, evaluation)
+    card = model_card(cfg.repo_id, kind, run_files, evaluation)
     with tempfile.TemporaryDirectory(prefix="legible-il-push-") as tmp:
         staging = Path(tmp)
         for name in ("config.json", "model.safetensors"):
             shutil.copy2(policy / name, staging / name)
-        for name in _RUN_FILES:
+        for name in _RUN_FILES[kind]:
             if (run / name).is_file():
                 shutil.copy2(run / name, staging / name)
         if latest_eval is not None:
@@ -228,7 +311,7 @@ def push_policy(cfg: PolicyPushConfig) -> dict[str, Any]:
                 folder_path=staging,
                 repo_type="model",
                 revision=cfg.branch,
-                commit_message="Upload legible_mlp policy, run files and model card",
+                commit_message=f"Upload {kind} policy, run files and model card",
             )
     return {
         "repo_id": cfg.repo_id,
@@ -241,6 +324,24 @@ def push_policy(cfg: PolicyPushConfig) -> dict[str, Any]:
     }
 
 
+def _read_run_files(run: Path, kind: str) -> dict[str, Any]:
+    """The run's files the card reads: JSON parsed, CSV as rows; missing or bad ones left out."""
+    import csv
+
+    found: dict[str, Any] = {}
+    for name in _RUN_FILES[kind]:
+        path = run / name
+        try:
+            if name.endswith(".json"):
+                found[name] = json.loads(path.read_text())
+            elif name.endswith(".csv"):
+                with path.open(newline="") as f:
+                    found[name] = list(csv.DictReader(f))
+        except (OSError, ValueError):
+            continue
+    return found
+
+
 def _is_policy(folder: Path) -> bool:
     try:
         _check_policy(folder)
@@ -250,7 +351,7 @@ def _is_policy(folder: Path) -> bool:
 
 
 def _check_policy(folder: Path) -> None:
-    from legible_il.policies.mlp import POLICY_TYPE
+    from legible_il.policies.kinds import POLICY_CLASSES
 
     config = folder / "config.json"
     try:
@@ -258,9 +359,9 @@ def _check_policy(folder: Path) -> None:
     except (OSError, json.JSONDecodeError):
         kind = None
     weights = (folder / "model.safetensors").is_file()
-    if kind != POLICY_TYPE or not weights:
+    if kind not in POLICY_CLASSES or not weights:
         raise UserError(
-            f"the repo holds no legible-il {POLICY_TYPE!r} policy (config.json type {kind!r}, "
+            f"the repo holds no legible-il policy ({_kinds()}; config.json type {kind!r}, "
             f"model.safetensors {'present' if weights else 'missing'}); not kept"
         )
 
