@@ -14,11 +14,13 @@ shared machine does not inflate), and the rate achieved against the 30 Hz asked 
 - *saving*: the ticks while that episode is written in the background (``wait=False``),
   and the time until it is durable.
 
-Each phase runs twice: with the panel's recorder (:class:`ProcessRecorder`: the observer
-video rendered and the episode written in a child process) and, as the baseline, with the
-in-process :class:`Recorder` (the video frame rendered in the control tick, the episode
-written on a background thread of the panel's interpreter, as the panel did before); the
-ratio of their worst ticks while saving is printed.
+Each phase runs three times: as the panel runs (:class:`ProcessRecorder`: the observer
+video rendered and the episode written in a child process; the control thread at real-time
+priority when the OS allows it), the same at normal priority (``--no-realtime``), and, as
+the baseline, with the in-process :class:`Recorder` at normal priority (the video frame
+rendered in the control tick, the episode written on a background thread of the panel's
+interpreter, as the panel did before); the ratios of the worst ticks while saving are
+printed.
 """
 
 from __future__ import annotations
@@ -133,11 +135,16 @@ class _GCPauses:
 GC = _GCPauses()
 
 
-def bench(video: bool, seconds: float, browser: Browser | None, baseline: bool) -> float:
+def bench(
+    video: bool, seconds: float, browser: Browser | None, baseline: bool, realtime: bool
+) -> float:
     """One session; the worst tick (ms) while saving."""
     real_recorder = panel_app.ProcessRecorder
     with tempfile.TemporaryDirectory() as tmp:
-        panel = Panel(RecordConfig(dataset=Path(tmp) / "demos", port=_free_port(), video=video))
+        cfg = RecordConfig(
+            dataset=Path(tmp) / "demos", port=_free_port(), video=video, realtime=realtime
+        )
+        panel = Panel(cfg)
         if baseline:  # the in-process recorder, same interface
             panel_app.ProcessRecorder = _InProcessRecorder  # type: ignore[misc]
         try:
@@ -151,6 +158,9 @@ def bench(video: bool, seconds: float, browser: Browser | None, baseline: bool) 
                 page.goto(panel.url, wait_until="commit")
                 page.get_by_role("button", name="Start", exact=True).wait_for(timeout=60_000)
             label = ("video" if video else "no video") + (", thread" if baseline else "")
+            label += ", real-time" if panel.realtime else ""
+            if realtime and not panel.realtime:
+                print(f"  {panel.priority_note}")
             _move(panel, 2.0)  # warm-up: first IK solves, first frames to the page
             _report(f"idle, arm moving ({label})", _move(panel, seconds / 2), seconds / 2)
             panel.submit(panel.start_episode).result()
@@ -188,12 +198,14 @@ def main() -> None:
         load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
         print(f"browser connected: {browser is not None}; load average {load}")
         for video in (True, False):
-            worst = bench(video, args.seconds, browser, baseline=False)
-            base = bench(video, args.seconds, browser, baseline=True)
+            worst = bench(video, args.seconds, browser, baseline=False, realtime=True)
+            normal = bench(video, args.seconds, browser, baseline=False, realtime=False)
+            base = bench(video, args.seconds, browser, baseline=True, realtime=False)
             label = "video" if video else "no video"
             print(
-                f"worst tick while saving ({label}): process {worst:.1f} ms, "
-                f"thread {base:.1f} ms, ratio {worst / base:.2f}\n"
+                f"worst tick while saving ({label}): panel {worst:.1f} ms, at normal priority "
+                f"{normal:.1f} ms, old design (thread) {base:.1f} ms; ratios "
+                f"{worst / base:.2f} and {normal / base:.2f} of the old design\n"
             )
 
 

@@ -137,6 +137,9 @@ def test_joint_jog_is_rate_limited_and_the_session_ends_after_its_episodes(
     )
     panel.start()
     try:
+        # The control loop asked for real-time priority: it has it, or the panel says why not.
+        assert panel.realtime == (panel.priority_note is None)
+        assert panel.realtime or "real-time priority" in (panel.priority_note or "")
         commands: list[np.ndarray] = []
         send = panel.robot.send_action
 

@@ -33,6 +33,7 @@ from lerobot.robots.robot import Robot
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 from numpy.typing import ArrayLike, NDArray
 
+from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
 from legible_il.robots.safety import (
     Fault,
     FaultKind,
@@ -87,6 +88,9 @@ class XArm6RealConfig(RobotConfig):
     """Clear the controller's errors and warnings at connect (otherwise connect refuses)."""
     max_late: float = 0.05
     """A stream cycle later than this (s) counts as a missed deadline and stops the arm."""
+    realtime: bool = True
+    """Stream at real-time priority (SCHED_FIFO, one above the panel's control loop) when
+    the OS allows it; ``priority_note`` says why not otherwise."""
     cameras: dict[str, CameraConfig] = field(default_factory=dict)
     """Observer cameras (LeRobot camera configs; LeRobot requires width, height and fps)."""
 
@@ -140,6 +144,8 @@ class XArm6Real(Robot):
         """Why the latest streamed target differed from the wanted one, if it did."""
         self.periods: deque[float] = deque(maxlen=100_000)
         """Measured stream periods, s (for jitter figures)."""
+        self.priority_note: str | None = None
+        """Why the stream runs at normal priority, if it was asked for real-time and refused."""
         self.on_fault: Callable[[Fault], None] | None = None
         """Called (on the stream thread) when a fault stops the arm."""
 
@@ -382,6 +388,8 @@ class XArm6Real(Robot):
     # -- the stream --------------------------------------------------------------------
 
     def _stream(self) -> None:
+        if self.config.realtime:
+            self.priority_note = promote_current_thread(CONTROL_PRIORITY + 1)
         period = 1.0 / self.config.stream_hz
         next_t = time.perf_counter()
         last = None
@@ -398,7 +406,9 @@ class XArm6Real(Robot):
             pause = next_t - time.perf_counter()
             if pause > 0:
                 time.sleep(pause)
-            elif pause < -self.config.max_late:
+            else:
+                time.sleep(0.0002)  # never spin: a real-time thread would starve its core
+            if pause < -self.config.max_late:
                 if self._motion:
                     late = -1000 * pause
                     self._trip(

@@ -61,6 +61,10 @@ class RecordConfig:
     """Observer video height, pixels."""
     fps: int = 30
     """Control and recording rate."""
+    realtime: bool = True
+    """Run the control loop at real-time priority (SCHED_FIFO) when the OS allows it (root,
+    CAP_SYS_NICE or an rtprio limit), so a busy machine cannot make it wait; otherwise it
+    says so and runs at normal priority."""
 
 
 def validate(cfg: RecordConfig) -> None:
@@ -126,6 +130,8 @@ def record(cfg: RecordConfig) -> Path:
     panel.start()
     try:
         print(f"legible-il record: open {panel.url} in a browser (Ctrl-C to stop)", flush=True)
+        if panel.priority_note:
+            print(f"legible-il record: {panel.priority_note}", file=sys.stderr, flush=True)
         if cfg.robot == "xarm6":
             mode = "shadow mode: nothing moves until" if cfg.shadow else "live mode, see"
             print(

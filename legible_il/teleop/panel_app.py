@@ -46,6 +46,7 @@ from legible_il.datasets.process_recorder import ProcessRecorder
 from legible_il.datasets.recorder import RecorderConfig
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point
 from legible_il.eval.legibility import DEFAULT_CONFIDENCE, goal_posterior, observer_score
+from legible_il.realtime import lower_current_thread, promote_current_thread
 from legible_il.robots.sim import XArm6Sim
 from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
@@ -62,6 +63,8 @@ __all__ = ["Panel", "Workspace", "clamp_target"]
 _GOAL_RGB = (60, 170, 90)
 _DISPLAY_PERIOD_S = 0.2  # the observer's view, the plots and the status at 5 Hz
 _SWITCH_INTERVAL_S = 0.001
+_MIN_PAUSE_S = 0.0005
+_DISPLAY_START_S = 120.0  # the first render, on a loaded machine
 _DISTRACTOR_RGB = (150, 150, 160)
 _SHOULDER = np.array([0.0, 0.0, 0.267])
 _ViewChoice = Literal["top", "side", "custom"]
@@ -161,7 +164,13 @@ class Panel:
         self.tick_cpu_seconds: deque[float] = deque(maxlen=100_000)
         """CPU time of the control thread in each tick: the tick's own work, without the
         time other threads and processes took the CPU from it."""
+        self.realtime = False
+        """Whether the control loop runs at real-time priority (``cfg.realtime`` and allowed)."""
+        self.priority_note: str | None = None
+        """Why it does not, when it was asked to."""
         self.error: BaseException | None = None
+        self._prioritised = threading.Event()
+        self._display_ready = threading.Event()
         self._ops: SimpleQueue[tuple[Callable[[], Any], Future[Any]]] = SimpleQueue()
         self._ticked = threading.Condition()
         self._tick_count = 0
@@ -247,10 +256,15 @@ class Panel:
         gc.freeze()
         self._thread = threading.Thread(target=self._run, name="legible-il-panel", daemon=True)
         self._thread.start()
+        self._prioritised.wait(5.0)
         self._display = threading.Thread(
             target=self._run_display, name="legible-il-display", daemon=True
         )
         self._display.start()
+        if not self._display_ready.wait(_DISPLAY_START_S) or self.error is not None:
+            error = self.error
+            self.stop()
+            raise RuntimeError(f"the panel's display did not start ({error!r})") from error
 
     @property
     def url(self) -> str:
@@ -330,6 +344,10 @@ class Panel:
                 future.set_exception(err)
 
     def _run(self) -> None:
+        if self.cfg.realtime:
+            self.priority_note = promote_current_thread()
+        self.realtime = self.cfg.realtime and self.priority_note is None
+        self._prioritised.set()
         next_tick = time.perf_counter()
         try:
             while not self._stop.is_set():
@@ -345,8 +363,11 @@ class Panel:
                 pause = next_tick - time.perf_counter()
                 if pause > 0:
                     time.sleep(pause)
-                elif pause < -self.dt:  # fell behind (a stall): restart the clock, never race
-                    next_tick = time.perf_counter()
+                else:
+                    if self.realtime:  # a real-time thread that never sleeps starves its core
+                        time.sleep(_MIN_PAUSE_S)
+                    if pause < -self.dt:  # fell behind (a stall): restart the clock, never race
+                        next_tick = time.perf_counter()
         except BaseException as err:
             self.error = err
             self._finished.set()
@@ -404,6 +425,12 @@ class Panel:
         """
         sim = Simulation(self.sim.model, self.sim.cfg)
         try:
+            # The first refresh makes the EGL context, compiles the shaders and imports what
+            # drawing needs: up to a second holding the interpreter on a loaded machine, done
+            # before start() returns, so it never stalls a recording or the real arm's stream.
+            self._refresh(sim)
+            self._display_ready.set()
+            lower_current_thread()  # the view may wait a tick; the control loop may not
             while not self._stop.is_set():
                 self._refresh_now.wait(_DISPLAY_PERIOD_S)
                 self._refresh_now.clear()

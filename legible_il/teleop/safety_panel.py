@@ -70,6 +70,7 @@ def real_arm_config(cfg: RecordConfig, *, pace_actions: bool = False) -> Any:
         shadow=cfg.shadow,
         clear_errors=cfg.clear_errors,
         max_late=cfg.max_late,
+        realtime=cfg.realtime,
         safety=SafetyConfig(max_joint_speed=math.radians(cfg.max_joint_speed)),
         cameras=cameras,
     )
