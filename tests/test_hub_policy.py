@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 from fake_hub import FakeHub, point_client_at
+from rl_helpers import tiny
 
 from legible_il.errors import UserError
 from legible_il.hub.policy import (
@@ -138,25 +139,10 @@ def test_a_sac_run_pushes_with_its_own_card_and_pulls_into_eval(hub, tmp_path):
     small files beside it (never the pickled checkpoints), a card that says SAC, the reward
     and the torque actuation, and ``eval --policy REPO_ID`` drives it in torque mode."""
     from legible_il.eval.evaluate import EvalConfig, evaluate
-    from legible_il.rl.config import RLTrainConfig, ShapingConfig
     from legible_il.rl.train import train
 
     run = tmp_path / "sac"
-    train(
-        RLTrainConfig(
-            output=run,
-            steps=400,
-            n_envs=2,
-            hidden=(16, 16),
-            batch_size=32,
-            learning_starts=200,
-            checkpoint_every=400,
-            log_every=200,
-            device="cpu",
-            progress=False,
-            shaping=ShapingConfig(reach3d=1.0, success_bonus=10.0),
-        )
-    )
+    train(tiny(run, steps=400, checkpoint_every=400))
     sent = push_policy(PolicyPushConfig(run=run / "policy", repo_id="alice/sac", progress=False))
     stored = hub.files_at("model", "alice/sac")
     assert set(sent["files"]) <= set(stored) and not any(".zip" in n or ".pkl" in n for n in stored)

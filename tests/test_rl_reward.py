@@ -75,6 +75,22 @@ def test_shaping_adds_exactly_its_terms():
     shaped.close()
 
 
+def test_speed_cost_charges_flange_speed_above_the_limit_only():
+    shaping = ShapingConfig(speed_cost=2.0, speed_limit=0.3)
+    env = ShapedReward(LegibleReachEnv(actuation="torque"), shaping)
+    _, info = env.reset(options={"scene": Scene(GOAL, DISTRACTOR, Viewpoint.top())})
+    last = info["ee_pos"]
+    charged = 0
+    for _ in range(12):  # a hard shove: the flange soon moves faster than 0.3 m/s
+        _, _, _, _, info = env.step(np.array([0.0, 0.6, -0.6, 0.0, 0.5, 0.0], np.float32))
+        speed = np.linalg.norm(info["ee_pos"] - last) * 30.0
+        last = info["ee_pos"]
+        assert info["shaping"]["speed_cost"] == pytest.approx(-2.0 * max(0.0, speed - 0.3))
+        charged += speed > 0.3
+    assert 0 < charged < 12  # slow at first (free), then fast (charged)
+    env.close()
+
+
 def test_success_bonus_on_the_step_that_reaches_the_goal():
     env = ShapedReward(LegibleReachEnv(actuation="torque"), ShapingConfig(success_bonus=7.0))
     env.reset(options={"scene": Scene(GOAL, DISTRACTOR, Viewpoint.top())})

@@ -2,31 +2,14 @@
 
 import csv
 import json
-from dataclasses import replace
 
 import pytest
+from rl_helpers import tiny
 from safetensors.torch import load_file
 
 from legible_il.errors import UserError
-from legible_il.rl.config import RLTrainConfig, ShapingConfig
+from legible_il.rl.config import ShapingConfig
 from legible_il.rl.train import latest_checkpoint, train, update_schedule
-
-
-def tiny(output, **kw) -> RLTrainConfig:
-    base = RLTrainConfig(
-        output=output,
-        steps=600,
-        n_envs=2,
-        hidden=(16, 16),
-        batch_size=32,
-        learning_starts=200,
-        checkpoint_every=300,
-        log_every=200,
-        device="cpu",
-        progress=False,
-        shaping=ShapingConfig(reach3d=1.0, success_bonus=10.0),
-    )
-    return replace(base, **kw)
 
 
 def rows(path):
@@ -105,3 +88,14 @@ def test_output_with_checkpoints_refused_without_resume_or_with_other_settings(t
         train(tiny(out, steps=600, resume=False))
     with pytest.raises(UserError, match="trained with shaping"):
         train(tiny(out, steps=600, shaping=ShapingConfig()))
+    # A run saved before a setting existed (here the speed cost) resumes: the new setting is
+    # taken at its default there, and a non-default value is still refused.
+    saved = out / "train_config.json"
+    cfg = json.loads(saved.read_text())
+    del cfg["shaping"]["speed_cost"], cfg["shaping"]["speed_limit"]
+    saved.write_text(json.dumps(cfg))
+    with pytest.raises(UserError, match="trained with shaping"):
+        train(
+            tiny(out, steps=600, shaping=ShapingConfig(reach3d=1, success_bonus=10, speed_cost=1))
+        )
+    assert train(tiny(out, steps=600))["resumed_from"] == 300

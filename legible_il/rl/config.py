@@ -30,6 +30,12 @@ class ShapingConfig:
     hovering near the goal never pays more than reaching it (which ends the episode)."""
     action_cost: float = 0.0
     """Weight of the mean squared normalised torque (smoothness), per step."""
+    speed_cost: float = 0.0
+    """Weight of the penalty on end-effector speed above ``speed_limit``, per m/s over."""
+    speed_limit: float = 0.5
+    """End-effector speed (m/s) above which ``speed_cost`` applies. Torques in the simulation
+    know no speed limit; the real xArm6 moves its flange at 1 m/s at most, and an arm that
+    arrives in a third of a second shows an observer nothing to read."""
 
 
 @dataclass(frozen=True)

@@ -35,17 +35,35 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
     With every weight zero the reward passes through unchanged.
     """
 
-    def __init__(self, env: gym.Env, shaping: ShapingConfig) -> None:
+    def __init__(self, env: gym.Env, shaping: ShapingConfig, control_hz: float = 30.0) -> None:
         super().__init__(env)
         self.shaping = shaping
+        self.control_hz = control_hz
+        self._ee: NDArray[np.float64] | None = None
+
+    def reset(self, **kwargs: Any) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        obs, info = self.env.reset(**kwargs)
+        self._ee = np.asarray(info["ee_pos"], dtype=float)
+        return obs, info
 
     def step(
         self, action: NDArray[np.float32]
     ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
         obs, reward, terminated, truncated, info = self.env.step(action)
         s = self.shaping
-        extra = {"reach3d": 0.0, "success_bonus": 0.0, "action_cost": 0.0, "precision": 0.0}
-        d3 = float(np.linalg.norm(info["ee_pos"] - info["goal"]))
+        extra = {
+            "reach3d": 0.0,
+            "success_bonus": 0.0,
+            "action_cost": 0.0,
+            "precision": 0.0,
+            "speed_cost": 0.0,
+        }
+        ee = np.asarray(info["ee_pos"], dtype=float)
+        d3 = float(np.linalg.norm(ee - info["goal"]))
+        if s.speed_cost and self._ee is not None:
+            speed = float(np.linalg.norm(ee - self._ee)) * self.control_hz
+            extra["speed_cost"] = -s.speed_cost * max(0.0, speed - s.speed_limit)
+        self._ee = ee
         if s.reach3d:
             extra["reach3d"] = -s.reach3d * d3
         if s.precision:

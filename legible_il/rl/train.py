@@ -202,7 +202,10 @@ RESUMABLE_CHANGES = ("steps", "device", "progress", "resume", "log_every", "chec
 def _check_same_run(cfg: RLTrainConfig, saved: Path) -> None:
     if not saved.is_file():
         return
-    before = json.loads(saved.read_text())
+    # A setting added since that run was made is taken at its default there.
+    defaults = _jsonable(asdict(RLTrainConfig(output=cfg.output)))
+    saved_cfg = json.loads(saved.read_text())
+    before = {k: _with_defaults(saved_cfg.get(k, v), v) for k, v in defaults.items()}
     now = _jsonable(asdict(cfg))
     changed = [k for k in now if k not in RESUMABLE_CHANGES and before.get(k) != now[k]]
     if changed:
@@ -211,6 +214,12 @@ def _check_same_run(cfg: RLTrainConfig, saved: Path) -> None:
             f"--output {cfg.output} was trained with {k} = {before.get(k)!r} ({saved}), not "
             f"{now[k]!r}; resume with the same settings or choose a new folder"
         )
+
+
+def _with_defaults(saved: Any, default: Any) -> Any:
+    if isinstance(saved, dict) and isinstance(default, dict):
+        return {**default, **saved}
+    return saved
 
 
 def _jsonable(value: Any) -> Any:
