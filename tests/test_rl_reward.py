@@ -91,6 +91,26 @@ def test_speed_cost_charges_flange_speed_above_the_limit_only():
     env.close()
 
 
+def test_potential_shaping_telescopes_to_the_potential_at_the_ends():
+    """Ng et al.'s shaping: the discounted sum of the added terms over an episode is
+    gamma^T P(s_T) - P(s_0), whatever the path, so it pays for no particular speed."""
+    shaping = ShapingConfig(reach3d=2.0, precision=3.0, potential=True)
+    env = ShapedReward(LegibleReachEnv(actuation="torque"), shaping, gamma=0.9)
+    _, info = env.reset(options={"scene": Scene(GOAL, DISTRACTOR, Viewpoint.top())})
+
+    def potential(ee) -> float:
+        d = float(np.linalg.norm(ee - GOAL))
+        return -(2.0 * d + 3.0 * (1 - np.exp(-d / 0.02)))
+
+    start, total = potential(info["ee_pos"]), 0.0
+    rng = np.random.default_rng(0)
+    for t in range(20):
+        _, _, _, _, info = env.step(rng.uniform(-0.5, 0.5, 6).astype(np.float32))
+        total += 0.9**t * (info["shaping"]["reach3d"] + info["shaping"]["precision"])
+    assert total == pytest.approx(0.9**20 * potential(info["ee_pos"]) - start, abs=1e-9)
+    env.close()
+
+
 def test_success_bonus_on_the_step_that_reaches_the_goal():
     env = ShapedReward(LegibleReachEnv(actuation="torque"), ShapingConfig(success_bonus=7.0))
     env.reset(options={"scene": Scene(GOAL, DISTRACTOR, Viewpoint.top())})

@@ -30,6 +30,11 @@ class ShapingConfig:
     hovering near the goal never pays more than reaching it (which ends the episode)."""
     action_cost: float = 0.0
     """Weight of the mean squared normalised torque (smoothness), per step."""
+    potential: bool = False
+    """Add the reach3d and precision terms as potential differences, gamma * P(s') - P(s)
+    with P = -(reach3d * d3 + precision * (1 - exp(-d3 / 2 cm))) and P = 0 once the goal is
+    reached (Ng, Harada and Russell, 1999): they then guide the arm to the goal without
+    paying it to hurry, and the best policy is that of Eq. 1 plus the success bonus."""
     speed_cost: float = 0.0
     """Weight of the penalty on end-effector speed above ``speed_limit``, per m/s over."""
     speed_limit: float = 0.5

@@ -35,16 +35,31 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
     With every weight zero the reward passes through unchanged.
     """
 
-    def __init__(self, env: gym.Env, shaping: ShapingConfig, control_hz: float = 30.0) -> None:
+    def __init__(
+        self,
+        env: gym.Env,
+        shaping: ShapingConfig,
+        control_hz: float = 30.0,
+        gamma: float = 0.99,
+    ) -> None:
         super().__init__(env)
         self.shaping = shaping
         self.control_hz = control_hz
+        self.gamma = gamma
+        """The learner's discount, for potential-based shaping."""
         self._ee: NDArray[np.float64] | None = None
+        self._d3 = 0.0
 
     def reset(self, **kwargs: Any) -> tuple[NDArray[np.float32], dict[str, Any]]:
         obs, info = self.env.reset(**kwargs)
         self._ee = np.asarray(info["ee_pos"], dtype=float)
+        self._d3 = float(np.linalg.norm(self._ee - info["goal"]))
         return obs, info
+
+    def _terms(self, d3: float) -> tuple[float, float]:
+        """(reach3d, precision) penalties at 3D goal distance ``d3``."""
+        s = self.shaping
+        return -s.reach3d * d3, -s.precision * (1.0 - float(np.exp(-d3 / PRECISION_SCALE)))
 
     def step(
         self, action: NDArray[np.float32]
@@ -64,10 +79,17 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
             speed = float(np.linalg.norm(ee - self._ee)) * self.control_hz
             extra["speed_cost"] = -s.speed_cost * max(0.0, speed - s.speed_limit)
         self._ee = ee
+        reach, precision = self._terms(d3)
+        if s.potential:
+            before = self._terms(self._d3)
+            after = (0.0, 0.0) if terminated else (reach, precision)
+            reach = self.gamma * after[0] - before[0]
+            precision = self.gamma * after[1] - before[1]
+        self._d3 = d3
         if s.reach3d:
-            extra["reach3d"] = -s.reach3d * d3
+            extra["reach3d"] = reach
         if s.precision:
-            extra["precision"] = -s.precision * (1.0 - float(np.exp(-d3 / PRECISION_SCALE)))
+            extra["precision"] = precision
         if s.success_bonus and info["is_success"]:
             extra["success_bonus"] = s.success_bonus
         if s.action_cost:

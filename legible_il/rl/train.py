@@ -71,7 +71,7 @@ def make_env(cfg: RLTrainConfig) -> Any:
     if cfg.torque_scale != 1.0:
         env = ScaledTorque(env, cfg.torque_scale)
     # Outermost, so the action cost sees the policy's own action in [-1, 1].
-    return ShapedReward(env, cfg.shaping)
+    return ShapedReward(env, cfg.shaping, gamma=cfg.gamma)
 
 
 def make_vec_env(cfg: RLTrainConfig, seed: int) -> Any:
