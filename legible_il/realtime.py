@@ -1,22 +1,21 @@
-"""Thread priorities for control loops: real-time where the OS allows it, a polite nice else.
+"""Real-time priority for control loops, where the OS allows it.
 
 A 30 Hz control tick needs a few milliseconds of CPU, but on a busy machine (a browser
 rendering WebGL in software, a video encoder) the scheduler can leave it waiting tens of
 milliseconds. Like ``ros2_control``, legible-il asks for ``SCHED_FIFO`` for its control
 threads and carries on at normal priority, saying why, when it is refused (a user needs
-root, ``CAP_SYS_NICE`` or an ``rtprio`` limit in ``/etc/security/limits.conf``). Threads
-whose work may wait (the panel's 5 Hz display) lower their own priority instead, which
-needs no privilege. Linux only; elsewhere both are no-ops that say so.
+root, ``CAP_SYS_NICE`` or an ``rtprio`` limit in ``/etc/security/limits.conf``). Other
+threads of the process are left at normal priority, not lowered: one holding the interpreter
+lock would then keep a control thread waiting behind every other process. Linux only;
+elsewhere it is a no-op that says so.
 """
 
 from __future__ import annotations
 
-import contextlib
 import os
 import sys
-import threading
 
-__all__ = ["CONTROL_PRIORITY", "lower_current_thread", "promote_current_thread"]
+__all__ = ["CONTROL_PRIORITY", "promote_current_thread"]
 
 CONTROL_PRIORITY = 10
 """``SCHED_FIFO`` priority of control threads: above every normal thread, below the
@@ -45,13 +44,3 @@ def promote_current_thread(priority: int = CONTROL_PRIORITY) -> str | None:
     except OSError as err:
         return f"real-time priority unavailable ({err}): control runs at normal priority"
     return None
-
-
-def lower_current_thread(niceness: int = 5) -> None:
-    """Raise the calling thread's nice value by ``niceness`` (always allowed)."""
-    if not sys.platform.startswith("linux"):
-        return
-    tid = threading.get_native_id()
-    # A sandbox may forbid even this; the thread then keeps its priority.
-    with contextlib.suppress(OSError):
-        os.setpriority(os.PRIO_PROCESS, tid, os.getpriority(os.PRIO_PROCESS, tid) + niceness)

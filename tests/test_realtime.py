@@ -1,5 +1,5 @@
-"""Control threads ask for real-time priority and say why when refused; display threads
-step back. Checked on the calling thread's real scheduler state (Linux)."""
+"""Control threads ask for real-time priority and say why when refused. Checked on the
+calling thread's real scheduler state (Linux)."""
 
 import os
 import subprocess
@@ -8,7 +8,7 @@ import threading
 
 import pytest
 
-from legible_il.realtime import CONTROL_PRIORITY, lower_current_thread, promote_current_thread
+from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
 
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="Linux scheduling")
 
@@ -49,14 +49,3 @@ def test_refused_without_privilege_is_a_note_not_an_error():
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
     assert "real-time priority refused" in run.stdout and "rtprio" in run.stdout
-
-
-def test_lowering_a_thread_leaves_the_others_alone():
-    before = os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
-
-    def body():
-        lower_current_thread(3)
-        return {"nice": os.getpriority(os.PRIO_PROCESS, threading.get_native_id())}
-
-    assert in_thread(body)["nice"] == before + 3
-    assert os.getpriority(os.PRIO_PROCESS, threading.get_native_id()) == before

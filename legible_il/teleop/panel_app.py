@@ -46,7 +46,7 @@ from legible_il.datasets.process_recorder import ProcessRecorder
 from legible_il.datasets.recorder import RecorderConfig
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point
 from legible_il.eval.legibility import DEFAULT_CONFIDENCE, goal_posterior, observer_score
-from legible_il.realtime import lower_current_thread, promote_current_thread
+from legible_il.realtime import promote_current_thread
 from legible_il.robots.sim import XArm6Sim
 from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
@@ -430,7 +430,8 @@ class Panel:
             # before start() returns, so it never stalls a recording or the real arm's stream.
             self._refresh(sim)
             self._display_ready.set()
-            lower_current_thread()  # the view may wait a tick; the control loop may not
+            # Not niced: a thread that holds the interpreter lock should get it back soon, or
+            # the control loop, waiting for that lock, waits behind every other process too.
             while not self._stop.is_set():
                 self._refresh_now.wait(_DISPLAY_PERIOD_S)
                 self._refresh_now.clear()
