@@ -122,6 +122,8 @@ class _GCPauses:
 
     def __init__(self) -> None:
         self.ms: list[float] = []
+        self.at: list[tuple[float, float, int]] = []
+        """(start, ms, generation) of each collection."""
         self._t0 = 0.0
         gc.callbacks.append(self)
 
@@ -129,7 +131,17 @@ class _GCPauses:
         if phase == "start":
             self._t0 = time.perf_counter()
         else:
-            self.ms.append(1e3 * (time.perf_counter() - self._t0))
+            ms = 1e3 * (time.perf_counter() - self._t0)
+            self.ms.append(ms)
+            self.at.append((self._t0, ms, int(info.get("generation", -1))))
+
+    def since(self, t0: float) -> str:
+        """The collections since ``t0`` over 5 ms: how many, the worst, its generation."""
+        long = [(ms, g) for t, ms, g in self.at if t >= t0 and ms > 5.0]
+        if not long:
+            return "none over 5 ms"
+        ms, g = max(long)
+        return f"{len(long)} over 5 ms, worst {ms:.1f} ms (generation {g})"
 
 
 GC = _GCPauses()
@@ -162,6 +174,7 @@ def bench(
             if realtime and not panel.realtime:
                 print(f"  {panel.priority_note}")
             _move(panel, 2.0)  # warm-up: first IK solves, first frames to the page
+            measured = time.perf_counter()
             _report(f"idle, arm moving ({label})", _move(panel, seconds / 2), seconds / 2)
             panel.submit(panel.start_episode).result()
             _report(f"recording {seconds:g} s ({label})", _move(panel, seconds), seconds)
@@ -173,8 +186,7 @@ def bench(
             took = time.perf_counter() - t0
             _report(f"while saving ({label})", ms, took)
             print(f"  save of {frames} frames ({label}): durable after {took:.2f} s")
-            pauses = np.asarray(GC.ms or [0.0])
-            print(f"  GC pauses so far: {len(GC.ms)}, worst {pauses.max():.1f} ms")
+            print(f"  garbage collections while measured: {GC.since(measured)}")
             return max(ms[0])
         finally:
             if page is not None:
