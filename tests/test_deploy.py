@@ -12,10 +12,10 @@ from typing import Any, cast
 
 import numpy as np
 import pytest
+from fake_arms import Fakes
 
 from legible_il.errors import UserError
 from legible_il.policies.deploy import RolloutConfig, policy_actuation, run_rollout
-from legible_il.robots.fake_xarm import FakeXArmAPI
 
 GOAL, DISTRACTOR = (0.45, 0.1, 0.05), (0.45, -0.1, 0.05)
 
@@ -28,15 +28,6 @@ def policy_dir(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("policy") / "policy"
     LegibleMLPPolicy(LegibleMLPConfig(hidden=(8,), device="cpu")).save_pretrained(out)
     return out
-
-
-class Fakes:
-    def __init__(self) -> None:
-        self.made: list[FakeXArmAPI] = []
-
-    def __call__(self, ip: str) -> FakeXArmAPI:
-        self.made.append(FakeXArmAPI(ip, is_radian=True, do_not_open=True))
-        return self.made[-1]
 
 
 def real(policy: Path, **kw) -> RolloutConfig:
@@ -91,7 +82,7 @@ def test_confirmed_run_on_the_fake_arm_is_recorded_as_a_policy_episode(policy_di
     )
     assert answers and "Keep the emergency stop in reach" in answers[0]
     assert len(out["runs"]) == 1
-    fake = fakes.made[-1]
+    fake = fakes.fake
     assert len(fake.servo_calls) > 20  # streamed through the real backend
     assert fake.mode == 0  # and left in position mode
     speeds = np.abs(np.diff([q for _, q in fake.servo_calls], axis=0)).max() * 100

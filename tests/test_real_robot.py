@@ -10,30 +10,13 @@ from collections.abc import Iterator
 
 import numpy as np
 import pytest
+from fake_arms import Fakes
 from lerobot.robots.config import RobotConfig
 
 from legible_il.robots.check import check_robot
-from legible_il.robots.fake_xarm import FakeXArmAPI
 from legible_il.robots.real import ROBOT_TYPE, ArmStoppedError, XArm6Real, XArm6RealConfig
 from legible_il.robots.safety import FaultKind, SafetyConfig, SafetyFilter
 from legible_il.robots.xarm6 import JOINT_LIMITS, JOINT_NAMES
-
-
-class Fakes:
-    """Builds FakeXArmAPIs as the robot asks for them, and keeps the last one."""
-
-    def __init__(self, **kwargs) -> None:
-        self.kwargs = kwargs
-        self.last: FakeXArmAPI | None = None
-
-    def __call__(self, ip: str) -> FakeXArmAPI:
-        self.last = FakeXArmAPI(ip, is_radian=True, do_not_open=True, **self.kwargs)
-        return self.last
-
-    @property
-    def fake(self) -> FakeXArmAPI:
-        assert self.last is not None
-        return self.last
 
 
 def action(q) -> dict[str, float]:

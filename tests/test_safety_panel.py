@@ -12,29 +12,16 @@ from typing import Any, cast
 
 import numpy as np
 import pytest
+from fake_arms import Fakes
 from playwright.sync_api import Browser
 from test_panel import TIMEOUT, SentActions, click, drive, free_port, launch, open_tab
 
 from legible_il.errors import UserError
-from legible_il.robots.fake_xarm import FakeXArmAPI
 from legible_il.robots.safety import FaultKind
 from legible_il.teleop.panel import RecordConfig, validate
 from legible_il.teleop.panel_app import Panel
 
 __all__ = ["launch"]  # the browser fixture, shared with test_panel
-
-
-class Fakes:
-    def __init__(self) -> None:
-        self.made: list[FakeXArmAPI] = []
-
-    def __call__(self, ip: str) -> FakeXArmAPI:
-        self.made.append(FakeXArmAPI(ip, is_radian=True, do_not_open=True))
-        return self.made[-1]
-
-    @property
-    def fake(self) -> FakeXArmAPI:
-        return self.made[-1]
 
 
 def make_panel(tmp_path: Path, name: str, fakes: Fakes | None, **overrides: Any) -> Panel:
