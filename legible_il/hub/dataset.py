@@ -96,6 +96,11 @@ class DatasetPullConfig:
     """Show download progress bars."""
 
 
+def _first_faults(faults: list[Any]) -> str:
+    """The first five validation faults, one line: kind, where, what."""
+    return "; ".join(f"{f.kind} {f.where}: {f.message}" for f in faults[:5])
+
+
 def _counts_table(summary: dict[str, Any]) -> str:
     from legible_il.task.viewpoint import Viewpoint
 
@@ -173,7 +178,7 @@ def _validated_summary(root: Path) -> dict[str, Any]:
         raise UserError(f"{root}: not a LeRobot dataset (no meta/info.json); give a dataset folder")
     faults = find_faults(root)
     if faults:
-        kinds = "; ".join(f"{f.kind} {f.where}: {f.message}" for f in faults[:5])
+        kinds = _first_faults(faults)
         raise UserError(
             f"{root}: {len(faults)} fault(s), not pushed ({kinds}); see legible-il dataset "
             f"validate {root}"
@@ -317,7 +322,7 @@ def pull_dataset(cfg: DatasetPullConfig) -> dict[str, Any]:
     def check(folder: Path) -> None:
         faults = find_faults(folder)
         if faults:
-            kinds = "; ".join(f"{f.kind} {f.where}: {f.message}" for f in faults[:5])
+            kinds = _first_faults(faults)
             raise UserError(
                 f"dataset {cfg.repo_id}@{revision}: not a sound legible-il dataset, not kept "
                 f"({len(faults)} fault(s): {kinds})"
