@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 import viser
 import viser.transforms as vtf
-from playwright.sync_api import Browser, Page, sync_playwright
+from playwright.sync_api import Browser, Locator, Page, expect, sync_playwright
 
 from legible_il.robots.xarm6 import JOINT_NAMES
 from legible_il.task.viewpoint import Viewpoint
@@ -108,10 +108,14 @@ def open_tab(browser: Browser, panel: Panel) -> Page:
     return page
 
 
+def button(page: Page, label: str) -> Locator:
+    return page.get_by_role("button", name=label, exact=True)
+
+
 def click(page: Page, label: str) -> None:
     # force: software WebGL redraws at a few frames a second, and Playwright's wait for a
     # "stable" element then costs seconds a click; the click itself is a real mouse click.
-    page.get_by_role("button", name=label, exact=True).click(timeout=TIMEOUT * 1000, force=True)
+    button(page, label).click(timeout=TIMEOUT * 1000, force=True)
 
 
 def drag_target(panel: Panel, position: Any, client_id: int | None, phase: str = "end") -> None:
@@ -210,7 +214,8 @@ def test_record_save_discard_rerecord_from_the_browser(
     click(page, "Save")
     assert panel.wait_until(lambda: panel.saves_issued == 3 and not panel.saving, TIMEOUT)
     # The panel shows the counts per viewpoint.
-    assert panel.wait_until(lambda: "side: 3" in panel.episode_md.content, TIMEOUT)
+    assert panel.wait_until(lambda: "side: 3" in panel.episode_text, TIMEOUT)
+    expect(page.get_by_text("Saved per viewpoint: side: 3")).to_be_visible(timeout=TIMEOUT * 1000)
     page.close()
     root, repo_id = panel.recorder.root, panel.recorder.repo_id
     panel.stop()
@@ -252,11 +257,18 @@ def test_one_operator_disconnect_discards_and_out_of_reach_is_clamped(
     watcher = next(c for c in panel.server.get_clients() if c != driver)
     assert panel.driver == driver
 
-    # The watching tab's click is ignored.
-    click(watcher_page, "Start")
+    # The watching tab's controls are greyed out, the driver's are not; looking is for all.
+    for label in ("Start", "Save", "New scene", "Place objects"):
+        expect(button(watcher_page, label)).to_be_disabled(timeout=TIMEOUT * 1000)
+        expect(button(driver_page, label)).to_be_enabled(timeout=TIMEOUT * 1000)
+    expect(button(watcher_page, "Look from the observer")).to_be_enabled()
+    # An input from it that arrives anyway (as from a tampered page) is refused.
+    watcher_start = panel.page(watcher)
+    assert watcher_start is not None
+    panel.driven(panel.start_episode)(viser.GuiEvent(None, watcher, watcher_start.start))
     assert panel.wait_until(lambda: panel.ignored_inputs >= 1, TIMEOUT)
     assert not panel.recorder.recording
-    # So is its drag of the gizmo: the target does not move.
+    # So is its drag of the gizmo (one 3D scene for all tabs): the target does not move.
     before = panel.submit(lambda: panel._desired.copy()).result(TIMEOUT)
     drag_target(panel, [0.5, 0.2, 0.1], watcher)
     assert panel.wait_until(lambda: panel.ignored_inputs >= 2, TIMEOUT)
@@ -267,7 +279,7 @@ def test_one_operator_disconnect_discards_and_out_of_reach_is_clamped(
     assert panel.wait_until(lambda: panel.recorder.recording, TIMEOUT)
     drag_target(panel, [2.0, 0.0, -0.5], driver)
     assert panel.wait_until(lambda: panel.clamp_note is not None, TIMEOUT)
-    assert panel.wait_until(lambda: "clamped" in panel.status_md.content, TIMEOUT)
+    assert panel.wait_until(lambda: "clamped" in panel.status_text, TIMEOUT)
     assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= 30, TIMEOUT)
     ee = panel.sim.ee_pos
     assert ee[2] >= panel.workspace.z[0] - 0.01
@@ -290,6 +302,10 @@ def test_one_operator_disconnect_discards_and_out_of_reach_is_clamped(
     np.testing.assert_allclose(panel.sim.qpos, q0, atol=1e-3)
     assert panel.recorder.num_episodes == 0 and panel.saves_issued == 0
     assert not panel.recorder.root.exists()  # nothing was ever saved, nothing was written
+    # The tab that took over now drives from its page.
+    expect(button(watcher_page, "Start")).to_be_enabled(timeout=TIMEOUT * 1000)
+    click(watcher_page, "Start")
+    assert panel.wait_until(lambda: panel.recorder.recording, TIMEOUT)
     watcher_page.close()
 
 

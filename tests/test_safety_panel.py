@@ -13,8 +13,17 @@ from typing import Any, cast
 import numpy as np
 import pytest
 from fake_arms import Fakes
-from playwright.sync_api import Browser
-from test_panel import TIMEOUT, SentActions, click, drive, free_port, launch, open_tab
+from playwright.sync_api import Browser, expect
+from test_panel import (
+    TIMEOUT,
+    SentActions,
+    button,
+    click,
+    drive,
+    free_port,
+    launch,
+    open_tab,
+)
 
 from legible_il.errors import UserError
 from legible_il.robots.safety import FaultKind
@@ -77,7 +86,7 @@ def test_shadow_mode_sends_nothing_and_the_ghost_shows_the_command(real_panel):
     np.testing.assert_allclose(panel.sim.qpos, 0.0, atol=1e-9)  # the measured arm: home
     run(panel, panel.start_episode)
     assert not panel.recorder.recording and "Enable motion" in panel.message
-    assert "shadow mode" in panel.status_md.content
+    assert "shadow mode" in panel.status_text
 
 
 @pytest.mark.parametrize("real_panel", [{"video": False}], indirect=True)
@@ -94,7 +103,7 @@ def test_error_warning_and_disconnect_stop_the_arm_and_show_in_the_panel(real_pa
         run(panel, panel.start_episode)
         drive(panel, [0.35, 0.05, 0.2], ticks=5)
         inject()
-        assert panel.wait_until(lambda t=text: t in panel.status_md.content, TIMEOUT)
+        assert panel.wait_until(lambda t=text: t in panel.status_text, TIMEOUT)
         fault = panel.real.robot.fault
         assert fault is not None and fault.kind is kind
         assert not panel.recorder.recording  # the episode in progress was dropped
@@ -112,9 +121,7 @@ def test_error_warning_and_disconnect_stop_the_arm_and_show_in_the_panel(real_pa
 
 def record_one(panel: Panel, goal, distractor, waypoint, ticks: int) -> SentActions:
     sent = SentActions(panel)
-    inputs = panel.object_inputs
-    inputs.goal.value, inputs.distractor.value = goal, distractor
-    run(panel, inputs.apply)
+    run(panel, lambda: panel.place_typed(goal, distractor))
     if panel.real is not None:
         run(panel, panel.real.enable_motion)
     run(panel, panel.start_episode)
@@ -172,17 +179,22 @@ def test_emergency_stop_from_the_browser(launch: Callable[[], Browser], tmp_path
         assert panel.wait_until(lambda: panel.real is not None and panel.real.robot.motion_enabled)
         run(panel, lambda: panel.set_target([0.35, 0.1, 0.2]))
         assert panel.wait_until(lambda: len(fakes.fake.servo_calls) > 10, TIMEOUT)
-        click(page, "EMERGENCY STOP")
+        # A watching tab cannot enable motion, but it can stop the arm.
+        watcher = open_tab(launch(), panel)
+        expect(button(watcher, "Enable motion")).to_be_disabled(timeout=TIMEOUT * 1000)
+        click(watcher, "EMERGENCY STOP")
         assert panel.wait_until(
             lambda: panel.real is not None and panel.real.robot.fault is not None
         )
         fault = panel.real.robot.fault
         assert fault is not None and fault.kind is FaultKind.EMERGENCY_STOP
         assert fakes.fake.state == 4
-        page.get_by_text("STOPPED").first.wait_for(timeout=TIMEOUT * 1000)
+        for tab in (page, watcher):
+            tab.get_by_text("STOPPED").first.wait_for(timeout=TIMEOUT * 1000)
         sent = len(fakes.fake.servo_calls)
         time.sleep(0.3)
         assert len(fakes.fake.servo_calls) == sent
+        watcher.close()
         page.close()
     finally:
         panel.stop()

@@ -7,7 +7,9 @@ hand an operation to the control thread (:meth:`Panel.submit`), which runs queue
 at the start of each tick and then does one control period: rate-limit the flange target,
 IK, physics, record the frame, mirror the scene, and leave a snapshot of the state. Everything
 that owns state (the simulation, the IK, the recorder's episode) is therefore touched by one
-thread only, in order. A display thread redraws the page at 5 Hz from the latest snapshot:
+thread only, in order. Each tab gets a page of its own (:mod:`legible_il.teleop.page`), so
+that a watching tab's controls are greyed out; the 3D scene is one for all. A display thread
+redraws every page at 5 Hz from the latest snapshot:
 the observer's view (its own renderer and state, so it never reads the simulation mid-step),
 the path, the posterior and the status. The recorder is a process of its own
 (:class:`ProcessRecorder`): it renders the observer video from the recorded states and writes
@@ -34,11 +36,10 @@ from collections.abc import Callable
 from concurrent.futures import Future
 from dataclasses import dataclass
 from queue import Empty, SimpleQueue
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 import viser
-import viser.uplot
 from numpy.typing import ArrayLike, NDArray
 from PIL import Image, ImageDraw
 
@@ -55,8 +56,9 @@ from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.mirror import SceneMirror
+from legible_il.teleop.page import Page, build_page
 from legible_il.teleop.panel import RecordConfig
-from legible_il.teleop.safety_panel import ObjectInputs, RealArm, make_robot
+from legible_il.teleop.safety_panel import RealArm, make_robot
 
 __all__ = ["Panel", "Workspace", "clamp_target"]
 
@@ -67,7 +69,6 @@ _MIN_PAUSE_S = 0.0005
 _DISPLAY_START_S = 120.0  # the first render, on a loaded machine
 _DISTRACTOR_RGB = (150, 150, 160)
 _SHOULDER = np.array([0.0, 0.0, 0.267])
-_ViewChoice = Literal["top", "side", "custom"]
 
 
 @dataclass(frozen=True)
@@ -153,6 +154,12 @@ class Panel:
         self.scene_seed = -1
         self.message = ""
         """The latest thing the panel told the operator."""
+        self.status_text = ""
+        """The status every page shows (the real arm, a clamped target, the latest message)."""
+        self.episode_text = ""
+        """The episode's state and the saved counts, as every page shows them."""
+        self.legibility_text = ""
+        """The live legibility feedback, as every page shows it."""
         self.clamp_note: str | None = None
         """Why the current target was moved into the workspace, if it was."""
         self.ignored_inputs = 0
@@ -182,6 +189,7 @@ class Panel:
         self._view: _View | None = None
         self._clients_lock = threading.Lock()
         self._clients: list[int] = []
+        self._pages: dict[int, Page] = {}
         self.driver: int | None = None
         """Id of the viser client that drives; the others watch."""
         self._path: list[NDArray[np.float64]] = []
@@ -190,7 +198,6 @@ class Panel:
         self._desired = np.zeros(3)
         self._hold_q: NDArray[np.float64] | None = None
         self._jog_q: NDArray[np.float64] | None = None
-        self._syncing_view = False
         self._scene_index = 0
         self._started = False
 
@@ -237,10 +244,9 @@ class Panel:
             self.sim.model,
             colors={"goal": _GOAL_RGB, "distractor": _DISTRACTOR_RGB},
         )
-        self._build_gui()
-        self.object_inputs = ObjectInputs(self)
+        self._build_gizmos()
         if self.real is not None:
-            self.real.build_gui()
+            self.real.build_ghost()
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
         self._new_scene()
@@ -574,18 +580,10 @@ class Panel:
         self._show_viewpoint()
 
     def _show_viewpoint(self) -> None:
-        """Put the viewpoint controls back on the panel's viewpoint (after a refused or
-        ignored change: viser's controls are shared by every tab)."""
-        vp = self.viewpoint
-        choice: _ViewChoice = "top" if vp.name == "top" else "side" if vp.name else "custom"
-        self._syncing_view = True
-        try:
-            self.azimuth_slider.value = vp.azimuth
-            self.elevation_slider.value = vp.elevation
-            self.view_dropdown.value = choice
-            self.azimuth_slider.visible = self.elevation_slider.visible = choice == "custom"
-        finally:
-            self._syncing_view = False
+        """Put every page's viewpoint controls on the panel's viewpoint (after a change, or
+        a refused one)."""
+        for page in self._each_page():
+            page.show_viewpoint(self.viewpoint)
 
     def new_scene(self) -> None:
         """A new random scene, ambiguous for the current viewpoint."""
@@ -624,9 +622,16 @@ class Panel:
         self.sim.set_objects(goal, distractor)
         self.goal_gizmo.position = self.sim.goal
         self.distractor_gizmo.position = self.sim.distractor
-        if hasattr(self, "object_inputs"):
-            self.object_inputs.show(self.sim.goal, self.sim.distractor)
+        for page in self._each_page():
+            page.show_objects(self.sim.goal, self.sim.distractor)
         self.mirror.update(self.sim.data)
+
+    def place_typed(self, goal_xy: ArrayLike, distractor_xy: ArrayLike) -> None:
+        """Place both objects at typed table coordinates (x, y), m: the operator measures
+        where the physical objects stand."""
+        z = self.task.object_height
+        g, d = np.asarray(goal_xy, dtype=float), np.asarray(distractor_xy, dtype=float)
+        self.set_objects(goal=(g[0], g[1], z), distractor=(d[0], d[1], z))
 
     def driver_lost(self) -> None:
         """The driving tab went away: hold still, drop the unsaved episode."""
@@ -657,29 +662,68 @@ class Panel:
             drives = self.driver is None
             if drives:
                 self.driver = client.client_id
-        if drives:
+        page = build_page(
+            client,
+            self,
+            viewpoint=self.viewpoint,
+            image_shape=(self.cfg.height, self.cfg.width),
+            real_arm=self.real.controls if self.real is not None else None,
+            drives=drives,
+        )
+        page.show_objects(self.sim.goal, self.sim.distractor)
+        with self._clients_lock:
+            if client.client_id not in self._clients:  # gone while its page was built
+                return
+            self._pages[client.client_id] = page
+            # The driver may have left meanwhile and handed over to this tab.
+            page.set_driving(self.driver == client.client_id)
+        page.show_viewpoint(self.viewpoint)  # it may have changed meanwhile
+        if page.driving:
             client.add_notification(
                 "You drive the robot", "Other tabs can watch but not drive.", auto_close_seconds=5
             )
         else:
             client.add_notification(
                 "Watching",
-                "Another tab drives the robot; your controls are ignored.",
+                "Another tab drives the robot; your controls are greyed out.",
                 color="yellow",
             )
         self._refresh_now.set()
 
     def _on_disconnect(self, client: viser.ClientHandle) -> None:
+        heir: Page | None = None
         with self._clients_lock:
             if client.client_id in self._clients:
                 self._clients.remove(client.client_id)
+            self._pages.pop(client.client_id, None)
             lost = self.driver == client.client_id
             if lost:
                 # The tab connected longest takes over; the arm holds until it moves it.
                 self.driver = self._clients[0] if self._clients else None
+                heir = self._pages.get(self.driver) if self.driver is not None else None
+                if heir is not None:
+                    heir.set_driving(True)
         if lost:
             self.submit(self.driver_lost)
+        if heir is not None:
+            heir_client = self.server.get_clients().get(heir.client_id)
+            if heir_client is not None:
+                heir_client.add_notification(
+                    "You drive the robot now",
+                    "The driving tab disconnected; the arm holds still until you move it.",
+                    auto_close_seconds=8,
+                )
         self._refresh_now.set()
+
+    def _each_page(self) -> list[Page]:
+        """The pages open now (a copy: tabs come and go on viser's threads)."""
+        with self._clients_lock:
+            return list(self._pages.values())
+
+    def page(self, client_id: int) -> Page | None:
+        """The page of tab ``client_id``, if it is open."""
+        with self._clients_lock:
+            return self._pages.get(client_id)
 
     def _may_drive(self, client_id: int | None) -> bool:
         """Whether an input may drive: the driving tab's, or the server's own."""
@@ -688,8 +732,11 @@ class Panel:
         self.ignored_inputs += 1
         return False
 
-    def _driven(self, op: Callable[[], Any]) -> Callable[[viser.GuiEvent], None]:
-        def callback(event: viser.GuiEvent) -> None:
+    def driven(self, op: Callable[[], Any]) -> Callable[[Any], None]:
+        """The callback of a control: ``op`` runs on the control thread if the driving tab
+        sent the event (a watcher's controls are greyed out, but an event may still come)."""
+
+        def callback(event: Any) -> None:
             if self._may_drive(event.client_id):
                 self.submit(op)
             else:
@@ -697,10 +744,19 @@ class Panel:
 
         return callback
 
+    def hotkeys(self) -> tuple[tuple[str, str, Callable[[], Any]], ...]:
+        """The keyboard shortcuts of ``lerobot-record``."""
+        return (
+            ("Save episode", "arrowright", self.save_episode),
+            ("Re-record episode", "arrowleft", self.rerecord),
+            ("Stop recording (finalise the dataset)", "escape", self.stop_session),
+        )
+
     # -- the page --------------------------------------------------------------------------
 
-    def _build_gui(self) -> None:
-        server, gui = self.server, self.server.gui
+    def _build_gizmos(self) -> None:
+        """The 3D handles (one scene, shared by every tab; a watcher's drags are undone)."""
+        server = self.server
         self.target_gizmo = server.scene.add_transform_controls(
             "/target", scale=0.18, disable_rotations=True, depth_test=False
         )
@@ -720,94 +776,23 @@ class Panel:
         server.scene.add_label("/goal_handle/label", "goal", position=(0, 0, 0.04))
         server.scene.add_label("/distractor_handle/label", "distractor", position=(0, 0, 0.04))
 
-        self.status_md = gui.add_markdown("")
-        with gui.add_folder("Episode"):
-            self.start_button = gui.add_button("Start", color="green", hint="Record from home")
-            self.save_button = gui.add_button("Save", color="blue", hint="Right arrow")
-            self.discard_button = gui.add_button("Discard", color="red")
-            self.rerecord_button = gui.add_button("Re-record", hint="Left arrow")
-            self.episode_md = gui.add_markdown("")
-        self.start_button.on_click(self._driven(self.start_episode))
-        self.save_button.on_click(self._driven(self.save_episode))
-        self.discard_button.on_click(self._driven(self.discard_episode))
-        self.rerecord_button.on_click(self._driven(self.rerecord))
-        for label, key, op in (
-            ("Save episode", "arrowright", self.save_episode),
-            ("Re-record episode", "arrowleft", self.rerecord),
-            ("Stop recording (finalise the dataset)", "escape", self.stop_session),
-        ):
-            command = gui.add_command(label, hotkey=key)  # type: ignore[arg-type]
-            command.on_trigger(self._driven(op))  # type: ignore[arg-type]
-
-        with gui.add_folder("Observer"):
-            named = self.viewpoint.name
-            initial: _ViewChoice = "top" if named == "top" else "side" if named else "custom"
-            self.view_dropdown = gui.add_dropdown(
-                "Viewpoint", ("top", "side", "custom"), initial_value=initial
-            )
-            self.azimuth_slider = gui.add_slider(
-                "Azimuth",
-                -180.0,
-                180.0,
-                1.0,
-                self.viewpoint.azimuth,
-                visible=initial == "custom",
-            )
-            self.elevation_slider = gui.add_slider(
-                "Elevation",
-                0.0,
-                90.0,
-                1.0,
-                self.viewpoint.elevation,
-                visible=initial == "custom",
-            )
-            self.view_button = gui.add_button("Look from the observer")
-            self.observer_image = gui.add_image(
-                np.zeros((self.cfg.height, self.cfg.width, 3), np.uint8),
-                label="What the observer sees",
-            )
-            self.posterior_plot = gui.add_uplot(
-                (np.zeros(1), np.full(1, 0.5), np.full(1, DEFAULT_CONFIDENCE)),
-                (
-                    viser.uplot.Series(label="t (s)"),
-                    viser.uplot.Series(label="P(goal)", stroke="green", width=2),
-                    viser.uplot.Series(label="confidence", stroke="gray", dash=(4.0, 4.0)),
-                ),
-                title="Observer's belief in the goal",
-                scales={"x": viser.uplot.Scale(time=False), "y": viser.uplot.Scale(range=(0, 1))},
-                aspect=2.0,
-            )
-            self.legibility_md = gui.add_markdown("")
-        self.view_dropdown.on_update(self._on_view_change)
-        self.azimuth_slider.on_update(self._on_view_change)
-        self.elevation_slider.on_update(self._on_view_change)
-        self.view_button.on_click(self._look_from_observer)
-
-        with gui.add_folder("Joints", expand_by_default=False):
-            self.joint_sliders = []
-            for i, name in enumerate(JOINT_NAMES):
-                lo, hi = np.degrees(JOINT_LIMITS[i])
-                slider = gui.add_slider(
-                    f"{name} (deg)", float(lo), float(hi), 0.5, float(np.degrees(HOME_QPOS[i]))
-                )
-                slider.on_update(self._jog_callback(i))
-                self.joint_sliders.append(slider)
-
-        with gui.add_folder("Scene"):
-            self.new_scene_button = gui.add_button("New scene", hint="Ambiguous for the observer")
-            self.home_button = gui.add_button("Home")
-        self.new_scene_button.on_click(self._driven(self.new_scene))
-        self.home_button.on_click(self._driven(self.home))
-
-    def _jog_callback(self, joint: int) -> Callable[[viser.GuiEvent], None]:
+    def on_jog(self, page: Page, joint: int) -> Callable[[viser.GuiEvent], None]:
         def callback(event: viser.GuiEvent) -> None:
             if event.client_id is None:  # the panel showing the joints: no motion
                 return
             if self._may_drive(event.client_id):
-                angle = math.radians(float(self.joint_sliders[joint].value))
+                angle = math.radians(float(page.joints[joint].value))
                 self.submit(lambda: self.jog(joint, angle))
 
         return callback
+
+    def on_place(self, page: Page) -> Callable[[viser.GuiEvent], None]:
+        """Place objects: at the coordinates typed in the page that pressed it."""
+
+        def place() -> None:
+            self.place_typed(page.goal_xy.value, page.distractor_xy.value)
+
+        return self.driven(place)
 
     def on_target_drag(self, event: viser.TransformControlsEvent) -> None:
         """The end-effector gizmo's callback: the driver's drag sets the IK target."""
@@ -830,23 +815,33 @@ class Panel:
         else:
             self.submit(lambda: self.set_objects(distractor=position))
 
-    def _on_view_change(self, event: viser.GuiEvent) -> None:
-        if self._syncing_view:  # the panel itself is showing its viewpoint
-            return
-        if event.client_id is not None and not self._may_drive(event.client_id):
-            self.submit(self._show_viewpoint)
-            return
-        choice = self.view_dropdown.value
-        custom = choice == "custom"
-        self.azimuth_slider.visible = custom
-        self.elevation_slider.visible = custom
-        if choice == "top":
-            vp = Viewpoint.top()
-        elif choice == "side":
-            vp = Viewpoint.side()
-        else:
-            vp = Viewpoint(float(self.azimuth_slider.value), float(self.elevation_slider.value))
-        self.submit(lambda: self.set_viewpoint(vp))
+    def on_view_change(self, page: Page) -> Callable[[viser.GuiEvent], None]:
+        def callback(event: viser.GuiEvent) -> None:
+            if event.client_id is None:  # the panel itself showing its viewpoint
+                return
+            if not self._may_drive(event.client_id):
+                self.submit(self._show_viewpoint)
+                return
+            choice = page.view.value
+            custom = choice == "custom"
+            page.azimuth.visible = page.elevation.visible = custom
+            if choice == "top":
+                vp = Viewpoint.top()
+            elif choice == "side":
+                vp = Viewpoint.side()
+            else:
+                vp = Viewpoint(float(page.azimuth.value), float(page.elevation.value))
+            self.submit(lambda: self.set_viewpoint(vp))
+
+        return callback
+
+    def on_look(self, page: Page) -> Callable[[viser.GuiEvent], None]:
+        del page  # the event names the tab
+
+        def callback(event: viser.GuiEvent) -> None:
+            self._look_from_observer(event)
+
+        return callback
 
     def _look_from_observer(self, event: viser.GuiEvent) -> None:
         """Move the clicking tab's camera to the observer's view (anyone may look)."""
@@ -905,22 +900,26 @@ class Panel:
         return np.asarray(pil)
 
     def _refresh(self, sim: Simulation) -> None:
-        """One refresh of the page (display thread), from the latest snapshot."""
+        """One refresh of every page (display thread), from the latest snapshot."""
         view = self._view
         assert view is not None
         path = view.path[:]  # the control thread appends to it
+        pages = self._each_page()
         if self._jog_q is None:  # show the joints, except under the operator's hand
-            for slider, q in zip(self.joint_sliders, np.degrees(view.qpos), strict=True):
-                slider.value = round(float(q) * 2) / 2
+            degrees = [round(float(q) * 2) / 2 for q in np.degrees(view.qpos)]
+            for page in pages:
+                for slider, q in zip(page.joints, degrees, strict=True):
+                    slider.value = q
         sim.reset(view.qpos, view.goal, view.distractor)
         image = sim.render(view.viewpoint, self.cfg.width, self.cfg.height)
-        self.observer_image.image = self._overlay(image, view, path)
+        image = self._overlay(image, view, path)
+        plot = None
         if len(path) >= 2:
             points = np.stack(path)
             goals = np.stack([view.goal, view.distractor])
             post = np.asarray(goal_posterior(points, goals, view.viewpoint)[:, 0], np.float64)
             t = np.arange(len(points), dtype=np.float64) * self.dt
-            self.posterior_plot.data = (t, post, np.full(len(t), DEFAULT_CONFIDENCE))
+            plot = (t, post, np.full(len(t), DEFAULT_CONFIDENCE))
             res = observer_score(points, goals, view.viewpoint, self.dt)
             guess = int(res.guess)
             if guess < 0:
@@ -928,16 +927,23 @@ class Panel:
             else:
                 which = "the goal" if guess == 0 else "the distractor"
                 seen = f"the observer committed to **{which}** at {float(res.t_pause):.1f} s"
-            self.legibility_md.content = (
+            self.legibility_text = (
                 f"P(goal) now **{post[-1]:.2f}**; {seen}; observer score so far "
                 f"**{float(res.score):.2f}** (1 = sure of the goal from the first frame)"
             )
         elif not self.recorder.recording:
-            self.legibility_md.content = "Start an episode to see how legible it is."
+            self.legibility_text = "Start an episode to see how legible it is."
+        for page in pages:
+            page.observer.image = image
+            if plot is not None:
+                page.posterior.data = plot
+            if page.legibility.content != self.legibility_text:
+                page.legibility.content = self.legibility_text
         self._refresh_status()
 
     def _refresh_status(self) -> None:
-        if not hasattr(self, "status_md"):
+        """Work out the status and the episode's state, and show them on every page."""
+        if not hasattr(self, "recorder"):  # before start()
             return
         with self._clients_lock:
             watchers = max(0, len(self._clients) - (self.driver is not None))
@@ -947,9 +953,7 @@ class Panel:
         if self.message:
             lines.append(self.message)
         lines.append(f"{watchers} watching tab(s); the first tab to connect drives.")
-        text = "  \n".join(lines)
-        if self.status_md.content != text:
-            self.status_md.content = text
+        self.status_text = "  \n".join(lines)
         durable = self._durable() - self._durable_at_start
         writing = self.saves_issued - durable
         per_task = sorted(self.recorder.episodes_per_task.items())
@@ -967,8 +971,12 @@ class Panel:
             episode += f" ({writing} being written)"
         if self.cfg.episodes is not None:
             episode += f"  \nSession: {self.saves_issued} of {self.cfg.episodes}"
-        if self.episode_md.content != episode:
-            self.episode_md.content = episode
+        self.episode_text = episode
+        for page in self._each_page():
+            if page.status.content != self.status_text:
+                page.status.content = self.status_text
+            if page.episode.content != episode:
+                page.episode.content = episode
 
     @property
     def saving(self) -> bool:

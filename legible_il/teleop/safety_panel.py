@@ -25,8 +25,9 @@ from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
+import viser
 from lerobot.robots.robot import Robot
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 from PIL import Image
 
 from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
@@ -34,6 +35,7 @@ from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.robots.xarm6 import JOINT_NAMES
 from legible_il.teleop.ik import IKConfig
 from legible_il.teleop.mirror import SceneMirror
+from legible_il.teleop.page import ArmControls
 from legible_il.teleop.panel import RecordConfig
 
 if TYPE_CHECKING:
@@ -41,7 +43,7 @@ if TYPE_CHECKING:
     from legible_il.robots.safety import Fault
     from legible_il.teleop.panel_app import Panel
 
-__all__ = ["ObjectInputs", "RealArm", "make_robot", "real_arm_config"]
+__all__ = ["RealArm", "make_robot", "real_arm_config"]
 
 _GHOST_RGB = (255, 140, 30)
 _ARM_BODIES = ("link1", "link2", "link3", "link4", "link5", "link6")
@@ -89,31 +91,6 @@ def make_robot(
     return robot, RealArm(panel, robot)
 
 
-class ObjectInputs:
-    """Typed coordinates for the goal and the distractor (with either robot): the operator
-    measures where the physical objects stand and types them, or drags the markers."""
-
-    def __init__(self, panel: Panel) -> None:
-        self.panel = panel
-        gui = panel.server.gui
-        with gui.add_folder("Objects (m)"):
-            self.goal = gui.add_vector2("Goal x, y", (0.4, 0.1), step=0.005)
-            self.distractor = gui.add_vector2("Distractor x, y", (0.4, -0.1), step=0.005)
-            self.place = gui.add_button("Place objects", hint="At the coordinates typed above")
-        self.place.on_click(panel._driven(self.apply))
-
-    def apply(self) -> None:
-        """Place both objects at the typed coordinates (control thread)."""
-        z = self.panel.task.object_height
-        self.panel.set_objects(goal=(*self.goal.value, z), distractor=(*self.distractor.value, z))
-
-    def show(self, goal: ArrayLike, distractor: ArrayLike) -> None:
-        """Show where the objects are (after a drag, a new scene or a clamp)."""
-        g, d = np.asarray(goal, dtype=float), np.asarray(distractor, dtype=float)
-        self.goal.value = (round(float(g[0]), 4), round(float(g[1]), 4))
-        self.distractor.value = (round(float(d[0]), 4), round(float(d[1]), 4))
-
-
 class RealArm:
     """What the panel does differently with the real arm; the constructor only stores."""
 
@@ -146,34 +123,39 @@ class RealArm:
             self.twin.close()
             self.twin = None
 
-    def build_gui(self) -> None:
-        panel = self.panel
+    def build_ghost(self) -> None:
+        """The ghost arm in the 3D view (shared by every tab): the command, not the arm."""
         assert self.twin is not None
         self.ghost = SceneMirror(
-            panel.server,
+            self.panel.server,
             self.twin.model,
             colors=dict.fromkeys(_ARM_BODIES, _GHOST_RGB),
             root="/ghost",
             bodies=_ARM_BODIES,
             opacity=0.35,
         )
-        gui = panel.server.gui
+
+    def controls(self, gui: viser.GuiApi) -> ArmControls:
+        """The real arm's folder of one tab's page, on top."""
+        panel = self.panel
         with gui.add_folder("Real arm", order=-1):
-            self.stop_button = gui.add_button(
-                "EMERGENCY STOP", color="red", hint="Any tab; stops the arm at once"
+            controls = ArmControls(
+                stop=gui.add_button(
+                    "EMERGENCY STOP", color="red", hint="Any tab; stops the arm at once"
+                ),
+                enable=gui.add_button(
+                    "Enable motion", color="orange", hint="Leave shadow mode: the arm follows"
+                ),
+                shadow=gui.add_button("Shadow mode", hint="Stop sending; ghost only"),
+                clear=gui.add_button("Clear fault", hint="Back to shadow mode"),
+                state=gui.add_markdown(self.state_text()),
             )
-            self.enable_button = gui.add_button(
-                "Enable motion", color="orange", hint="Leave shadow mode: the arm follows"
-            )
-            self.shadow_button = gui.add_button("Shadow mode", hint="Stop sending; ghost only")
-            self.clear_button = gui.add_button("Clear fault", hint="Back to shadow mode")
-            self.arm_md = gui.add_markdown("")
-        # No queue: the stop must not wait behind the control loop.
-        self.stop_button.on_click(lambda _: self.robot.emergency_stop())
-        self.enable_button.on_click(panel._driven(self.enable_motion))
-        self.shadow_button.on_click(panel._driven(self.shadow))
-        self.clear_button.on_click(panel._driven(self.clear_fault))
-        self._show_state()
+        # No queue and no check of who pressed it: the stop must not wait for anything.
+        controls.stop.on_click(lambda _: self.robot.emergency_stop())
+        controls.enable.on_click(panel.driven(self.enable_motion))
+        controls.shadow.on_click(panel.driven(self.shadow))
+        controls.clear.on_click(panel.driven(self.clear_fault))
+        return controls
 
     # -- the operator's commands (control thread) -----------------------------------------
 
@@ -297,20 +279,23 @@ class RealArm:
                 )
         return True
 
-    def _show_state(self) -> None:
-        if not hasattr(self, "arm_md"):
-            return
+    def state_text(self) -> str:
+        """What the real arm's folder says: stopped, live or in shadow mode."""
         robot = self.robot
         if robot.fault is not None:
-            text = f"**STOPPED**: {robot.fault}"
-        elif robot.motion_enabled:
+            return f"**STOPPED**: {robot.fault}"
+        if robot.motion_enabled:
             text = "**LIVE**: the arm follows the target"
             if robot.safety_note:
                 text += f"  \nSafety: {robot.safety_note}"
-        else:
-            text = "**SHADOW**: the ghost shows the command; nothing is sent"
-        if self.arm_md.content != text:
-            self.arm_md.content = text
+            return text
+        return "**SHADOW**: the ghost shows the command; nothing is sent"
+
+    def _show_state(self) -> None:
+        text = self.state_text()
+        for page in self.panel._each_page():
+            if page.arm is not None and page.arm.state.content != text:
+                page.arm.state.content = text
 
     def status(self) -> str:
         """The line the panel's status shows first."""
