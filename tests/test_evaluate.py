@@ -8,9 +8,9 @@ import pytest
 
 from legible_il.datasets.generate import GenerateConfig, generate
 from legible_il.errors import UserError
-from legible_il.eval.evaluate import EvalConfig, evaluate
+from legible_il.eval.evaluate import EpisodeScore, EvalConfig, evaluate, summarise
 from legible_il.eval.legibility import score_trajectories
-from legible_il.eval.report import cross_view_drops
+from legible_il.eval.report import cross_view_drops, write_report
 from legible_il.robots.simulation import Simulation
 from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
@@ -31,10 +31,17 @@ def _check_schema(result: dict) -> None:
             "success_rate",
             "time_to_goal_s",
             "observer_score",
+            "observer_score_arrived",
             "dragan_legibility",
             "min_clearance",
         } <= set(c)
-        for key in ("time_to_goal_s", "observer_score", "dragan_legibility", "min_clearance"):
+        for key in (
+            "time_to_goal_s",
+            "observer_score",
+            "observer_score_arrived",
+            "dragan_legibility",
+            "min_clearance",
+        ):
             assert set(c[key]) == STAT_KEYS
         assert 0 <= c["success_rate"] <= 1 and 0 <= c["observer_score"]["mean"] <= 1
 
@@ -191,3 +198,39 @@ def test_policy_with_other_input_features_is_refused(trained_policy, tmp_path):
     (bent / "config.json").write_text(json.dumps(config))
     with pytest.raises(UserError, match=r"--policy .*(cannot load it|do not match)"):
         evaluate(EvalConfig(output=tmp_path / "o", policy=str(bent), episodes=1))
+
+
+def test_a_rollout_that_never_arrives_is_left_out_of_the_arrived_score(tmp_path):
+    def episode(success: bool, score: float) -> EpisodeScore:
+        return EpisodeScore(
+            query="top",
+            observer="top",
+            success=success,
+            time_to_goal=0.5 if success else None,
+            observer_score=score,
+            dragan_legibility=0.5,
+            min_clearance=0.1,
+            posterior=[0.5] * 50,
+            path2d=[[0.0, 0.0], [1.0, 0.0]],
+            distractor2d=[0.5, 0.5],
+        )
+
+    # Two arrive at 0.4 and 0.6; one hovers over the goal, never arriving, and looks sure.
+    group = [episode(True, 0.4), episode(True, 0.6), episode(False, 0.98)]
+    row = summarise(group, "top", "top")
+    assert row["success_rate"] == pytest.approx(2 / 3)
+    assert row["observer_score"]["mean"] == pytest.approx((0.4 + 0.6 + 0.98) / 3)
+    assert row["observer_score_arrived"]["mean"] == pytest.approx(0.5)
+    assert row["time_to_goal_s"]["mean"] == pytest.approx(0.5)
+    none = summarise([episode(False, 0.98)], "top", "top")
+    assert none["observer_score_arrived"] == {"mean": None, "sem": None}
+    result = {
+        "source": {"kind": "demonstrator"},
+        "episodes_per_condition": 3,
+        "seed": 0,
+        "conditions": [row],
+    }
+    write_report(result, tmp_path / "report.md")
+    text = (tmp_path / "report.md").read_text()
+    assert "0.500 ± 0.100" in text  # the arrived column
+    assert "Caution: reaches its goal in under 90% of episodes: told top (67%)" in text

@@ -22,7 +22,7 @@ import numpy as np
 
 from legible_il.errors import UserError
 
-__all__ = ["EpisodeScore", "EvalConfig", "Run", "evaluate"]
+__all__ = ["EpisodeScore", "EvalConfig", "Run", "evaluate", "summarise"]
 
 
 @dataclass(frozen=True)
@@ -92,6 +92,27 @@ def _stat(values: list[float]) -> dict[str, float | None]:
         return {"mean": None, "sem": None}
     sem = float(np.std(vals, ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else None
     return {"mean": float(np.mean(vals)), "sem": sem}
+
+
+def summarise(group: list[EpisodeScore], query: str, observer: str) -> dict[str, Any]:
+    """One condition's row of eval.json: the success rate and each measure's mean and SEM.
+
+    ``observer_score`` averages every episode, one that never reaches its goal scored over
+    its whole rollout (hovering on the observer's line of sight through the goal can look
+    sure of it); ``observer_score_arrived`` averages only the episodes that reach the goal,
+    the fair comparison between sources whose success rates differ.
+    """
+    return {
+        "query_viewpoint": query,
+        "observer_viewpoint": observer,
+        "n": len(group),
+        "success_rate": float(np.mean([s.success for s in group])),
+        "time_to_goal_s": _stat([s.time_to_goal for s in group if s.time_to_goal is not None]),
+        "observer_score": _stat([s.observer_score for s in group]),
+        "observer_score_arrived": _stat([s.observer_score for s in group if s.success]),
+        "dragan_legibility": _stat([s.dragan_legibility for s in group]),
+        "min_clearance": _stat([s.min_clearance for s in group]),
+    }
 
 
 def _canonical(p2: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarray:
@@ -398,20 +419,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
             group = [s for s in scores if s.query == str(q) and s.observer == str(o)]
             if not group:
                 continue
-            conditions.append(
-                {
-                    "query_viewpoint": str(q),
-                    "observer_viewpoint": str(o),
-                    "n": len(group),
-                    "success_rate": float(np.mean([s.success for s in group])),
-                    "time_to_goal_s": _stat(
-                        [s.time_to_goal for s in group if s.time_to_goal is not None]
-                    ),
-                    "observer_score": _stat([s.observer_score for s in group]),
-                    "dragan_legibility": _stat([s.dragan_legibility for s in group]),
-                    "min_clearance": _stat([s.min_clearance for s in group]),
-                }
-            )
+            conditions.append(summarise(group, str(q), str(o)))
     result = {
         "source": source,
         "episodes_per_condition": cfg.episodes,

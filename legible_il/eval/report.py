@@ -55,19 +55,31 @@ def write_report(result: dict[str, Any], path: Path) -> None:
         "",
         "Observer score: the automatic observer's analogue of the paper's human score (Eq. 3), "
         "(T - t_pause) / T when its confident guess is right, 0 otherwise. Mean ± standard "
-        "error.",
+        "error. An episode that never reaches its goal is scored over its whole rollout; "
+        "'arrived' averages only the episodes that reach it.",
         "",
         "| told (query) | watched from | n | success | time to goal (s) | observer score | "
-        "Dragan legibility | min clearance (m) |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        "observer score, arrived | Dragan legibility | min clearance (m) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
+    short = []
     for c in result["conditions"]:
         lines.append(
             f"| {c['query_viewpoint']} | {c['observer_viewpoint']} | {c['n']} | "
             f"{c['success_rate']:.0%} | {_fmt(c['time_to_goal_s'], 2)} | "
-            f"{_fmt(c['observer_score'])} | {_fmt(c['dragan_legibility'])} | "
-            f"{_fmt(c['min_clearance'])} |"
+            f"{_fmt(c['observer_score'])} | {_fmt(c['observer_score_arrived'])} | "
+            f"{_fmt(c['dragan_legibility'])} | {_fmt(c['min_clearance'])} |"
         )
+        if c["success_rate"] < 0.9:
+            short.append(f"told {c['query_viewpoint']} ({c['success_rate']:.0%})")
+    if short:
+        lines += [
+            "",
+            "Caution: reaches its goal in under 90% of episodes: "
+            + ", ".join(dict.fromkeys(short))
+            + ". Its observer score counts rollouts that never arrive; compare the "
+            "'arrived' column, with its success rate.",
+        ]
     drops = cross_view_drops(result)
     if drops:
         lines += ["", "## Cross-view drop (the paper's Mix ablation)", ""]
