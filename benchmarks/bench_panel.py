@@ -37,6 +37,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
+from host_stalls import HostStalls, overlaps  # a sibling script: its folder is on sys.path
 
 import legible_il  # noqa: F401  (sets MUJOCO_GL before MuJoCo loads)
 from legible_il.datasets.recorder import Recorder, RecorderConfig
@@ -67,9 +68,12 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def _move(panel: Panel, seconds: float, until: object = None) -> tuple[list[float], list[float]]:
+Ticks = tuple[list[float], list[float], list[float]]
+
+
+def _move(panel: Panel, seconds: float, until: object = None) -> Ticks:
     """Drive the target round a circle for ``seconds`` (or while ``until()`` holds); the
-    wall and CPU times (ms) of that stretch's ticks."""
+    wall and CPU times (ms) of that stretch's ticks, and when each started."""
     first = len(panel.tick_seconds)
     t0 = time.perf_counter()
     while True:
@@ -83,18 +87,35 @@ def _move(panel: Panel, seconds: float, until: object = None) -> tuple[list[floa
         panel.submit(lambda p=p: panel.set_target(p))
         time.sleep(0.05)
     wall = list(panel.tick_seconds)[first:]
-    cpu = list(panel.tick_cpu_seconds)[first : first + len(wall)]
-    return [1e3 * x for x in wall], [1e3 * x for x in cpu]
+    n = len(wall)
+    cpu = list(panel.tick_cpu_seconds)[first : first + n]
+    started = list(panel.tick_started)[first : first + n]
+    return [1e3 * x for x in wall], [1e3 * x for x in cpu], started
 
 
-def _report(what: str, ms: tuple[list[float], list[float]], seconds: float) -> None:
-    wall, cpu = np.asarray(ms[0]), np.asarray(ms[1])
+def _report(what: str, ticks: Ticks, seconds: float) -> None:
+    wall, cpu = np.asarray(ticks[0]), np.asarray(ticks[1])
     print(
         f"{what:<36} ticks {len(wall):4d}  wall median {np.median(wall):5.1f} p99 "
         f"{np.percentile(wall, 99):6.1f} worst {wall.max():6.1f} ms | CPU median "
         f"{np.median(cpu):5.1f} p99 {np.percentile(cpu, 99):5.1f} worst {cpu.max():5.1f} ms"
         f" | {len(wall) / seconds:4.1f} Hz"
     )
+    machine = STALLS.machine if STALLS is not None else []
+    if not machine:
+        return
+    # The ticks during which the host stopped the whole machine, and the rest.
+    hit = np.array(
+        [overlaps(t, t + w / 1e3, machine) for t, w in zip(ticks[2], ticks[0], strict=True)],
+        dtype=bool,
+    )
+    rest = wall[~hit]
+    if hit.any() and len(rest):
+        print(
+            f"{'':<36} host stopped the machine in {int(hit.sum())} ticks (worst of them "
+            f"{wall[hit].max():.1f} ms); the other {len(rest)}: p99 "
+            f"{np.percentile(rest, 99):.1f} worst {rest.max():.1f} ms"
+        )
 
 
 class _InProcessRecorder(Recorder):
@@ -145,6 +166,8 @@ class _GCPauses:
 
 
 GC = _GCPauses()
+STALLS: HostStalls | None = None
+"""The host-stall probes of the run."""
 
 
 def bench(
@@ -182,12 +205,12 @@ def bench(
             t0 = time.perf_counter()
             panel.submit(panel.save_episode).result()
             panel.wait_until(lambda: panel.saving, 5.0)
-            ms = _move(panel, 0, until=lambda: panel.saving)
+            ticks = _move(panel, 0, until=lambda: panel.saving)
             took = time.perf_counter() - t0
-            _report(f"while saving ({label})", ms, took)
+            _report(f"while saving ({label})", ticks, took)
             print(f"  save of {frames} frames ({label}): durable after {took:.2f} s")
             print(f"  garbage collections while measured: {GC.since(measured)}")
-            return max(ms[0])
+            return max(ticks[0])
         finally:
             if page is not None:
                 page.close()
@@ -209,6 +232,10 @@ def main() -> None:
             stack.callback(browser.close)
         load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
         print(f"browser connected: {browser is not None}; load average {load}")
+        global STALLS
+        STALLS = stack.enter_context(HostStalls())
+        t0 = time.perf_counter()
+        stack.callback(lambda: print(STALLS.summary(t0, time.perf_counter()) if STALLS else ""))
         for video in (True, False):
             worst = bench(video, args.seconds, browser, baseline=False, realtime=True)
             normal = bench(video, args.seconds, browser, baseline=False, realtime=False)

@@ -168,6 +168,8 @@ class Panel:
         """Episodes handed to the recorder in this session."""
         self.tick_seconds: deque[float] = deque(maxlen=100_000)
         """Wall time of each control tick (the benchmark reads it)."""
+        self.tick_started: deque[float] = deque(maxlen=100_000)
+        """``time.perf_counter()`` at the start of each tick."""
         self.tick_cpu_seconds: deque[float] = deque(maxlen=100_000)
         """CPU time of the control thread in each tick: the tick's own work, without the
         time other threads and processes took the CPU from it."""
@@ -360,6 +362,7 @@ class Panel:
                 self._run_ops()
                 t0, c0 = time.perf_counter(), time.thread_time()
                 self._tick()
+                self.tick_started.append(t0)
                 self.tick_seconds.append(time.perf_counter() - t0)
                 self.tick_cpu_seconds.append(time.thread_time() - c0)
                 with self._ticked:
