@@ -101,21 +101,25 @@ def _report(what: str, ticks: Ticks, seconds: float) -> None:
         f"{np.median(cpu):5.1f} p99 {np.percentile(cpu, 99):5.1f} worst {cpu.max():5.1f} ms"
         f" | {len(wall) / seconds:4.1f} Hz"
     )
-    machine = STALLS.machine if STALLS is not None else []
-    if not machine:
+    if STALLS is None or STALLS.error is not None:
         return
-    # The ticks during which the host stopped the whole machine, and the rest.
-    hit = np.array(
-        [overlaps(t, t + w / 1e3, machine) for t, w in zip(ticks[2], ticks[0], strict=True)],
-        dtype=bool,
+    machine = STALLS.machine
+    any_cpu = sorted(i for v in STALLS.per_cpu.values() for i in list(v))
+    spans = [(t, t + w / 1e3) for t, w in zip(ticks[2], ticks[0], strict=True)]
+    # The ticks during which the host stopped the whole machine; those during which it
+    # stopped either CPU (the control thread's among them, or not); and the rest.
+    whole = np.array([overlaps(a, b, machine) for a, b in spans], dtype=bool)
+    either = np.array([overlaps(a, b, any_cpu) for a, b in spans], dtype=bool)
+    clean = wall[~either]
+    worst_whole = f"{wall[whole].max():.1f}" if whole.any() else "-"
+    tail = (
+        f"p99 {np.percentile(clean, 99):.1f} worst {clean.max():.1f} ms" if len(clean) else "none"
     )
-    rest = wall[~hit]
-    if hit.any() and len(rest):
-        print(
-            f"{'':<36} host stopped the machine in {int(hit.sum())} ticks (worst of them "
-            f"{wall[hit].max():.1f} ms); the other {len(rest)}: p99 "
-            f"{np.percentile(rest, 99):.1f} worst {rest.max():.1f} ms"
-        )
+    print(
+        f"{'':<36} host stopped: the whole machine in {int(whole.sum())} ticks (worst "
+        f"{worst_whole} ms), a CPU in {int(either.sum())}; the {len(clean)} ticks it did not "
+        f"touch: {tail}"
+    )
 
 
 class _InProcessRecorder(Recorder):

@@ -31,6 +31,7 @@ import re
 import sys
 import threading
 import time
+import warnings
 from collections import deque
 from collections.abc import Callable
 from concurrent.futures import Future
@@ -238,6 +239,11 @@ class Panel:
                 self.real.close()
             self.recorder.close()
             raise
+        # A tab that closes while the display thread writes to its page: viser closes the
+        # connection before it tells the panel, and warns of the (harmless) lost update.
+        warnings.filterwarnings(
+            "ignore", message=r"Queued a \w+ on a closed connection", category=UserWarning
+        )
         self.server.scene.set_up_direction("+z")
         self.server.initial_camera.position = (1.3, -1.1, 0.9)
         self.server.initial_camera.look_at = (0.35, 0.0, 0.1)
