@@ -55,14 +55,19 @@ def _probe(cpu: int, threshold: float) -> None:
 
 
 def _merge_both(a: list[Interval], b: list[Interval]) -> list[Interval]:
-    """The intervals when both CPUs were stopped."""
-    both = []
-    for s0, e0 in a:
-        for s1, e1 in b:
-            s, e = max(s0, s1), min(e0, e1)
-            if e > s:
-                both.append((s, e))
-    return sorted(both)
+    """The intervals when both CPUs were stopped: one sweep over two time-ordered lists
+    (each probe reports its stops in order, and they do not overlap)."""
+    both: list[Interval] = []
+    i = j = 0
+    while i < len(a) and j < len(b):
+        s, e = max(a[i][0], b[j][0]), min(a[i][1], b[j][1])
+        if e > s:
+            both.append((s, e))
+        if a[i][1] < b[j][1]:  # the one that ends first cannot meet anything later
+            i += 1
+        else:
+            j += 1
+    return both
 
 
 def overlaps(start: float, end: float, stalls: list[Interval]) -> bool:

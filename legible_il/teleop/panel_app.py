@@ -846,11 +846,7 @@ class Panel:
 
     def on_look(self, page: Page) -> Callable[[viser.GuiEvent], None]:
         del page  # the event names the tab
-
-        def callback(event: viser.GuiEvent) -> None:
-            self._look_from_observer(event)
-
-        return callback
+        return self._look_from_observer
 
     def _look_from_observer(self, event: viser.GuiEvent) -> None:
         """Move the clicking tab's camera to the observer's view (anyone may look)."""
