@@ -10,8 +10,11 @@ the panel through the gizmo's callback with the event viser would deliver.
 from __future__ import annotations
 
 import os
+import re
 import socket
 import time
+import urllib.error
+import urllib.request
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, cast
@@ -169,6 +172,11 @@ class SentActions:
 def test_record_save_discard_rerecord_from_the_browser(
     launch: Callable[[], Browser], panel: Panel
 ) -> None:
+    # The panel's address carries its access token; without it, no page (see test_access).
+    assert re.search(r"/\?token=[0-9a-f]{48}$", panel.url)
+    with pytest.raises(urllib.error.HTTPError) as refused:
+        urllib.request.urlopen(panel.url.split("?")[0], timeout=TIMEOUT)
+    assert refused.value.code == 403
     page = open_tab(launch(), panel)
     assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
     sent = SentActions(panel)

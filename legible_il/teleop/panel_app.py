@@ -55,6 +55,7 @@ from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.teleop.access import AccessGuard, new_token, serve_panel
 from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.mirror import SceneMirror
 from legible_il.teleop.page import Page, build_page
@@ -231,7 +232,10 @@ class Panel:
             ik_cfg = IKConfig() if self.real is None else self.real.ik_config()
             self.ik = IKFollower(ik_cfg, model=self.sim.model)
             self._durable_at_start = self._durable()
-            self.server = viser.ViserServer(host=cfg.host, port=cfg.port, verbose=False)
+            # Every request needs the token of the printed URL, this machine's name as Host
+            # and, from a browser, the panel's own page as Origin (legible_il.teleop.access).
+            self.access = AccessGuard(new_token(), cfg.host)
+            self.server = serve_panel(cfg.host, cfg.port, self.access)
         except BaseException:
             if self.robot.is_connected:
                 self.robot.disconnect()
@@ -282,13 +286,14 @@ class Panel:
 
     @property
     def url(self) -> str:
+        """The panel's address, with its access token (a tab without it is refused)."""
         host = self.cfg.host
         try:  # a wildcard bind is reached as localhost from this machine
             wildcard = ipaddress.ip_address(host).is_unspecified
         except ValueError:  # a host name
             wildcard = False
-        shown = "localhost" if wildcard else host
-        return f"http://{shown}:{self.server.get_port()}"
+        shown = "localhost" if wildcard else f"[{host}]" if ":" in host else host
+        return f"http://{shown}:{self.server.get_port()}/?token={self.access.token}"
 
     def wait_finished(self, timeout: float | None = None) -> bool:
         """Block until the session ends (episodes reached, Escape); True if it did."""
