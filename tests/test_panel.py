@@ -116,9 +116,12 @@ def button(page: Page, label: str) -> Locator:
 
 
 def click(page: Page, label: str) -> None:
-    # force: software WebGL redraws at a few frames a second, and Playwright's wait for a
-    # "stable" element then costs seconds a click; the click itself is a real mouse click.
-    button(page, label).click(timeout=TIMEOUT * 1000, force=True)
+    """A real mouse click on the button, once Playwright sees it visible, enabled, stable and
+    the element the mouse would hit. Never forced: for a second or so after a tab's controls
+    appear, viser's panel settles and moves them (a folder's top went from y=393 to y=74 px,
+    measured under load), and a forced click aimed before the move lands on a neighbour: the
+    CI flake of test_emergency_stop_from_the_browser, whose "Enable motion" click was lost."""
+    button(page, label).click(timeout=TIMEOUT * 1000)
 
 
 def drag_target(panel: Panel, position: Any, client_id: int | None, phase: str = "end") -> None:

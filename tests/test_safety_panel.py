@@ -5,7 +5,6 @@ dataset recorded exactly as through the simulation."""
 from __future__ import annotations
 
 import json
-import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, cast
@@ -176,7 +175,9 @@ def test_emergency_stop_from_the_browser(launch: Callable[[], Browser], tmp_path
         assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
         click(page, "Enable motion")
         assert panel.real is not None
-        assert panel.wait_until(lambda: panel.real is not None and panel.real.robot.motion_enabled)
+        assert panel.wait_until(
+            lambda: panel.real is not None and panel.real.robot.motion_enabled, TIMEOUT
+        )
         run(panel, lambda: panel.set_target([0.35, 0.1, 0.2]))
         assert panel.wait_until(lambda: len(fakes.fake.servo_calls) > 10, TIMEOUT)
         # A watching tab cannot enable motion, but it can stop the arm.
@@ -184,20 +185,25 @@ def test_emergency_stop_from_the_browser(launch: Callable[[], Browser], tmp_path
         expect(button(watcher, "Enable motion")).to_be_disabled(timeout=TIMEOUT * 1000)
         click(watcher, "EMERGENCY STOP")
         assert panel.wait_until(
-            lambda: panel.real is not None and panel.real.robot.fault is not None
+            lambda: panel.real is not None and panel.real.robot.fault is not None, TIMEOUT
         )
         fault = panel.real.robot.fault
         assert fault is not None and fault.kind is FaultKind.EMERGENCY_STOP
         assert fakes.fake.state == 4
         for tab in (page, watcher):
             tab.get_by_text("STOPPED").first.wait_for(timeout=TIMEOUT * 1000)
-        sent = len(fakes.fake.servo_calls)
-        time.sleep(0.3)
-        assert len(fakes.fake.servo_calls) == sent
+        assert_sends_nothing(panel, fakes)
         watcher.close()
         page.close()
     finally:
         panel.stop()
+
+
+def assert_sends_nothing(panel: Panel, fakes: Fakes, ticks: int = 10) -> None:
+    """Not one servo command over ``ticks`` control ticks (the stream runs at 100 Hz)."""
+    sent, start = len(fakes.fake.servo_calls), panel.tick_count
+    assert panel.wait_until(lambda: panel.tick_count >= start + ticks, TIMEOUT)
+    assert len(fakes.fake.servo_calls) == sent
 
 
 def test_camera_option_configures_lerobots_opencv_camera_at_the_video_size():
