@@ -206,6 +206,46 @@ def assert_sends_nothing(panel: Panel, fakes: Fakes, ticks: int = 10) -> None:
     assert len(fakes.fake.servo_calls) == sent
 
 
+def test_a_change_of_driver_disables_motion_and_the_new_driver_must_enable_it(
+    launch: Callable[[], Browser], tmp_path: Path
+):
+    fakes = Fakes()
+    panel = make_panel(tmp_path, "handover", fakes, video=False)
+    try:
+        assert panel.real is not None
+        robot = panel.real.robot
+        first = open_tab(launch(), panel)
+        assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
+        click(first, "Enable motion")
+        assert panel.wait_until(lambda: robot.motion_enabled, TIMEOUT)
+        run(panel, lambda: panel.set_target([0.35, 0.1, 0.2]))
+        assert panel.wait_until(lambda: len(fakes.fake.servo_calls) > 10, TIMEOUT)
+        second = open_tab(launch(), panel)
+        assert panel.wait_until(lambda: len(panel.server.get_clients()) == 2, TIMEOUT)
+        expect(button(second, "Enable motion")).to_be_disabled(timeout=TIMEOUT * 1000)
+        driver = panel.driver
+
+        # The driving tab goes away while the arm is live: the next tab drives, in shadow mode.
+        first.close()
+        assert panel.wait_until(lambda: panel.driver not in (None, driver), TIMEOUT)
+        assert not robot.motion_enabled
+        assert panel.wait_until(lambda: "must press Enable motion" in panel.message, TIMEOUT)
+        assert_sends_nothing(panel, fakes)
+        # Its controls come alive, but the arm moves only once it enables motion itself.
+        expect(button(second, "Enable motion")).to_be_enabled(timeout=TIMEOUT * 1000)
+        second.get_by_text("SHADOW").first.wait_for(timeout=TIMEOUT * 1000)
+        run(panel, lambda: panel.set_target([0.4, -0.1, 0.2]))
+        assert_sends_nothing(panel, fakes)
+        click(second, "Enable motion")
+        assert panel.wait_until(lambda: robot.motion_enabled, TIMEOUT)
+        sent = len(fakes.fake.servo_calls)
+        run(panel, lambda: panel.set_target([0.4, -0.1, 0.2]))
+        assert panel.wait_until(lambda: len(fakes.fake.servo_calls) > sent + 10, TIMEOUT)
+        second.close()
+    finally:
+        panel.stop()
+
+
 def test_camera_option_configures_lerobots_opencv_camera_at_the_video_size():
     from lerobot.cameras.opencv import OpenCVCameraConfig
 

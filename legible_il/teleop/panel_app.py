@@ -661,6 +661,8 @@ class Panel:
             "the driving tab disconnected: the arm holds still and the unsaved "
             "episode was discarded (saved episodes are untouched)"
         )
+        if self.real is not None:
+            self.real.driver_changed()
 
     def stop_session(self) -> None:
         """Escape: end the session (an unsaved episode is discarded)."""
@@ -718,15 +720,18 @@ class Panel:
                 if heir is not None:
                     heir.set_driving(True)
         if lost:
+            if self.real is not None:
+                # A change of driver disables motion, at once (the stream stops sending before
+                # the control thread hears of it): the next driver must press Enable motion.
+                self.real.robot.disable_motion()
             self.submit(self.driver_lost)
         if heir is not None:
             heir_client = self.server.get_clients().get(heir.client_id)
             if heir_client is not None:
-                heir_client.add_notification(
-                    "You drive the robot now",
-                    "The driving tab disconnected; the arm holds still until you move it.",
-                    auto_close_seconds=8,
-                )
+                body = "The driving tab disconnected; the arm holds still until you move it."
+                if self.real is not None:
+                    body += " Motion is disabled (shadow mode): press Enable motion to drive it."
+                heir_client.add_notification("You drive the robot now", body, auto_close_seconds=8)
         self._refresh_now.set()
 
     def _each_page(self) -> list[Page]:

@@ -171,6 +171,15 @@ class RealArm:
         self.robot.disable_motion()
         self.panel._say("shadow mode: the ghost follows the target, the arm holds still")
 
+    def driver_changed(self) -> None:
+        """The driving tab left: shadow mode (the panel already stopped the stream, on viser's
+        thread); whoever drives next must press Enable motion."""
+        self.robot.disable_motion()
+        self.panel._say(
+            "the driving tab disconnected: shadow mode, nothing is sent and the unsaved "
+            "episode was discarded; the tab that drives now must press Enable motion"
+        )
+
     def clear_fault(self) -> None:
         self.robot.clear_fault()
         self.reported = None
