@@ -3,6 +3,7 @@ simulation, the confirmation, the refusals, and the recorded episode."""
 
 from __future__ import annotations
 
+import importlib
 import json
 import os
 import subprocess
@@ -57,14 +58,58 @@ def test_the_command_refuses_without_a_terminal(policy_dir):
     assert "without a confirmation" in out.stderr and "Traceback" not in out.stderr
 
 
-def test_a_torque_policy_is_refused_on_the_real_arm(policy_dir, tmp_path):
-    torque = tmp_path / "torque"
-    torque.mkdir()
-    cfg = json.loads((policy_dir / "config.json").read_text())
-    (torque / "config.json").write_text(json.dumps({**cfg, "actuation": "torque"}))
-    assert policy_actuation(torque) == "torque" and policy_actuation(policy_dir) == "position"
+def saved(tmp_path: Path, name: str, kind: str, **config_fields: Any) -> Path:
+    """A saved untrained policy of ``kind``, its config.json changed by ``config_fields``
+    (as a hand edit, or a Hub repo, can change it)."""
+    if kind == "legible_sac":
+        from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+
+        policy: Any = LegibleSACPolicy(LegibleSACConfig(hidden=(8,), device="cpu"))
+    else:
+        from legible_il.policies.mlp import LegibleMLPConfig, LegibleMLPPolicy
+
+        policy = LegibleMLPPolicy(LegibleMLPConfig(hidden=(8,), device="cpu"))
+    out = tmp_path / name
+    policy.save_pretrained(out)
+    if config_fields:
+        cfg = json.loads((out / "config.json").read_text())
+        (out / "config.json").write_text(json.dumps({**cfg, **config_fields}))
+    return out
+
+
+def test_actuation_comes_from_the_policy_class_and_a_disagreeing_config_is_refused(tmp_path):
+    from legible_il.policies.kinds import POLICY_ACTUATION, POLICY_CLASSES
+    from legible_il.policies.rollout import load_policy
+    from legible_il.policies.rollout import policy_actuation as loaded_actuation
+
+    sac = saved(tmp_path, "sac", "legible_sac")
+    assert policy_actuation(sac) == "torque"
+    assert policy_actuation(saved(tmp_path, "bc", "legible_mlp")) == "position"
+    for kind, (module, name) in POLICY_CLASSES.items():  # the light table agrees with the class
+        cls = getattr(importlib.import_module(module), name)
+        assert cls.actuation == POLICY_ACTUATION[kind]
+    # A SAC policy (torques in N m) is refused on the real arm: it takes joint positions.
+    fakes = Fakes()
     with pytest.raises(UserError, match="servo mode"):
-        run_rollout(real(torque, yes=True), make_api=Fakes())
+        run_rollout(real(sac, yes=True), make_api=fakes)
+    # ...and so is one whose config.json claims position actuation: N m are no radians.
+    relabelled = saved(tmp_path, "sac_says_position", "legible_sac", actuation="position")
+    with pytest.raises(UserError, match=r"'actuation' field says 'position'.*joint torques"):
+        run_rollout(real(relabelled, yes=True), make_api=fakes)
+    with pytest.raises(UserError, match="'actuation' field says 'position'"):
+        run_rollout(RolloutConfig(policy=relabelled, max_seconds=0.2))  # in simulation too
+    bc_says_torque = saved(tmp_path, "bc_says_torque", "legible_mlp", actuation="torque")
+    with pytest.raises(UserError, match="'actuation' field says 'torque'"):
+        policy_actuation(bc_says_torque)
+    assert fakes.made == []  # nothing was connected
+    # Loaded in memory, the class decides too; a config changed after loading is refused.
+    policy = load_policy(str(sac))
+    assert str(loaded_actuation(policy)) == "torque"
+    policy.config.actuation = "position"
+    with pytest.raises(ValueError, match="outputs torque commands"):
+        loaded_actuation(policy)
+    with pytest.raises(ValueError, match="only 'torque'"):
+        load_policy(str(relabelled))
 
 
 def test_the_real_arm_needs_the_objects_positions(policy_dir):

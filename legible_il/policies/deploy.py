@@ -8,7 +8,6 @@ imports torch, MuJoCo, LeRobot and the xArm SDK when it runs.
 
 from __future__ import annotations
 
-import json
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -59,20 +58,12 @@ class RolloutConfig:
 
 
 def policy_actuation(policy_dir: Path) -> str:
-    """'position' or 'torque': what the policy's actions are, from its config.json (the
-    ``actuation`` field, else its action feature names; position when neither says)."""
-    path = Path(policy_dir) / "config.json"
-    if not path.is_file():
-        raise UserError(f"{path} is missing: --policy must be a folder saved by legible-il train")
-    try:
-        cfg = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as err:
-        raise UserError(f"{path} cannot be read as JSON ({err})") from None
-    actuation = cfg.get("actuation")
-    if isinstance(actuation, str):
-        return actuation
-    names = (cfg.get("output_features") or {}).get("action", {}).get("names") or []
-    return "torque" if any(str(n).endswith(".effort") for n in names) else "position"
+    """'position' or 'torque': what the policy's actions are, decided by its class (see
+    :func:`legible_il.policies.kinds.saved_actuation`; a config.json whose ``actuation``
+    field disagrees is refused)."""
+    from legible_il.policies.kinds import saved_actuation
+
+    return saved_actuation(policy_dir)
 
 
 def validate(cfg: RolloutConfig) -> None:

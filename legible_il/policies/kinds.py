@@ -1,17 +1,53 @@
-"""The kinds of policy legible-il saves and loads, and where a run keeps its policy. Light:
-no torch import, so the Hub and CLI code can check a folder before loading anything."""
+"""The kinds of policy legible-il saves and loads, what each one's action is, and where a run
+keeps its policy. Light: no torch import, so the Hub and CLI code can check a folder before
+loading anything."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
-__all__ = ["POLICY_CLASSES", "policy_folder"]
+from legible_il.errors import UserError
+
+__all__ = ["POLICY_ACTUATION", "POLICY_CLASSES", "policy_folder", "saved_actuation"]
 
 POLICY_CLASSES = {
     "legible_mlp": ("legible_il.policies.mlp", "LegibleMLPPolicy"),
     "legible_sac": ("legible_il.rl.policy", "LegibleSACPolicy"),
 }
 """The saved config's ``type`` -> (module, class): behaviour cloning and the SAC actor."""
+
+POLICY_ACTUATION = {"legible_mlp": "position", "legible_sac": "torque"}
+"""What each kind's action is, as its class declares it (``LegibleMLPPolicy.actuation``...):
+joint position targets in rad, or joint torques in N m. The class decides, never a field of
+the saved config.json, which anyone (or a Hub repo) can edit."""
+
+_WHAT = {"position": "joint position targets (rad)", "torque": "joint torques (N m)"}
+
+
+def saved_actuation(folder: str | Path) -> str:
+    """'position' or 'torque': the action of the policy saved in ``folder``, from its class
+    (config.json's ``type``). Raises UserError for an unknown kind, and when config.json's
+    own ``actuation`` field says otherwise (a hand-edited or foreign config)."""
+    path = Path(folder) / "config.json"
+    if not path.is_file():
+        raise UserError(f"{path} is missing: give a policy folder saved by legible-il")
+    try:
+        cfg = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as err:
+        raise UserError(f"{path} cannot be read as JSON ({err})") from None
+    kind = cfg.get("type") if isinstance(cfg, dict) else None
+    if kind not in POLICY_ACTUATION:
+        raise UserError(f"{path}: a {kind!r} policy; legible-il runs {sorted(POLICY_ACTUATION)}")
+    actuation = POLICY_ACTUATION[kind]
+    declared = cfg.get("actuation", actuation)
+    if declared != actuation:
+        raise UserError(
+            f"{path}: its 'actuation' field says {declared!r}, but a {kind} policy outputs "
+            f"{_WHAT[actuation]}; refusing to run it (the action's kind comes from the "
+            "policy's class: remove or correct the field, or re-export the policy)"
+        )
+    return actuation
 
 
 def policy_folder(path: str | Path) -> Path:

@@ -14,7 +14,7 @@ everything a rollout needs.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import torch
 from lerobot.configs.policies import PreTrainedConfig
@@ -22,6 +22,8 @@ from lerobot.configs.types import FeatureType, PolicyFeature
 from lerobot.optim.optimizers import AdamConfig
 from lerobot.policies.pretrained import PreTrainedPolicy
 from torch import Tensor, nn
+
+from legible_il.robots.xarm6 import Actuation
 
 __all__ = [
     "INPUT_KEYS",
@@ -128,6 +130,8 @@ class LegibleMLPPolicy(PreTrainedPolicy):
     # LeRobot annotates these as None on the base class; every policy overrides them.
     config_class = LegibleMLPConfig  # pyright: ignore[reportAssignmentType]
     name = POLICY_TYPE  # pyright: ignore[reportAssignmentType]
+    actuation: ClassVar[Actuation] = Actuation.POSITION
+    """Its action: joint position targets, rad (the class decides; see POLICY_ACTUATION)."""
     input_mean: Tensor
     input_std: Tensor
     step_mean: Tensor

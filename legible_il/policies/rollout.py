@@ -66,8 +66,22 @@ def load_policy(path: str, device: str = "cpu") -> Any:
 
 
 def policy_actuation(policy: Any) -> Actuation:
-    """What the policy's action is: joint position targets (BC) or torques (SAC)."""
-    return Actuation(getattr(policy.config, "actuation", Actuation.POSITION))
+    """What the policy's action is, as its class declares it: joint position targets (BC) or
+    torques (SAC). Raises ValueError for a class that declares none, or a config that says
+    otherwise (a config field never decides how the arm is driven)."""
+    actuation = getattr(type(policy), "actuation", None)
+    if not isinstance(actuation, Actuation):
+        raise ValueError(
+            f"{type(policy).__name__} does not declare its actuation; legible-il runs "
+            f"{sorted(POLICY_CLASSES)}"
+        )
+    declared = getattr(policy.config, "actuation", actuation)
+    if declared != actuation:
+        raise ValueError(
+            f"the policy's config says actuation {declared!r}, but {type(policy).__name__} "
+            f"outputs {actuation} commands; refusing it"
+        )
+    return actuation
 
 
 def robot_actuation(robot: Any) -> Actuation:

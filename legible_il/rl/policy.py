@@ -9,7 +9,7 @@ xArm6's effort limits, as the environment scales it. The robot must be driven in
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import torch
 from lerobot.configs.policies import PreTrainedConfig
@@ -23,6 +23,7 @@ from legible_il.policies.mlp import (
     default_input_features,
     default_output_features,
 )
+from legible_il.robots.xarm6 import Actuation
 
 __all__ = ["POLICY_TYPE", "LegibleSACConfig", "LegibleSACPolicy"]
 
@@ -43,7 +44,8 @@ class LegibleSACConfig(FramePolicyPresets, PreTrainedConfig):
     action_scale: tuple[float, ...] = EFFORT_LIMITS
     """Torque of action 1.0 per joint, N m."""
     actuation: str = "torque"
-    """How the robot must be driven for this policy's action."""
+    """How the robot must be driven for this policy's action: always torque (kept so that
+    saved configs load; any other value is refused, the class decides)."""
     lr: float = 3e-4
     """Adam learning rate, for fine-tuning through forward()."""
     input_features: dict[str, PolicyFeature] | None = field(default_factory=default_input_features)
@@ -54,6 +56,11 @@ class LegibleSACConfig(FramePolicyPresets, PreTrainedConfig):
 
     def validate_features(self) -> None:
         super().validate_features()
+        if self.actuation != "torque":
+            raise ValueError(
+                f"actuation = {self.actuation!r}: a {POLICY_TYPE} policy outputs joint torques "
+                "(N m); only 'torque' is accepted"
+            )
         if len(self.action_scale) != JOINTS:
             raise ValueError(f"action_scale must have {JOINTS} values, got {self.action_scale}")
 
@@ -68,6 +75,8 @@ class LegibleSACPolicy(PreTrainedPolicy):
 
     config_class = LegibleSACConfig  # pyright: ignore[reportAssignmentType]
     name = POLICY_TYPE  # pyright: ignore[reportAssignmentType]
+    actuation: ClassVar[Actuation] = Actuation.TORQUE
+    """Its action: joint torques, N m (the class decides; see POLICY_ACTUATION)."""
     action_scale: Tensor
 
     def __init__(self, config: LegibleSACConfig, **kwargs: Any) -> None:
