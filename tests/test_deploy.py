@@ -13,10 +13,12 @@ from typing import Any, cast
 
 import numpy as np
 import pytest
+import torch
 from fake_arms import Fakes
 
 from legible_il.errors import UserError
 from legible_il.policies.deploy import RolloutConfig, policy_actuation, run_rollout
+from legible_il.robots.xarm6 import HOME_QPOS
 
 GOAL, DISTRACTOR = (0.45, 0.1, 0.05), (0.45, -0.1, 0.05)
 
@@ -110,6 +112,40 @@ def test_actuation_comes_from_the_policy_class_and_a_disagreeing_config_is_refus
         loaded_actuation(policy)
     with pytest.raises(ValueError, match="only 'torque'"):
         load_policy(str(relabelled))
+
+
+def test_a_non_finite_action_stops_the_run_and_the_arm_holds_still(tmp_path):
+    from legible_il.policies.mlp import LegibleMLPConfig, LegibleMLPPolicy
+
+    broken = LegibleMLPPolicy(LegibleMLPConfig(hidden=(8,), device="cpu"))
+    broken.step_mean[1] = float("inf")  # joint 2's target: +inf (clipped, its upper limit)
+    broken.save_pretrained(tmp_path / "broken")
+    fakes = Fakes()
+    cfg = real(tmp_path / "broken", yes=True, max_seconds=1.0, dataset=tmp_path / "runs")
+    with pytest.raises(UserError, match=r"non-finite action at step 0.*holds its position"):
+        run_rollout(cfg, make_api=fakes)
+    fake = fakes.fake
+    targets = np.array([q for _, q in fake.servo_calls])
+    assert len(targets) > 0 and np.isfinite(targets).all()
+    # Held where it stood (home, where the run starts), not sent towards joint 2's limit.
+    np.testing.assert_allclose(targets, np.tile(HOME_QPOS, (len(targets), 1)), atol=1e-6)
+    assert fake.mode == 0  # left in position mode, as after any run
+    assert not (tmp_path / "runs" / "data").exists()  # the stopped run was not saved
+    # Before any clipping, wherever commands are clipped (eval's batched loop too).
+    from legible_il.policies.rollout import NonFiniteActionError, clip_command
+    from legible_il.robots.xarm6 import Actuation
+
+    with pytest.raises(NonFiniteActionError):
+        clip_command(np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0]), Actuation.POSITION)
+    # A torque policy's NaN in simulation: stopped too (no torque beyond gravity compensation).
+    from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+
+    sac = LegibleSACPolicy(LegibleSACConfig(hidden=(8,), device="cpu"))
+    with torch.no_grad():
+        sac.mu.bias[0] = float("nan")
+    sac.save_pretrained(tmp_path / "nan_sac")
+    with pytest.raises(UserError, match="non-finite action at step 0"):
+        run_rollout(RolloutConfig(policy=tmp_path / "nan_sac", max_seconds=0.2))
 
 
 def test_the_real_arm_needs_the_objects_positions(policy_dir):

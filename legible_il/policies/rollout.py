@@ -18,6 +18,7 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.robots.robot import Robot
 
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
+from legible_il.errors import UserError
 from legible_il.policies.kinds import POLICY_CLASSES
 from legible_il.robots.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, Actuation
 from legible_il.task.reward import success
@@ -25,7 +26,9 @@ from legible_il.task.sampling import Scene, TaskConfig
 
 __all__ = [
     "POLICY_CLASSES",
+    "NonFiniteActionError",
     "Rollout",
+    "check_finite",
     "clip_command",
     "load_policy",
     "policy_actuation",
@@ -90,11 +93,40 @@ def robot_actuation(robot: Any) -> Actuation:
     return Actuation.TORQUE if torque else Actuation.POSITION
 
 
+class NonFiniteActionError(UserError):
+    """The policy output NaN or infinity: nothing of it was sent (a broken checkpoint, or
+    inputs far outside what it was trained on)."""
+
+
+def check_finite(command: np.ndarray, step: int | None = None) -> None:
+    """Raise :class:`NonFiniteActionError` unless every value of ``command`` is finite."""
+    bad = ~np.isfinite(command)
+    if bad.any():
+        at = "" if step is None else f" at step {step}"
+        raise NonFiniteActionError(
+            f"the policy output a non-finite action{at} ({np.asarray(command).tolist()}): the "
+            "run was stopped and the arm holds its position; nothing of that action was sent "
+            "(check the policy: a broken checkpoint, or observations it was not trained on)"
+        )
+
+
 def clip_command(command: np.ndarray, actuation: Actuation) -> np.ndarray:
-    """Into the joint limits (position) or the effort limits (torque)."""
+    """Into the joint limits (position) or the effort limits (torque). A non-finite value is
+    refused first (:class:`NonFiniteActionError`): clipped, +inf would become a joint limit."""
+    check_finite(command)
     if actuation is Actuation.TORQUE:
         return np.clip(command, -EFFORT_LIMITS, EFFORT_LIMITS)
     return np.clip(command, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
+
+
+def _hold(robot: Robot, obs: dict[str, Any], actuation: Actuation) -> None:
+    """Hold the arm still: its measured joints as the target (position), or no torque beyond
+    the gravity compensation, the joints' damping stopping it (torque, simulation only)."""
+    if actuation is Actuation.POSITION:
+        held = [float(obs[k]) for k in robot.action_features]
+    else:
+        held = [0.0] * len(robot.action_features)
+    robot.send_action(dict(zip(robot.action_features, held, strict=True)))
 
 
 def _ee(obs: dict[str, Any]) -> np.ndarray:
@@ -137,6 +169,9 @@ def rollout(
         values = observation_values(obs, info)
         batch = {k: torch.from_numpy(v).unsqueeze(0).to(device) for k, v in values.items()}
         q = policy.select_action(batch)[0].cpu().numpy().astype(float)
+        if not np.isfinite(q).all():  # before any clipping: stop, holding where the arm is
+            _hold(robot, obs, actuation)
+            check_finite(q, step)
         q = clip_command(q, actuation)
         sent = robot.send_action(dict(zip(robot.action_features, q.tolist(), strict=True)))
         if on_step is not None:
