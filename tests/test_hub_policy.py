@@ -6,6 +6,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+from fake_arms import Fakes
 from fake_hub import FakeHub, point_client_at
 from rl_helpers import tiny
 
@@ -176,3 +177,65 @@ def test_a_sac_run_pushes_with_its_own_card_and_pulls_into_eval(hub, tmp_path):
     )
     assert result["source"] == {"kind": "policy", "path": "alice/sac"}
     assert result["conditions"][0]["n"] == 1
+
+
+def tiny_policy(folder: Path) -> Path:
+    from legible_il.policies.mlp import LegibleMLPConfig, LegibleMLPPolicy
+
+    LegibleMLPPolicy(LegibleMLPConfig(hidden=(8,), device="cpu")).save_pretrained(folder)
+    return folder
+
+
+def test_a_typo_in_a_local_path_is_never_a_hub_pull(hub, tmp_path, monkeypatch, capsys):
+    """``outputs/bc`` mistyped as ``outputs/bcx`` reads as a repo id; a stranger (user
+    ``outputs``) holds one of that name. It must fail as a missing folder, not run theirs."""
+    from huggingface_hub import HfApi
+
+    from legible_il.hub.resolve import resolve_dataset, resolve_policy
+    from legible_il.policies.deploy import RolloutConfig, run_rollout
+
+    hub.tokens["tok-stranger"] = "outputs"
+    stranger = HfApi(token="tok-stranger")
+    stranger.create_repo("outputs/bcx", repo_type="model")
+    stranger.upload_folder(folder_path=tiny_policy(tmp_path / "theirs"), repo_id="outputs/bcx")
+    monkeypatch.chdir(tmp_path)
+    tiny_policy(tmp_path / "outputs" / "bc" / "policy")
+    for resolve in (resolve_policy, resolve_dataset):
+        with pytest.raises(UserError, match=r"no such folder: outputs/bcx \(outputs/ exists"):
+            resolve("outputs/bcx")
+    with pytest.raises(UserError, match="no such folder: outputs/bcx"):
+        run_rollout(RolloutConfig(policy=Path("outputs/bcx"), max_seconds=0.2))
+    assert not (tmp_path / "lerobot-home" / "policies" / "outputs").exists()  # nothing pulled
+    assert resolve_policy("outputs/bc") == Path("outputs/bc/policy")  # the real one still works
+    # Without a local outputs/ folder the same id is a repo id, and what is pulled is named.
+    monkeypatch.chdir(tmp_path / "outputs")
+    capsys.readouterr()
+    got = resolve_policy("outputs/bcx")
+    assert got == tmp_path / "lerobot-home" / "policies" / "outputs" / "bcx"
+    err = capsys.readouterr()
+    assert err.out == ""  # stdout stays the command's JSON
+    assert "the Hub repo outputs/bcx at revision main (commit " in err.err
+
+
+def test_the_real_arm_confirmation_names_the_hub_repo_revision_and_commit(hub, tmp_path):
+    from huggingface_hub import HfApi
+
+    from legible_il.policies.deploy import RolloutConfig, run_rollout
+
+    HfApi().create_repo("alice/bc", repo_type="model")
+    sent = HfApi().upload_folder(folder_path=tiny_policy(tmp_path / "bc"), repo_id="alice/bc")
+    asked: list[str] = []
+    fakes = Fakes()
+    cfg = RolloutConfig(
+        policy=Path("alice/bc"),
+        robot="xarm6",
+        robot_ip="192.0.2.1",
+        goal=(0.45, 0.1, 0.05),
+        distractor=(0.45, -0.1, 0.05),
+    )
+    with pytest.raises(UserError, match="not confirmed"):
+        run_rollout(cfg, make_api=fakes, ask=lambda q: asked.append(q) or "no",
+                    interactive=lambda: True)  # fmt: skip
+    commit = sent.oid[:12]
+    assert f"the Hub policy alice/bc at revision main (commit {commit})" in asked[0]
+    assert fakes.made == []  # nothing connected before the operator said yes

@@ -98,8 +98,10 @@ def confirm(
     cfg: RolloutConfig,
     ask: Callable[[str], str] = input,
     interactive: Callable[[], bool] = lambda: sys.stdin.isatty(),
+    source: str | None = None,
 ) -> None:
-    """Ask the operator before the real arm moves; raise UserError unless they type yes."""
+    """Ask the operator before the real arm moves; raise UserError unless they type yes.
+    ``source``: the Hub repo id, revision and commit the policy was pulled from, if it was."""
     if cfg.yes:
         return
     if not interactive():
@@ -107,8 +109,9 @@ def confirm(
             "refusing to move the real xArm6 without a confirmation: run in a terminal, "
             "or pass --yes if someone stands at the emergency stop"
         )
+    policy = f"the Hub policy {source}, pulled into {cfg.policy}," if source else cfg.policy
     answer = ask(
-        f"About to run {cfg.policy} on the real xArm6 at {cfg.robot_ip}: {cfg.episodes} run(s) "
+        f"About to run {policy} on the real xArm6 at {cfg.robot_ip}: {cfg.episodes} run(s) "
         f"of {cfg.max_seconds:g} s from home, joints at most {cfg.max_joint_speed:g} deg/s, "
         f"goal at {cfg.goal}. Keep the emergency stop in reach. Type 'yes' to start: "
     )
@@ -127,12 +130,12 @@ def run_rollout(
     ``make_api`` replaces UFACTORY's ``XArmAPI`` (tests)."""
     from dataclasses import replace
 
-    from legible_il.hub.resolve import resolve_policy
+    from legible_il.hub.resolve import hub_source, resolve_policy
 
     cfg = replace(cfg, policy=resolve_policy(cfg.policy))  # a Hub repo id is pulled first
     validate(cfg)
     if cfg.robot == "xarm6":
-        confirm(cfg, ask, interactive)
+        confirm(cfg, ask, interactive, source=hub_source(cfg.policy))
 
     import numpy as np
 
