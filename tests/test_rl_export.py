@@ -82,7 +82,9 @@ def test_export_run_picks_the_newest_checkpoint(model, tmp_path):
         export_run(RLExportConfig(run=tmp_path / "empty"))
     (tmp_path / "bad.zip").write_text("not a zip")
     with pytest.raises(UserError, match="not a SAC checkpoint"):
-        export_run(RLExportConfig(run=tmp_path, checkpoint=tmp_path / "bad.zip"))
+        export_run(
+            RLExportConfig(run=tmp_path, checkpoint=tmp_path / "bad.zip", output=tmp_path / "b")
+        )
 
 
 def test_cli_export_reports_a_missing_run_in_one_line(tmp_path):
@@ -95,3 +97,72 @@ def test_cli_export_reports_a_missing_run_in_one_line(tmp_path):
     )
     assert out.returncode == 2
     assert "no checkpoint there" in out.stderr and "Traceback" not in out.stderr
+
+
+class _Payload:
+    """What a hostile checkpoint can hold: unpickling it calls os.mkdir(marker)."""
+
+    def __init__(self, marker: str) -> None:
+        self.marker = marker
+
+    def __reduce__(self):
+        return (os.mkdir, (self.marker,))
+
+
+def hostile_checkpoint(model, path, marker) -> None:
+    """A real SB3 checkpoint with one more cloudpickled entry in its data: code that runs
+    when the checkpoint is loaded (here, harmlessly, it makes a folder)."""
+    import base64
+    import pickle
+    import zipfile
+
+    clean = path.with_name("clean.zip")
+    model.save(clean)
+    with zipfile.ZipFile(clean) as src, zipfile.ZipFile(path, "w") as dst:
+        for item in src.infolist():
+            payload = src.read(item.filename)
+            if item.filename == "data":
+                data = json.loads(payload)
+                blob = base64.b64encode(pickle.dumps(_Payload(str(marker)))).decode()
+                data["payload"] = {":type:": "<class 'object'>", ":serialized:": blob}
+                payload = json.dumps(data).encode()
+            dst.writestr(item, payload)
+    clean.unlink()
+
+
+def test_a_checkpoint_outside_the_run_is_refused_unless_trusted(model, tmp_path):
+    run = tmp_path / "run"
+    (run / "checkpoints").mkdir(parents=True)
+    model.save(run / "checkpoints" / "sac_000000300.zip")
+    (run / "checkpoints" / "sac_000000300.buffer.pkl").write_bytes(b"")
+    marker = tmp_path / "code-ran"
+    hostile = tmp_path / "downloads" / "sac_best.zip"
+    hostile.parent.mkdir()
+    hostile_checkpoint(model, hostile, marker)
+    # Beside the run, and through a link planted in it: refused, nothing of it executed.
+    (run / "checkpoints" / "linked.zip").symlink_to(hostile)
+    for ckpt in (hostile, run / "checkpoints" / "linked.zip"):
+        with pytest.raises(UserError, match=r"outside the run folder.*executes code from the file"):
+            export_run(RLExportConfig(run=run, checkpoint=ckpt, output=tmp_path / "p"))
+    assert not marker.exists() and not (tmp_path / "p").exists()
+    # Vouched for, it is loaded: and it does run its code, as the refusal said.
+    export_run(RLExportConfig(run=run, checkpoint=hostile, output=tmp_path / "p",
+                              trust_checkpoint=True))  # fmt: skip
+    assert marker.is_dir() and (tmp_path / "p" / "model.safetensors").is_file()
+    # The run's own checkpoints need no flag (resume and export stay as they were).
+    assert export_run(RLExportConfig(run=run)) == run / "policy"
+
+
+def test_export_refuses_to_overwrite_a_policy_unless_asked(model, tmp_path):
+    (tmp_path / "checkpoints").mkdir()
+    model.save(tmp_path / "checkpoints" / "sac_000000300.zip")
+    (tmp_path / "checkpoints" / "sac_000000300.buffer.pkl").write_bytes(b"")
+    first = export_run(RLExportConfig(run=tmp_path))  # as rl train leaves RUN/policy
+    before = (first / "model.safetensors").read_bytes()
+    with pytest.raises(UserError, match=r"already holds.*--overwrite"):
+        export_run(RLExportConfig(run=tmp_path))
+    assert (first / "model.safetensors").read_bytes() == before
+    (tmp_path / "train_config.json").write_text(json.dumps({"torque_scale": 0.5}))
+    export_run(RLExportConfig(run=tmp_path, overwrite=True))
+    policy = load_policy(str(first))
+    np.testing.assert_allclose(policy.action_scale.numpy(), 0.5 * EFFORT_LIMITS)

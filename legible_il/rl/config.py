@@ -101,9 +101,16 @@ class RLExportConfig:
     run: Path
     """Run folder of legible-il rl train."""
     checkpoint: Path | None = None
-    """A checkpoint zip; default: the newest in RUN/checkpoints."""
+    """A checkpoint zip; default: the newest in RUN/checkpoints. SB3 checkpoints are pickles:
+    loading one EXECUTES CODE FROM THE FILE, so one outside RUN is refused unless
+    --trust-checkpoint."""
+    trust_checkpoint: bool = False
+    """Load a --checkpoint from outside the run folder (only one you made yourself: loading
+    it runs whatever code it holds)."""
     output: Path | None = None
     """Policy folder to write; default: RUN/policy."""
+    overwrite: bool = False
+    """Replace a policy already in the output folder (e.g. the one rl train exported)."""
 
 
 @dataclass(frozen=True)

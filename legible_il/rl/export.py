@@ -1,9 +1,12 @@
 """Export a trained SB3 SAC actor as a ``legible_sac`` policy folder (config.json +
-model.safetensors): what ``legible-il eval --policy`` loads, no pickles involved."""
+model.safetensors): what ``legible-il eval --policy`` loads, no pickles involved. Reading
+the checkpoint is a pickle load (SB3 zips hold cloudpickle): only one inside the run folder,
+unless the user vouches for it (``--trust-checkpoint``)."""
 
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -36,10 +39,37 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
     return folder
 
 
+def _check_checkpoint(cfg: RLExportConfig, ckpt: Path) -> None:
+    """Refuse a checkpoint outside the run folder unless trusted (it is a pickle)."""
+    inside = ckpt.resolve().is_relative_to(cfg.run.resolve())  # symlinks followed
+    if not inside and not cfg.trust_checkpoint:
+        raise UserError(
+            f"--checkpoint {ckpt} lies outside the run folder {cfg.run}: SB3 checkpoints are "
+            "pickles, and loading one executes code from the file; refusing it. Pass "
+            "--trust-checkpoint only for a checkpoint you made yourself"
+        )
+    if cfg.checkpoint is not None:
+        print(
+            f"legible-il: loading {ckpt}: an SB3 checkpoint is a pickle, loading it executes "
+            "code from the file",
+            file=sys.stderr,
+            flush=True,
+        )
+
+
+def _check_output(cfg: RLExportConfig, out: Path) -> None:
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--output {out} is a file; give a folder for the policy")
+    if out.is_dir() and any(out.iterdir()) and not cfg.overwrite:
+        held = ", ".join(sorted(p.name for p in out.iterdir())[:4])
+        raise UserError(
+            f"--output {out} already holds a policy or other files ({held}); choose a new "
+            "folder with --output or pass --overwrite"
+        )
+
+
 def export_run(cfg: RLExportConfig) -> Path:
     """``legible-il rl export``: the actor of a checkpoint into a policy folder."""
-    from stable_baselines3 import SAC
-
     from legible_il.rl.train import latest_checkpoint
 
     ckpt = cfg.checkpoint or latest_checkpoint(cfg.run)
@@ -48,10 +78,15 @@ def export_run(cfg: RLExportConfig) -> Path:
             f"--run {cfg.run}: no checkpoint there (checkpoints/sac_*.zip); train first "
             "or give --checkpoint"
         )
+    _check_checkpoint(cfg, ckpt)
+    out = cfg.output or cfg.run / "policy"
+    _check_output(cfg, out)
+    from stable_baselines3 import SAC
+
     try:
         model = SAC.load(ckpt, device="cpu")
     except Exception as err:  # not an SB3 SAC zip
         raise UserError(f"--checkpoint {ckpt}: not a SAC checkpoint ({err})") from None
     saved = cfg.run / "train_config.json"
     scale = json.loads(saved.read_text()).get("torque_scale", 1.0) if saved.is_file() else 1.0
-    return export_policy(model, cfg.output or cfg.run / "policy", float(scale))
+    return export_policy(model, out, float(scale))
