@@ -239,3 +239,26 @@ def test_the_real_arm_confirmation_names_the_hub_repo_revision_and_commit(hub, t
     commit = sent.oid[:12]
     assert f"the Hub policy alice/bc at revision main (commit {commit})" in asked[0]
     assert fakes.made == []  # nothing connected before the operator said yes
+
+
+def test_a_repo_file_name_the_client_refuses_is_one_line_and_exit_2(hub, tmp_path, capsys):
+    """A hostile repo lists a file named with '..': huggingface_hub refuses it with a
+    ValueError, which the command reports in one line (no traceback), exit 2."""
+    from fake_hub import _File
+    from huggingface_hub import HfApi
+
+    from legible_il.cli import main
+
+    HfApi().create_repo("alice/bc", repo_type="model")
+    HfApi().upload_folder(folder_path=tiny_policy(tmp_path / "bc"), repo_id="alice/bc")
+    repo = hub.repo("model", "alice/bc")
+    assert repo is not None
+    commit = repo.resolve("main")
+    assert commit is not None
+    commit.files["notes/../../escape.txt"] = _File(content=b"x")
+    assert main(["policy", "pull", "alice/bc", str(tmp_path / "out"), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    last = err.strip().splitlines()[-1]  # after the download progress bars
+    assert last.startswith("legible-il: error: policy pull alice/bc: Invalid filename")
+    assert "Traceback" not in err
+    assert not (tmp_path / "escape.txt").exists() and not (tmp_path / "out").exists()

@@ -141,6 +141,12 @@ def hub_errors(repo_id: str, what: str, revision: str | None = None) -> Iterator
             f"{what} {repo_id}: cannot reach {where} ({type(cause).__name__}); check the "
             "network, HF_ENDPOINT or HF_HUB_OFFLINE and retry"
         ) from None
+    except ValueError as err:
+        # huggingface_hub refusing a file name ('..', an absolute path, .git/): one line.
+        first = str(err).strip().splitlines()[0] if str(err).strip() else ""
+        if not first.startswith(("Invalid filename", "Invalid `path_in_repo`")):
+            raise
+        raise UserError(f"{what} {repo_id}: {first}") from None
     except (httpx.TransportError, ConnectionError, TimeoutError) as err:
         raise UserError(
             f"{what} {repo_id}: network error talking to {where} ({type(err).__name__}: {err}); "
