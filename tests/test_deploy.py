@@ -182,3 +182,99 @@ def test_confirmed_run_on_the_fake_arm_is_recorded_as_a_policy_episode(policy_di
 def test_simulated_run_needs_no_confirmation(policy_dir):
     out = run_rollout(RolloutConfig(policy=policy_dir, max_seconds=0.2), interactive=lambda: False)
     assert len(out["runs"]) == 1 and out["robot"] == "sim"
+
+
+def _api_that(fault: str):
+    """An SDK maker whose arm has ``fault``: unreachable, a standing error, or an X8 arm."""
+    from legible_il.robots.fake_xarm import FakeXArmAPI
+
+    def make(ip: str) -> FakeXArmAPI:
+        api = FakeXArmAPI(
+            ip, is_radian=True, do_not_open=True, device_type=8 if fault == "x8" else 1
+        )
+        api.refuse_connect = fault == "unreachable"
+        if fault == "error":
+            api.inject_error(22)
+        return api
+
+    return make
+
+
+ARGS = ["--robot", "xarm6", "--robot-ip", "192.0.2.1"]
+OBJECTS = ["--goal", "0.45", "0.1", "0.05", "--distractor", "0.45", "-0.1", "0.05"]
+
+
+@pytest.mark.parametrize(
+    ("fault", "message"),
+    [
+        ("unreachable", "cannot reach the xArm at '192.0.2.1'"),
+        ("error", "the xArm reports error 22 (Self-Collision"),
+        ("x8", "xArm type 8: joint 3 runs the other way"),
+    ],
+)
+def test_a_real_arm_that_cannot_be_driven_is_one_line_and_exit_2(
+    fault, message, policy_dir, monkeypatch, capsys
+):
+    from legible_il.cli import main
+    from legible_il.robots import real
+
+    monkeypatch.setattr(real, "_sdk_api", _api_that(fault))
+    rc = main(["rollout", *ARGS, "--policy", str(policy_dir), *OBJECTS, "--yes"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and err[-1].startswith(f"legible-il: error: {message}"), err
+
+
+def test_the_record_command_reports_a_refused_arm_in_one_line(monkeypatch, capsys, tmp_path):
+    from legible_il.cli import main
+    from legible_il.robots import real
+
+    monkeypatch.setattr(real, "_sdk_api", _api_that("x8"))
+    port = ["--port", "0", "--no-video", "--no-realtime"]
+    assert main(["record", *ARGS, "--dataset", str(tmp_path / "d"), *port]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("legible-il: error: xArm type 8: joint 3 runs the other way"), err
+    assert not (tmp_path / "d").exists()  # nothing was recorded, nothing was left
+
+
+def test_a_policy_that_cannot_be_loaded_is_one_line_before_anything_moves(
+    policy_dir, tmp_path, capsys
+):
+    import shutil
+
+    from legible_il.cli import main
+
+    broken = tmp_path / "broken"
+    shutil.copytree(policy_dir, broken)
+    weights = broken / "model.safetensors"
+    weights.write_bytes(weights.read_bytes()[:100])  # a truncated download
+    fakes = Fakes()
+    with pytest.raises(UserError, match=r"--policy .*broken: cannot load it"):
+        run_rollout(real(broken, yes=True), make_api=fakes)
+    assert fakes.made == []
+    assert main(["rollout", "--policy", str(broken), "--max-seconds", "0.2"]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "cannot load it" in err.strip().splitlines()[-1]
+
+
+def test_rollout_prints_pure_json_on_stdout(policy_dir):
+    out = subprocess.run(
+        [sys.executable, "-m", "legible_il.cli", "rollout", "--policy", str(policy_dir),
+         "--max-seconds", "0.2"],
+        capture_output=True, text=True, timeout=300, env={**os.environ, "MUJOCO_GL": "egl"},
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["robot"] == "sim"  # LeRobot's "Loading weights" went to stderr
+    assert "Loading weights from local directory" in out.stderr
+
+
+def test_rollout_into_a_video_dataset_names_no_flag_it_lacks(policy_dir, demos_video, tmp_path):
+    import shutil
+
+    from legible_il.policies.deploy import RolloutConfig as Config
+
+    videos = tmp_path / "videos"
+    shutil.copytree(demos_video, videos)
+    with pytest.raises(UserError, match="another schema") as err:
+        run_rollout(Config(policy=policy_dir, max_seconds=0.2, dataset=videos))
+    assert "--video" not in str(err.value).replace("--no-video", "")
+    assert "rollout never does, so give rollout a new folder" in str(err.value)

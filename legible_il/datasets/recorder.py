@@ -165,7 +165,12 @@ class Recorder:
             problems.insert(0, f"fps is {info.get('fps')}, this recording is at {self.cfg.fps}")
         if problems:
             video = OBSERVER_IMAGE in info.get("features", {})
-            hint = " (recorded with video: pass --video)" if video else ""
+            hint = (
+                " (it holds the observer video: generate and record add it unless --no-video;"
+                " rollout never does, so give rollout a new folder)"
+                if video
+                else ""
+            )
             raise UserError(
                 f"{root} is a dataset of another schema; nothing was written. It "
                 + "; ".join(problems[:6])

@@ -145,7 +145,11 @@ def run_rollout(
     from legible_il.task.viewpoint import Viewpoint
 
     viewpoint = Viewpoint.parse(cfg.viewpoint)
-    policy = load_policy(str(cfg.policy))
+    try:
+        policy = load_policy(str(cfg.policy))
+    except Exception as err:  # a broken or mismatched checkpoint: one line, before any motion
+        first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        raise UserError(f"--policy {cfg.policy}: cannot load it ({first})") from None
     robot = _make_robot(cfg, make_api)
     recorder = None
     if cfg.dataset is not None:

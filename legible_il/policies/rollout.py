@@ -5,8 +5,10 @@ code drives :class:`~legible_il.robots.sim.XArm6Sim` and
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import json
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -64,7 +66,10 @@ def load_policy(path: str, device: str = "cpu") -> Any:
     module, name = POLICY_CLASSES[kind]
     cls: type[PreTrainedPolicy] = getattr(importlib.import_module(module), name)
     # strict: a checkpoint missing a weight must fail, not run with a fresh initialisation.
-    policy = cls.from_pretrained(path, strict=True)
+    # LeRobot prints "Loading weights from local directory" on stdout, where the commands
+    # print their JSON result: send it to stderr.
+    with contextlib.redirect_stdout(sys.stderr):
+        policy = cls.from_pretrained(path, strict=True)
     return policy.to(device).eval()
 
 

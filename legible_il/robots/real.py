@@ -33,6 +33,7 @@ from lerobot.robots.robot import Robot
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 from numpy.typing import ArrayLike, NDArray
 
+from legible_il.errors import UserError
 from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
 from legible_il.robots.safety import (
     Fault,
@@ -46,7 +47,7 @@ from legible_il.robots.safety import (
 from legible_il.robots.simulation import check_joint_targets
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES, Actuation
 
-__all__ = ["ArmStoppedError", "XArm6Real", "XArm6RealConfig"]
+__all__ = ["ArmConnectionError", "ArmStoppedError", "XArm6Real", "XArm6RealConfig"]
 
 ROBOT_TYPE = "legible_il_xarm6_real"
 MAX_STREAM_HZ = 250.0
@@ -56,6 +57,12 @@ MAX_STREAM_HZ = 250.0
 # mirrored (its range is (-0.19, 3.93) rad), so a target of this model would go the other way.
 _MATCHING_TYPES = (1, 6, 61305)
 _REFUSED_TYPES = {8: "joint 3 runs the other way (range -11 to 225 deg)"}
+
+
+class ArmConnectionError(ConnectionError, UserError):
+    """The arm cannot be driven: unreachable, a standing controller error, not an xArm6 of
+    this model, or a refused SDK call. A UserError too: the command line says it in one line
+    and exits non-zero."""
 
 
 class ArmStoppedError(RuntimeError):
@@ -182,7 +189,7 @@ class XArm6Real(Robot):
 
     def _check(self, code: int, what: str) -> None:
         if code != 0:
-            raise ConnectionError(f"xArm {what} failed: code {code} ({api_code_meaning(code)})")
+            raise ArmConnectionError(f"xArm {what} failed: code {code} ({api_code_meaning(code)})")
 
     def connect(self, calibrate: bool = True) -> None:
         if self._api is not None:
@@ -192,7 +199,7 @@ class XArm6Real(Robot):
         try:
             api.connect()
         except Exception as err:
-            raise ConnectionError(f"cannot reach the xArm at {cfg.ip!r}: {err}") from err
+            raise ArmConnectionError(f"cannot reach the xArm at {cfg.ip!r}: {err}") from err
         try:
             self._start(api)
         except BaseException:
@@ -207,11 +214,11 @@ class XArm6Real(Robot):
     def _start(self, api: Any) -> None:
         cfg = self.config
         if not api.connected:
-            raise ConnectionError(f"cannot reach the xArm at {cfg.ip!r}")
+            raise ArmConnectionError(f"cannot reach the xArm at {cfg.ip!r}")
         if api.axis != 6:
-            raise ConnectionError(f"the arm at {cfg.ip} has {api.axis} axes; this is an xArm6")
+            raise ArmConnectionError(f"the arm at {cfg.ip} has {api.axis} axes; this is an xArm6")
         if api.device_type in _REFUSED_TYPES:
-            raise ConnectionError(
+            raise ArmConnectionError(
                 f"xArm type {api.device_type}: {_REFUSED_TYPES[api.device_type]}, unlike the "
                 "model legible-il uses; refusing to drive it"
             )
@@ -234,7 +241,7 @@ class XArm6Real(Robot):
                 what = f"error {error} ({error_meaning(error)})" if error else ""
                 what += " and " if error and warn else ""
                 what += f"warning {warn} ({warning_meaning(warn)})" if warn else ""
-                raise ConnectionError(
+                raise ArmConnectionError(
                     f"the xArm reports {what}; fix the cause, then clear it (UFACTORY Studio, "
                     "or connect with clear_errors=True / --clear-errors)"
                 )
@@ -351,7 +358,7 @@ class XArm6Real(Robot):
         go back to shadow mode at the measured pose."""
         api = self.api
         if not api.connected:
-            raise ConnectionError(f"the xArm at {self.config.ip} is not connected")
+            raise ArmConnectionError(f"the xArm at {self.config.ip} is not connected")
         self._check(api.clean_error(), "clean_error")
         self._check(api.clean_warn(), "clean_warn")
         self._check(api.motion_enable(True), "motion_enable")
