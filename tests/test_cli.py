@@ -101,3 +101,30 @@ def test_score_command_with_repeated_viewpoints(tmp_path):
         "0.4,0,0.05",
     )
     assert bad.returncode != 0 and "X,Y,Z" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_eval_prints_pure_json_and_never_overwrites_results_unasked(tmp_path):
+    from legible_il.errors import UserError
+    from legible_il.eval.evaluate import EvalConfig, evaluate
+    from legible_il.policies.mlp import LegibleMLPConfig, LegibleMLPPolicy
+
+    policy = tmp_path / "policy"
+    LegibleMLPPolicy(LegibleMLPConfig(hidden=(8,), device="cpu")).save_pretrained(policy)
+    args = ["--policy", str(policy), "--viewpoints", "top", "--episodes", "1"]
+    out = run("eval", *args, "--max-seconds", "0.3", "--output", str(tmp_path / "ev"),
+              "--no-progress")  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)  # LeRobot's "Loading weights..." line went to stderr
+    assert result["source"]["kind"] == "policy"
+    before = (tmp_path / "ev" / "eval.json").read_bytes()
+    cfg = EvalConfig(
+        output=tmp_path / "ev", policy=str(policy), viewpoints=("top",), episodes=1,
+        max_seconds=0.3, seed=5, progress=False,
+    )  # fmt: skip
+    with pytest.raises(UserError, match=r"already holds earlier results \(eval\.json"):
+        evaluate(cfg)
+    assert (tmp_path / "ev" / "eval.json").read_bytes() == before
+    from dataclasses import replace
+
+    evaluate(replace(cfg, overwrite=True))
+    assert (tmp_path / "ev" / "eval.json").read_bytes() != before  # seed 5: another table

@@ -53,6 +53,8 @@ class EvalConfig:
     """Time limit of a rollout, s."""
     batch: int = 16
     """Policy rollouts run in lockstep with one batched forward pass per step."""
+    overwrite: bool = False
+    """Write into an output folder that already holds files (an earlier evaluation's)."""
     progress: bool = True
     """Show a progress bar."""
 
@@ -372,6 +374,14 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         raise UserError(f"--viewpoints: {err}") from None
     if not views:
         raise UserError("--viewpoints: give at least one viewpoint")
+    if cfg.output.exists() and not cfg.output.is_dir():
+        raise UserError(f"--output {cfg.output} is a file; give a folder for the evaluation")
+    if cfg.output.is_dir() and any(cfg.output.iterdir()) and not cfg.overwrite:
+        held = ", ".join(sorted(p.name for p in cfg.output.iterdir())[:4])
+        raise UserError(
+            f"--output {cfg.output} already holds earlier results ({held}); choose a new "
+            "folder or pass --overwrite"
+        )
     t0 = time.perf_counter()
     radius = 0.03
     dt = 1 / 30
