@@ -398,3 +398,66 @@ def test_a_mouse_drag_on_the_gizmo_in_the_page_moves_the_arm_and_is_recorded(
     ee = np.stack([np.asarray(p) for p in ds.hf_dataset["observation.ee_pos"]])
     assert ee[-1, 0] - ee[0, 0] > 0.04  # the arm followed the drag forward
     assert abs(ee[-1, 1] - ee[0, 1]) < 0.01
+
+
+def test_record_stopped_by_sigterm_finalises_and_exits_cleanly(
+    launch: Callable[[], Browser], tmp_path: Path
+) -> None:
+    """A service manager stops ``legible-il record`` with SIGTERM, to its whole process group
+    (the recorder's process too): the episode just saved is kept, the dataset finalised, the
+    JSON result printed, exit 0, and no leaked-semaphore warning from multiprocessing (the
+    recorder's process was shut down, not abandoned)."""
+    import json
+    import signal
+    import subprocess
+    import sys
+
+    dataset = tmp_path / "demos"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "legible_il.cli", "record", "--dataset", str(dataset),
+         "--port", str(free_port()), "--no-video", "--no-realtime"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        env={**os.environ, "MUJOCO_GL": "egl"}, start_new_session=True,
+    )  # fmt: skip
+    try:
+        assert proc.stdout is not None
+        url, before = None, []
+        for line in proc.stdout:  # the URL line says the panel is up
+            found = re.search(r"open (http://\S+) in a browser", line)
+            if found:
+                url = found.group(1)
+                break
+            before.append(line)
+        assert url is not None, proc.stderr.read() if proc.stderr else ""
+        assert not before  # stdout: this line, then the JSON (viser's box is not printed)
+        # The printed URL carries the token; the bare address is refused.
+        assert re.fullmatch(r"http://127\.0\.0\.1:\d+/\?token=[0-9a-f]{48}", url)
+        with pytest.raises(urllib.error.HTTPError) as refused:
+            urllib.request.urlopen(url.split("?")[0], timeout=TIMEOUT)
+        assert refused.value.code == 403
+        page = launch().new_page(viewport={"width": 800, "height": 600})
+        page.add_init_script(HIDE_CANVAS)
+        page.goto(url, wait_until="commit")
+        click_when_ready = PAGE_TIMEOUT * 1000
+        button(page, "Start").click(timeout=click_when_ready)
+        page.get_by_text("frames)").first.wait_for(timeout=TIMEOUT * 1000)  # recording
+        click(page, "Save")
+        page.get_by_text("episode 0 saved").first.wait_for(timeout=TIMEOUT * 1000)
+        os.killpg(proc.pid, signal.SIGTERM)  # at once: the episode may still be being written
+        out, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 0, err
+    assert json.loads(out) == {"dataset": str(dataset)}, out
+    assert "Traceback" not in err and "leaked" not in err, err
+    assert "SIGTERM" in err  # it says why it stopped
+    info = json.loads((dataset / "meta" / "info.json").read_text())
+    assert info["total_episodes"] == 1
+
+    import pyarrow.parquet as pq
+
+    (data,) = sorted((dataset / "data").glob("*/*.parquet"))
+    assert pq.read_table(data).num_rows >= 2  # finalised: the parquet footer is written
+    assert not (tmp_path / ".demos.legible-il").exists()  # the work folder tidied away

@@ -14,7 +14,8 @@ control loop on the same interpreter. :class:`ProcessRecorder` has the same inte
 - the child acknowledges each save; a reader thread here updates the counts, so
   :attr:`episodes_per_task` counts durable episodes only;
 - the child runs at a lower CPU priority (nice 10), so writing never starves the caller;
-- the child ignores SIGINT (Ctrl-C is the parent's to handle, which closes it cleanly) and, if
+- the child ignores SIGINT and SIGTERM (Ctrl-C, or a service manager stopping the whole
+  process group, is the parent's to handle, which closes it cleanly) and, if
   the parent dies (``kill -9``), finishes what it was sent and finalises the dataset itself.
 """
 
@@ -85,6 +86,7 @@ def _serve(
 ) -> None:
     """The child: one Recorder, driven by messages until ``close`` or the parent's death."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)  # a service manager's stop, as Ctrl-C
     os.environ.setdefault("SVT_LOG", "2")  # SVT-AV1 prints its whole config per episode at info
     # Below the control loop: on two cores the video encoder's threads would otherwise take
     # the CPU the 30 Hz loop needs while an episode is written.

@@ -22,9 +22,11 @@ viser did not go through it (tests/test_access.py pins it).
 
 from __future__ import annotations
 
+import contextlib
 import hmac
 import http
 import inspect
+import io
 import ipaddress
 import secrets
 import socket
@@ -183,7 +185,10 @@ def serve_panel(host: str, port: int, guard: AccessGuard) -> viser.ViserServer:
     with _SERVE_LOCK:
         ws_server.serve = serve  # type: ignore[misc]
         try:
-            server = viser.ViserServer(host=host, port=port, verbose=False)
+            # viser prints its address on stdout, without the token (refused if opened), and
+            # stdout is the command's JSON: the panel prints its own URL instead.
+            with contextlib.redirect_stdout(io.StringIO()):
+                server = viser.ViserServer(host=host, port=port, verbose=False)
         finally:
             ws_server.serve = original  # type: ignore[misc]
     if not guard.installed:

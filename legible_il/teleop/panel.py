@@ -7,9 +7,14 @@ parse its options at once; :func:`record` imports the panel itself
 
 from __future__ import annotations
 
+import contextlib
+import signal
 import sys
+import threading
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from legible_il.errors import UserError
 
@@ -117,9 +122,37 @@ def exposure_warning(host: str) -> str | None:
     )
 
 
+@contextlib.contextmanager
+def _stop_on_sigterm(stop: Callable[[], None]) -> Iterator[threading.Event]:
+    """While inside, SIGTERM (a service manager's stop) calls ``stop`` instead of killing
+    the process, so the session ends as Escape ends it and the dataset is finalised; the
+    event says whether it came. Only the main thread may set handlers; elsewhere, nothing."""
+    came = threading.Event()
+    if threading.current_thread() is not threading.main_thread():
+        yield came
+        return
+
+    def on_sigterm(signum: int, frame: object) -> None:
+        if not came.is_set():
+            print(
+                "legible-il record: SIGTERM: stopping; the unsaved episode is discarded and "
+                "the dataset finalised",
+                file=sys.stderr,
+                flush=True,
+            )
+        came.set()
+        stop()
+
+    previous = signal.signal(signal.SIGTERM, on_sigterm)
+    try:
+        yield came
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def record(cfg: RecordConfig) -> Path:
-    """Serve the panel until ``cfg.episodes`` are saved, Escape in the panel, or Ctrl-C;
-    the dataset is finalised on every way out. Returns the dataset folder."""
+    """Serve the panel until ``cfg.episodes`` are saved, Escape in the panel, Ctrl-C or
+    SIGTERM; the dataset is finalised on every way out. Returns the dataset folder."""
     validate(cfg)
     from legible_il.teleop.panel_app import Panel
 
@@ -127,20 +160,26 @@ def record(cfg: RecordConfig) -> Path:
     if warning:
         print(f"legible-il: {warning}", file=sys.stderr)
     panel = Panel(cfg)
-    panel.start()
-    try:
-        print(f"legible-il record: open {panel.url} in a browser (Ctrl-C to stop)", flush=True)
-        if panel.priority_note:
-            print(f"legible-il record: {panel.priority_note}", file=sys.stderr, flush=True)
-        if cfg.robot == "xarm6":
-            mode = "shadow mode: nothing moves until" if cfg.shadow else "live mode, see"
-            print(
-                f"legible-il record: xArm6 at {cfg.robot_ip} in {mode} 'Enable motion' in the "
-                f"panel; joints at most {cfg.max_joint_speed:g} deg/s; keep the arm's own "
-                "emergency stop in reach (the panel has one too)",
-                flush=True,
-            )
-        panel.wait_finished()
-    finally:
-        panel.stop()
+    with _stop_on_sigterm(panel.request_stop) as terminated:
+        panel.start()
+        try:
+            if not terminated.is_set():
+                _serve(cfg, panel)
+        finally:
+            panel.stop()
     return Path(cfg.dataset)
+
+
+def _serve(cfg: RecordConfig, panel: Any) -> None:
+    print(f"legible-il record: open {panel.url} in a browser (Ctrl-C to stop)", flush=True)
+    if panel.priority_note:
+        print(f"legible-il record: {panel.priority_note}", file=sys.stderr, flush=True)
+    if cfg.robot == "xarm6":
+        mode = "shadow mode: nothing moves until" if cfg.shadow else "live mode, see"
+        print(
+            f"legible-il record: xArm6 at {cfg.robot_ip} in {mode} 'Enable motion' in the "
+            f"panel; joints at most {cfg.max_joint_speed:g} deg/s; keep the arm's own "
+            "emergency stop in reach (the panel has one too)",
+            flush=True,
+        )
+    panel.wait_finished()

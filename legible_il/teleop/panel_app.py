@@ -24,6 +24,7 @@ that differ (sending, homing, starting an episode) ask it.
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import ipaddress
 import math
@@ -329,7 +330,9 @@ class Panel:
         try:
             self.recorder.close()
         finally:
-            self.server.stop()
+            # viser says "Server stopped" on stdout, where the command prints its JSON.
+            with contextlib.redirect_stdout(sys.stderr):
+                self.server.stop()
 
     # -- the control thread ----------------------------------------------------------------
 
@@ -663,6 +666,11 @@ class Panel:
         )
         if self.real is not None:
             self.real.driver_changed()
+
+    def request_stop(self) -> None:
+        """End the session as Escape does, from any thread or a signal handler (before
+        :meth:`start` has run the loop, the stop waits for it)."""
+        self.submit(self.stop_session)
 
     def stop_session(self) -> None:
         """Escape: end the session (an unsaved episode is discarded)."""
