@@ -3,6 +3,7 @@ simulation, the confirmation, the refusals, and the recorded episode."""
 
 from __future__ import annotations
 
+import importlib
 import json
 import os
 import subprocess
@@ -12,10 +13,12 @@ from typing import Any, cast
 
 import numpy as np
 import pytest
+import torch
 from fake_arms import Fakes
 
 from legible_il.errors import UserError
 from legible_il.policies.deploy import RolloutConfig, policy_actuation, run_rollout
+from legible_il.robots.xarm6 import HOME_QPOS
 
 GOAL, DISTRACTOR = (0.45, 0.1, 0.05), (0.45, -0.1, 0.05)
 
@@ -57,14 +60,92 @@ def test_the_command_refuses_without_a_terminal(policy_dir):
     assert "without a confirmation" in out.stderr and "Traceback" not in out.stderr
 
 
-def test_a_torque_policy_is_refused_on_the_real_arm(policy_dir, tmp_path):
-    torque = tmp_path / "torque"
-    torque.mkdir()
-    cfg = json.loads((policy_dir / "config.json").read_text())
-    (torque / "config.json").write_text(json.dumps({**cfg, "actuation": "torque"}))
-    assert policy_actuation(torque) == "torque" and policy_actuation(policy_dir) == "position"
+def saved(tmp_path: Path, name: str, kind: str, **config_fields: Any) -> Path:
+    """A saved untrained policy of ``kind``, its config.json changed by ``config_fields``
+    (as a hand edit, or a Hub repo, can change it)."""
+    if kind == "legible_sac":
+        from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+
+        policy: Any = LegibleSACPolicy(LegibleSACConfig(hidden=(8,), device="cpu"))
+    else:
+        from legible_il.policies.mlp import LegibleMLPConfig, LegibleMLPPolicy
+
+        policy = LegibleMLPPolicy(LegibleMLPConfig(hidden=(8,), device="cpu"))
+    out = tmp_path / name
+    policy.save_pretrained(out)
+    if config_fields:
+        cfg = json.loads((out / "config.json").read_text())
+        (out / "config.json").write_text(json.dumps({**cfg, **config_fields}))
+    return out
+
+
+def test_actuation_comes_from_the_policy_class_and_a_disagreeing_config_is_refused(tmp_path):
+    from legible_il.policies.kinds import POLICY_ACTUATION, POLICY_CLASSES
+    from legible_il.policies.rollout import load_policy
+    from legible_il.policies.rollout import policy_actuation as loaded_actuation
+
+    sac = saved(tmp_path, "sac", "legible_sac")
+    assert policy_actuation(sac) == "torque"
+    assert policy_actuation(saved(tmp_path, "bc", "legible_mlp")) == "position"
+    for kind, (module, name) in POLICY_CLASSES.items():  # the light table agrees with the class
+        cls = getattr(importlib.import_module(module), name)
+        assert cls.actuation == POLICY_ACTUATION[kind]
+    # A SAC policy (torques in N m) is refused on the real arm: it takes joint positions.
+    fakes = Fakes()
     with pytest.raises(UserError, match="servo mode"):
-        run_rollout(real(torque, yes=True), make_api=Fakes())
+        run_rollout(real(sac, yes=True), make_api=fakes)
+    # ...and so is one whose config.json claims position actuation: N m are no radians.
+    relabelled = saved(tmp_path, "sac_says_position", "legible_sac", actuation="position")
+    with pytest.raises(UserError, match=r"'actuation' field says 'position'.*joint torques"):
+        run_rollout(real(relabelled, yes=True), make_api=fakes)
+    with pytest.raises(UserError, match="'actuation' field says 'position'"):
+        run_rollout(RolloutConfig(policy=relabelled, max_seconds=0.2))  # in simulation too
+    bc_says_torque = saved(tmp_path, "bc_says_torque", "legible_mlp", actuation="torque")
+    with pytest.raises(UserError, match="'actuation' field says 'torque'"):
+        policy_actuation(bc_says_torque)
+    assert fakes.made == []  # nothing was connected
+    # Loaded in memory, the class decides too; a config changed after loading is refused.
+    policy = load_policy(str(sac))
+    assert str(loaded_actuation(policy)) == "torque"
+    policy.config.actuation = "position"
+    with pytest.raises(ValueError, match="outputs torque commands"):
+        loaded_actuation(policy)
+    with pytest.raises(ValueError, match="only 'torque'"):
+        load_policy(str(relabelled))
+
+
+def test_a_non_finite_action_stops_the_run_and_the_arm_holds_still(tmp_path):
+    from legible_il.policies.mlp import LegibleMLPConfig, LegibleMLPPolicy
+
+    broken = LegibleMLPPolicy(LegibleMLPConfig(hidden=(8,), device="cpu"))
+    broken.step_mean[1] = float("inf")  # joint 2's target: +inf (clipped, its upper limit)
+    broken.save_pretrained(tmp_path / "broken")
+    fakes = Fakes()
+    cfg = real(tmp_path / "broken", yes=True, max_seconds=1.0, dataset=tmp_path / "runs")
+    with pytest.raises(UserError, match=r"non-finite action at step 0.*holds its position"):
+        run_rollout(cfg, make_api=fakes)
+    fake = fakes.fake
+    targets = np.array([q for _, q in fake.servo_calls])
+    assert len(targets) > 0 and np.isfinite(targets).all()
+    # Held where it stood (home, where the run starts), not sent towards joint 2's limit.
+    np.testing.assert_allclose(targets, np.tile(HOME_QPOS, (len(targets), 1)), atol=1e-6)
+    assert fake.mode == 0  # left in position mode, as after any run
+    assert not (tmp_path / "runs" / "data").exists()  # the stopped run was not saved
+    # Before any clipping, wherever commands are clipped (eval's batched loop too).
+    from legible_il.policies.rollout import NonFiniteActionError, clip_command
+    from legible_il.robots.xarm6 import Actuation
+
+    with pytest.raises(NonFiniteActionError):
+        clip_command(np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0]), Actuation.POSITION)
+    # A torque policy's NaN in simulation: stopped too (no torque beyond gravity compensation).
+    from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+
+    sac = LegibleSACPolicy(LegibleSACConfig(hidden=(8,), device="cpu"))
+    with torch.no_grad():
+        sac.mu.bias[0] = float("nan")
+    sac.save_pretrained(tmp_path / "nan_sac")
+    with pytest.raises(UserError, match="non-finite action at step 0"):
+        run_rollout(RolloutConfig(policy=tmp_path / "nan_sac", max_seconds=0.2))
 
 
 def test_the_real_arm_needs_the_objects_positions(policy_dir):
@@ -101,3 +182,99 @@ def test_confirmed_run_on_the_fake_arm_is_recorded_as_a_policy_episode(policy_di
 def test_simulated_run_needs_no_confirmation(policy_dir):
     out = run_rollout(RolloutConfig(policy=policy_dir, max_seconds=0.2), interactive=lambda: False)
     assert len(out["runs"]) == 1 and out["robot"] == "sim"
+
+
+def _api_that(fault: str):
+    """An SDK maker whose arm has ``fault``: unreachable, a standing error, or an X8 arm."""
+    from legible_il.robots.fake_xarm import FakeXArmAPI
+
+    def make(ip: str) -> FakeXArmAPI:
+        api = FakeXArmAPI(
+            ip, is_radian=True, do_not_open=True, device_type=8 if fault == "x8" else 1
+        )
+        api.refuse_connect = fault == "unreachable"
+        if fault == "error":
+            api.inject_error(22)
+        return api
+
+    return make
+
+
+ARGS = ["--robot", "xarm6", "--robot-ip", "192.0.2.1"]
+OBJECTS = ["--goal", "0.45", "0.1", "0.05", "--distractor", "0.45", "-0.1", "0.05"]
+
+
+@pytest.mark.parametrize(
+    ("fault", "message"),
+    [
+        ("unreachable", "cannot reach the xArm at '192.0.2.1'"),
+        ("error", "the xArm reports error 22 (Self-Collision"),
+        ("x8", "xArm type 8: joint 3 runs the other way"),
+    ],
+)
+def test_a_real_arm_that_cannot_be_driven_is_one_line_and_exit_2(
+    fault, message, policy_dir, monkeypatch, capsys
+):
+    from legible_il.cli import main
+    from legible_il.robots import real
+
+    monkeypatch.setattr(real, "_sdk_api", _api_that(fault))
+    rc = main(["rollout", *ARGS, "--policy", str(policy_dir), *OBJECTS, "--yes"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and err[-1].startswith(f"legible-il: error: {message}"), err
+
+
+def test_the_record_command_reports_a_refused_arm_in_one_line(monkeypatch, capsys, tmp_path):
+    from legible_il.cli import main
+    from legible_il.robots import real
+
+    monkeypatch.setattr(real, "_sdk_api", _api_that("x8"))
+    port = ["--port", "0", "--no-video", "--no-realtime"]
+    assert main(["record", *ARGS, "--dataset", str(tmp_path / "d"), *port]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("legible-il: error: xArm type 8: joint 3 runs the other way"), err
+    assert not (tmp_path / "d").exists()  # nothing was recorded, nothing was left
+
+
+def test_a_policy_that_cannot_be_loaded_is_one_line_before_anything_moves(
+    policy_dir, tmp_path, capsys
+):
+    import shutil
+
+    from legible_il.cli import main
+
+    broken = tmp_path / "broken"
+    shutil.copytree(policy_dir, broken)
+    weights = broken / "model.safetensors"
+    weights.write_bytes(weights.read_bytes()[:100])  # a truncated download
+    fakes = Fakes()
+    with pytest.raises(UserError, match=r"--policy .*broken: cannot load it"):
+        run_rollout(real(broken, yes=True), make_api=fakes)
+    assert fakes.made == []
+    assert main(["rollout", "--policy", str(broken), "--max-seconds", "0.2"]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "cannot load it" in err.strip().splitlines()[-1]
+
+
+def test_rollout_prints_pure_json_on_stdout(policy_dir):
+    out = subprocess.run(
+        [sys.executable, "-m", "legible_il.cli", "rollout", "--policy", str(policy_dir),
+         "--max-seconds", "0.2"],
+        capture_output=True, text=True, timeout=300, env={**os.environ, "MUJOCO_GL": "egl"},
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["robot"] == "sim"  # LeRobot's "Loading weights" went to stderr
+    assert "Loading weights from local directory" in out.stderr
+
+
+def test_rollout_into_a_video_dataset_names_no_flag_it_lacks(policy_dir, demos_video, tmp_path):
+    import shutil
+
+    from legible_il.policies.deploy import RolloutConfig as Config
+
+    videos = tmp_path / "videos"
+    shutil.copytree(demos_video, videos)
+    with pytest.raises(UserError, match="another schema") as err:
+        run_rollout(Config(policy=policy_dir, max_seconds=0.2, dataset=videos))
+    assert "--video" not in str(err.value).replace("--no-video", "")
+    assert "rollout never does, so give rollout a new folder" in str(err.value)

@@ -60,6 +60,8 @@ class EvalConfig:
     observer: Path | None = None
     """JSON file of the automatic observer's parameters (beta, threshold, reaction_time),
     as ``legible-il study fit`` writes; default: the built-in observer."""
+    overwrite: bool = False
+    """Write into an output folder that already holds files (an earlier evaluation's)."""
     progress: bool = True
     """Show a progress bar."""
 
@@ -327,6 +329,14 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         raise UserError(f"--viewpoints: {err}") from None
     if not views:
         raise UserError("--viewpoints: give at least one viewpoint")
+    if cfg.output.exists() and not cfg.output.is_dir():
+        raise UserError(f"--output {cfg.output} is a file; give a folder for the evaluation")
+    if cfg.output.is_dir() and any(cfg.output.iterdir()) and not cfg.overwrite:
+        held = ", ".join(sorted(p.name for p in cfg.output.iterdir())[:4])
+        raise UserError(
+            f"--output {cfg.output} already holds earlier results ({held}); choose a new "
+            "folder or pass --overwrite"
+        )
     from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
     from legible_il.eval.observer import load_observer
 

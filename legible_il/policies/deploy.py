@@ -8,7 +8,6 @@ imports torch, MuJoCo, LeRobot and the xArm SDK when it runs.
 
 from __future__ import annotations
 
-import json
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -59,20 +58,12 @@ class RolloutConfig:
 
 
 def policy_actuation(policy_dir: Path) -> str:
-    """'position' or 'torque': what the policy's actions are, from its config.json (the
-    ``actuation`` field, else its action feature names; position when neither says)."""
-    path = Path(policy_dir) / "config.json"
-    if not path.is_file():
-        raise UserError(f"{path} is missing: --policy must be a folder saved by legible-il train")
-    try:
-        cfg = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as err:
-        raise UserError(f"{path} cannot be read as JSON ({err})") from None
-    actuation = cfg.get("actuation")
-    if isinstance(actuation, str):
-        return actuation
-    names = (cfg.get("output_features") or {}).get("action", {}).get("names") or []
-    return "torque" if any(str(n).endswith(".effort") for n in names) else "position"
+    """'position' or 'torque': what the policy's actions are, decided by its class (see
+    :func:`legible_il.policies.kinds.saved_actuation`; a config.json whose ``actuation``
+    field disagrees is refused)."""
+    from legible_il.policies.kinds import saved_actuation
+
+    return saved_actuation(policy_dir)
 
 
 def validate(cfg: RolloutConfig) -> None:
@@ -107,8 +98,10 @@ def confirm(
     cfg: RolloutConfig,
     ask: Callable[[str], str] = input,
     interactive: Callable[[], bool] = lambda: sys.stdin.isatty(),
+    source: str | None = None,
 ) -> None:
-    """Ask the operator before the real arm moves; raise UserError unless they type yes."""
+    """Ask the operator before the real arm moves; raise UserError unless they type yes.
+    ``source``: the Hub repo id, revision and commit the policy was pulled from, if it was."""
     if cfg.yes:
         return
     if not interactive():
@@ -116,8 +109,9 @@ def confirm(
             "refusing to move the real xArm6 without a confirmation: run in a terminal, "
             "or pass --yes if someone stands at the emergency stop"
         )
+    policy = f"the Hub policy {source}, pulled into {cfg.policy}," if source else cfg.policy
     answer = ask(
-        f"About to run {cfg.policy} on the real xArm6 at {cfg.robot_ip}: {cfg.episodes} run(s) "
+        f"About to run {policy} on the real xArm6 at {cfg.robot_ip}: {cfg.episodes} run(s) "
         f"of {cfg.max_seconds:g} s from home, joints at most {cfg.max_joint_speed:g} deg/s, "
         f"goal at {cfg.goal}. Keep the emergency stop in reach. Type 'yes' to start: "
     )
@@ -136,12 +130,12 @@ def run_rollout(
     ``make_api`` replaces UFACTORY's ``XArmAPI`` (tests)."""
     from dataclasses import replace
 
-    from legible_il.hub.resolve import resolve_policy
+    from legible_il.hub.resolve import hub_source, resolve_policy
 
     cfg = replace(cfg, policy=resolve_policy(cfg.policy))  # a Hub repo id is pulled first
     validate(cfg)
     if cfg.robot == "xarm6":
-        confirm(cfg, ask, interactive)
+        confirm(cfg, ask, interactive, source=hub_source(cfg.policy))
 
     import numpy as np
 
@@ -151,7 +145,11 @@ def run_rollout(
     from legible_il.task.viewpoint import Viewpoint
 
     viewpoint = Viewpoint.parse(cfg.viewpoint)
-    policy = load_policy(str(cfg.policy))
+    try:
+        policy = load_policy(str(cfg.policy))
+    except Exception as err:  # a broken or mismatched checkpoint: one line, before any motion
+        first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        raise UserError(f"--policy {cfg.policy}: cannot load it ({first})") from None
     robot = _make_robot(cfg, make_api)
     recorder = None
     if cfg.dataset is not None:

@@ -5,8 +5,10 @@ code drives :class:`~legible_il.robots.sim.XArm6Sim` and
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import json
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +20,7 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.robots.robot import Robot
 
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
+from legible_il.errors import UserError
 from legible_il.policies.kinds import POLICY_CLASSES
 from legible_il.robots.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, Actuation
 from legible_il.task.reward import success
@@ -25,7 +28,9 @@ from legible_il.task.sampling import Scene, TaskConfig
 
 __all__ = [
     "POLICY_CLASSES",
+    "NonFiniteActionError",
     "Rollout",
+    "check_finite",
     "clip_command",
     "load_policy",
     "policy_actuation",
@@ -61,13 +66,30 @@ def load_policy(path: str, device: str = "cpu") -> Any:
     module, name = POLICY_CLASSES[kind]
     cls: type[PreTrainedPolicy] = getattr(importlib.import_module(module), name)
     # strict: a checkpoint missing a weight must fail, not run with a fresh initialisation.
-    policy = cls.from_pretrained(path, strict=True)
+    # LeRobot prints "Loading weights from local directory" on stdout, where the commands
+    # print their JSON result: send it to stderr.
+    with contextlib.redirect_stdout(sys.stderr):
+        policy = cls.from_pretrained(path, strict=True)
     return policy.to(device).eval()
 
 
 def policy_actuation(policy: Any) -> Actuation:
-    """What the policy's action is: joint position targets (BC) or torques (SAC)."""
-    return Actuation(getattr(policy.config, "actuation", Actuation.POSITION))
+    """What the policy's action is, as its class declares it: joint position targets (BC) or
+    torques (SAC). Raises ValueError for a class that declares none, or a config that says
+    otherwise (a config field never decides how the arm is driven)."""
+    actuation = getattr(type(policy), "actuation", None)
+    if not isinstance(actuation, Actuation):
+        raise ValueError(
+            f"{type(policy).__name__} does not declare its actuation; legible-il runs "
+            f"{sorted(POLICY_CLASSES)}"
+        )
+    declared = getattr(policy.config, "actuation", actuation)
+    if declared != actuation:
+        raise ValueError(
+            f"the policy's config says actuation {declared!r}, but {type(policy).__name__} "
+            f"outputs {actuation} commands; refusing it"
+        )
+    return actuation
 
 
 def robot_actuation(robot: Any) -> Actuation:
@@ -76,11 +98,40 @@ def robot_actuation(robot: Any) -> Actuation:
     return Actuation.TORQUE if torque else Actuation.POSITION
 
 
+class NonFiniteActionError(UserError):
+    """The policy output NaN or infinity: nothing of it was sent (a broken checkpoint, or
+    inputs far outside what it was trained on)."""
+
+
+def check_finite(command: np.ndarray, step: int | None = None) -> None:
+    """Raise :class:`NonFiniteActionError` unless every value of ``command`` is finite."""
+    bad = ~np.isfinite(command)
+    if bad.any():
+        at = "" if step is None else f" at step {step}"
+        raise NonFiniteActionError(
+            f"the policy output a non-finite action{at} ({np.asarray(command).tolist()}): the "
+            "run was stopped and the arm holds its position; nothing of that action was sent "
+            "(check the policy: a broken checkpoint, or observations it was not trained on)"
+        )
+
+
 def clip_command(command: np.ndarray, actuation: Actuation) -> np.ndarray:
-    """Into the joint limits (position) or the effort limits (torque)."""
+    """Into the joint limits (position) or the effort limits (torque). A non-finite value is
+    refused first (:class:`NonFiniteActionError`): clipped, +inf would become a joint limit."""
+    check_finite(command)
     if actuation is Actuation.TORQUE:
         return np.clip(command, -EFFORT_LIMITS, EFFORT_LIMITS)
     return np.clip(command, JOINT_LIMITS[:, 0], JOINT_LIMITS[:, 1])
+
+
+def _hold(robot: Robot, obs: dict[str, Any], actuation: Actuation) -> None:
+    """Hold the arm still: its measured joints as the target (position), or no torque beyond
+    the gravity compensation, the joints' damping stopping it (torque, simulation only)."""
+    if actuation is Actuation.POSITION:
+        held = [float(obs[k]) for k in robot.action_features]
+    else:
+        held = [0.0] * len(robot.action_features)
+    robot.send_action(dict(zip(robot.action_features, held, strict=True)))
 
 
 def _ee(obs: dict[str, Any]) -> np.ndarray:
@@ -123,6 +174,9 @@ def rollout(
         values = observation_values(obs, info)
         batch = {k: torch.from_numpy(v).unsqueeze(0).to(device) for k, v in values.items()}
         q = policy.select_action(batch)[0].cpu().numpy().astype(float)
+        if not np.isfinite(q).all():  # before any clipping: stop, holding where the arm is
+            _hold(robot, obs, actuation)
+            check_finite(q, step)
         q = clip_command(q, actuation)
         sent = robot.send_action(dict(zip(robot.action_features, q.tolist(), strict=True)))
         if on_step is not None:

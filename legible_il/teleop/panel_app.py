@@ -24,6 +24,7 @@ that differ (sending, homing, starting an episode) ask it.
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import ipaddress
 import math
@@ -60,6 +61,7 @@ from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.teleop.access import AccessGuard, new_token, serve_panel
 from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.mirror import SceneMirror
 from legible_il.teleop.page import Page, build_page
@@ -239,7 +241,10 @@ class Panel:
             # The IK shares the simulation's compiled model (its own data): no second compile.
             ik_cfg = IKConfig() if self.real is None else self.real.ik_config()
             self.ik = IKFollower(ik_cfg, model=self.sim.model)
-            self.server = viser.ViserServer(host=cfg.host, port=cfg.port, verbose=False)
+            # Every request needs the token of the printed URL, this machine's name as Host
+            # and, from a browser, the panel's own page as Origin (legible_il.teleop.access).
+            self.access = AccessGuard(new_token(), cfg.host)
+            self.server = serve_panel(cfg.host, cfg.port, self.access)
         except BaseException:
             if self.robot.is_connected:
                 self.robot.disconnect()
@@ -290,13 +295,14 @@ class Panel:
 
     @property
     def url(self) -> str:
+        """The panel's address, with its access token (a tab without it is refused)."""
         host = self.cfg.host
         try:  # a wildcard bind is reached as localhost from this machine
             wildcard = ipaddress.ip_address(host).is_unspecified
         except ValueError:  # a host name
             wildcard = False
-        shown = "localhost" if wildcard else host
-        return f"http://{shown}:{self.server.get_port()}"
+        shown = "localhost" if wildcard else f"[{host}]" if ":" in host else host
+        return f"http://{shown}:{self.server.get_port()}/?token={self.access.token}"
 
     def wait_finished(self, timeout: float | None = None) -> bool:
         """Block until the session ends (episodes reached, Escape); True if it did. Raises
@@ -335,7 +341,9 @@ class Panel:
         try:
             self.recorder.close()
         finally:
-            self.server.stop()
+            # viser says "Server stopped" on stdout, where the command prints its JSON.
+            with contextlib.redirect_stdout(sys.stderr):
+                self.server.stop()
 
     # -- the control thread ----------------------------------------------------------------
 
@@ -693,6 +701,13 @@ class Panel:
             "the driving tab disconnected: the arm holds still and the unsaved "
             "episode was discarded (saved episodes are untouched)"
         )
+        if self.real is not None:
+            self.real.driver_changed()
+
+    def request_stop(self) -> None:
+        """End the session as Escape does, from any thread or a signal handler (before
+        :meth:`start` has run the loop, the stop waits for it)."""
+        self.submit(self.stop_session)
 
     def stop_session(self) -> None:
         """Escape: end the session (an unsaved episode is discarded)."""
@@ -751,15 +766,18 @@ class Panel:
                 if heir is not None:
                     heir.set_driving(True)
         if lost:
+            if self.real is not None:
+                # A change of driver disables motion, at once (the stream stops sending before
+                # the control thread hears of it): the next driver must press Enable motion.
+                self.real.robot.disable_motion()
             self.submit(self.driver_lost)
         if heir is not None:
             heir_client = self.server.get_clients().get(heir.client_id)
             if heir_client is not None:
-                heir_client.add_notification(
-                    "You drive the robot now",
-                    "The driving tab disconnected; the arm holds still until you move it.",
-                    auto_close_seconds=8,
-                )
+                body = "The driving tab disconnected; the arm holds still until you move it."
+                if self.real is not None:
+                    body += " Motion is disabled (shadow mode): press Enable motion to drive it."
+                heir_client.add_notification("You drive the robot now", body, auto_close_seconds=8)
         self._refresh_now.set()
 
     def _each_page(self) -> list[Page]:
