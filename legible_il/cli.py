@@ -25,6 +25,14 @@ from legible_il.policies.deploy import RolloutConfig
 from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
 from legible_il.rl.config import RLCommand, RLTrainConfig
+from legible_il.study.config import (
+    CreateConfig,
+    ExportConfig,
+    FitConfig,
+    ReportConfig,
+    ServeConfig,
+    SimulateConfig,
+)
 from legible_il.teleop.panel import RecordConfig
 
 __all__ = ["main"]
@@ -137,6 +145,54 @@ PolicyCommand = (
 )
 
 
+def _study_create(cfg: CreateConfig) -> dict[str, Any]:
+    from legible_il.study.create import create_study
+
+    return create_study(cfg)
+
+
+def _study_serve(cfg: ServeConfig) -> dict[str, Any]:
+    from legible_il.study.serve import serve
+
+    return serve(cfg)
+
+
+def _study_simulate(cfg: SimulateConfig) -> dict[str, Any]:
+    from legible_il.study.simulate import simulate
+
+    return simulate(cfg)
+
+
+def _study_report(cfg: ReportConfig) -> dict[str, Any]:
+    from legible_il.study.report import report
+
+    return report(cfg)
+
+
+def _study_export(cfg: ExportConfig) -> dict[str, Any]:
+    from legible_il.study.export import export
+
+    return export(cfg)
+
+
+def _study_fit(cfg: FitConfig) -> dict[str, Any]:
+    from legible_il.study.fit import fit
+
+    return fit(cfg)
+
+
+StudyCommand = (
+    Annotated[CreateConfig, tyro.conf.subcommand("create", description=CreateConfig.__doc__)]
+    | Annotated[ServeConfig, tyro.conf.subcommand("serve", description=ServeConfig.__doc__)]
+    | Annotated[
+        SimulateConfig, tyro.conf.subcommand("simulate", description=SimulateConfig.__doc__)
+    ]
+    | Annotated[ReportConfig, tyro.conf.subcommand("report", description=ReportConfig.__doc__)]
+    | Annotated[ExportConfig, tyro.conf.subcommand("export", description=ExportConfig.__doc__)]
+    | Annotated[FitConfig, tyro.conf.subcommand("fit", description=FitConfig.__doc__)]
+)
+
+
 def _rl(cfg: RLCommand) -> dict[str, Any]:
     if isinstance(cfg.command, RLTrainConfig):
         from legible_il.rl.train import train as rl_train
@@ -163,6 +219,13 @@ Command = (
     ]
     | Annotated[PolicyCommand, tyro.conf.subcommand("policy", description="Policies: push, pull.")]
     | Annotated[RLCommand, tyro.conf.subcommand("rl", description=RLCommand.__doc__)]
+    | Annotated[
+        StudyCommand,
+        tyro.conf.subcommand(
+            "study",
+            description="The human legibility study: create, serve, simulate, report, export, fit.",
+        ),
+    ]
 )
 
 _RUNNERS = {
@@ -180,6 +243,12 @@ _RUNNERS = {
     PolicyPushConfig: _policy_push,
     PolicyPullConfig: _policy_pull,
     RLCommand: _rl,
+    CreateConfig: _study_create,
+    ServeConfig: _study_serve,
+    SimulateConfig: _study_simulate,
+    ReportConfig: _study_report,
+    ExportConfig: _study_export,
+    FitConfig: _study_fit,
 }
 
 

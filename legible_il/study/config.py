@@ -1,0 +1,139 @@
+"""The ``legible-il study`` commands' configurations: light (no web, database or MuJoCo import),
+so ``legible-il --help`` stays instant."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated
+
+import tyro
+
+__all__ = [
+    "CreateConfig",
+    "ExportConfig",
+    "FitConfig",
+    "ReportConfig",
+    "ServeConfig",
+    "SimulateConfig",
+]
+
+DEFAULT_PORT = 8090
+
+
+@dataclass(frozen=True)
+class CreateConfig:
+    """Make a study folder (clips + study.json) from one or more `legible-il eval` outputs."""
+
+    eval: tuple[Path, ...]
+    """`legible-il eval` output folders (each with eval.json and runs.jsonl): a policy, the
+    demonstrator, a dataset; with --cross-view for the told/watched conditions."""
+    output: Path
+    """The study folder to make (must not exist yet)."""
+    clips_per_condition: int = 2
+    """Clips per condition (source, told viewpoint, watched viewpoint)."""
+    practice: int = 1
+    """Practice clips shown first (not scored), from episodes not used as trials."""
+    seed: int = 0
+    """Seed of the clip choice and of the on-screen object letters."""
+    width: int = 640
+    """Video width, pixels (even)."""
+    height: int = 480
+    """Video height, pixels (even)."""
+    title: str = "Which object is the robot reaching for?"
+    """Title of the participant page (editable later in study.json)."""
+    completion_url: str | None = None
+    """Where a participant is sent at the end (an online platform's completion link, e.g.
+    Prolific's https://app.prolific.com/submissions/complete?cc=CODE); editable later."""
+    progress: bool = True
+    """Show a progress bar while rendering."""
+
+
+@dataclass(frozen=True)
+class ServeConfig:
+    """Serve the participant web app of a study and print its participant and results URLs."""
+
+    study: Annotated[Path, tyro.conf.Positional]
+    """The study folder (from `legible-il study create`)."""
+    host: str = "127.0.0.1"
+    """Address to bind; any other than loopback is reachable from other machines (warned)."""
+    port: int = DEFAULT_PORT
+    """Port to bind (0: any free one)."""
+    database: str | None = None
+    """SQLAlchemy URL of the answers database; default: SQLite (WAL) in the study folder.
+    A study many people take online at once: postgresql://user:password@host/db."""
+    public_url: str | None = None
+    """The address participants use, when it differs from host:port (behind a proxy);
+    printed in the URLs and accepted as an Origin."""
+
+
+@dataclass(frozen=True)
+class SimulateConfig:
+    """Pilot a served study with simulated participants in headless Chromium (flagged simulated)."""
+
+    study: Annotated[Path, tyro.conf.Positional]
+    """The study folder the server serves (the simulated observers read the clips' motion)."""
+    url: str
+    """The participant URL `legible-il study serve` printed."""
+    participants: int = 10
+    """Simulated participants, all at once (one browser context each)."""
+    beta: float = 20.0
+    """Their rationality, per metre of image-plane path (as the automatic observer's)."""
+    threshold: float = 0.8
+    """Belief at which they are sure and pause; they then name that object with this
+    probability (a calibrated observer), the other otherwise."""
+    reaction_time: float = 0.35
+    """Mean seconds from being sure to the press."""
+    reaction_sd: float = 0.05
+    """Standard deviation of the reaction time, s."""
+    noise: float = 0.01
+    """Perception noise: standard deviation, in metres, of each frame's misjudgement of how
+    much nearer the hand has come to one object than to the other."""
+    seed: int = 0
+    """Seed of the simulated participants (participant i draws from (seed, i))."""
+    browser: Path = Path("/usr/bin/chromium")
+    """The Chromium executable (Debian's chromium)."""
+    timeout: float = 600.0
+    """Seconds a simulated participant may take in all before it is given up."""
+
+
+@dataclass(frozen=True)
+class ReportConfig:
+    """Write report.md, results.json and scores.png of a study's answers into its folder."""
+
+    study: Annotated[Path, tyro.conf.Positional]
+    """The study folder."""
+    database: str | None = None
+    """The answers database (default: the study folder's SQLite)."""
+    bootstrap: int = 2000
+    """Bootstrap resamples of the clips for the rank correlation's confidence interval."""
+
+
+@dataclass(frozen=True)
+class ExportConfig:
+    """Export every answer, one row each, with its participant and clip, to CSV or Parquet."""
+
+    study: Annotated[Path, tyro.conf.Positional]
+    """The study folder."""
+    output: Path
+    """responses.csv or responses.parquet."""
+    database: str | None = None
+    """The answers database (default: the study folder's SQLite)."""
+
+
+@dataclass(frozen=True)
+class FitConfig:
+    """Fit the observer (beta, threshold, reaction time) to the recorded pauses and guesses."""
+
+    study: Annotated[Path, tyro.conf.Positional]
+    """The study folder."""
+    output: Path
+    """observer.json to write (the file `--observer` of eval, score and dataset info reads)."""
+    database: str | None = None
+    """The answers database (default: the study folder's SQLite)."""
+    simulated: bool = False
+    """Fit the simulated participants instead of the people (never both together)."""
+    bootstrap: int = 200
+    """Bootstrap resamples of the participants for the uncertainty (0: none)."""
+    seed: int = 0
+    """Seed of the bootstrap."""

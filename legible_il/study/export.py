@@ -1,0 +1,103 @@
+"""``legible-il study export``: every answer, one row each, to CSV or Parquet.
+
+A row is an answer with its participant (anonymous id, Prolific ids, whether simulated and
+with which parameters, the Latin-square row) and its clip (condition, t_video, the automatic
+observer's score, pause and guess on it). Practice and interrupted answers are included and
+marked, so the report's numbers can be recomputed from the file alone.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from typing import Any
+
+from legible_il.errors import UserError
+from legible_il.study.config import ExportConfig
+
+__all__ = ["COLUMNS", "export", "write_rows"]
+
+COLUMNS = [
+    "participant",
+    "participant_number",
+    "simulated",
+    "simulator",
+    "prolific_pid",
+    "prolific_study_id",
+    "prolific_session_id",
+    "latin_row",
+    "completed",
+    "position",
+    "clip",
+    "practice",
+    "interrupted",
+    "condition",
+    "source",
+    "told",
+    "watched",
+    "t_video",
+    "t_pause",
+    "guess",
+    "correct",
+    "score",
+    "click_x",
+    "click_y",
+    "auto_score",
+    "auto_t_pause",
+    "auto_guess",
+    "answered_at",
+]
+"""The columns, in order. ``t_pause`` is empty where the clip ended unpaused; ``guess`` is
+``goal``, ``distractor`` or empty."""
+
+
+def write_rows(rows: list[dict[str, Any]], output: Path) -> None:
+    """Write the rows as CSV or Parquet, by the file's suffix."""
+    suffix = output.suffix.lower()
+    if suffix == ".csv":
+        with output.open("w", newline="") as fh:
+            writer = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
+            writer.writeheader()
+            writer.writerows(rows)
+    elif suffix == ".parquet":
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        types = {
+            "participant_number": pa.int64(),
+            "latin_row": pa.int64(),
+            "position": pa.int64(),
+            "simulated": pa.bool_(),
+            "completed": pa.bool_(),
+            "practice": pa.bool_(),
+            "interrupted": pa.bool_(),
+            "correct": pa.bool_(),
+            **{
+                k: pa.float64()
+                for k in ("t_video", "t_pause", "score", "click_x", "click_y", "auto_score", "auto_t_pause", "answered_at")
+            },
+        }
+        schema = pa.schema([(c, types.get(c, pa.string())) for c in COLUMNS])
+        table = pa.Table.from_pylist([{c: r.get(c) for c in COLUMNS} for r in rows], schema=schema)
+        pq.write_table(table, output)
+    else:
+        raise UserError(f"--output {output}: name a .csv or a .parquet file")
+
+
+def export(cfg: ExportConfig) -> dict[str, Any]:
+    from legible_il.study.folder import load_study
+    from legible_il.study.store import Store
+
+    if cfg.output.suffix.lower() not in (".csv", ".parquet"):
+        raise UserError(f"--output {cfg.output}: name a .csv or a .parquet file")
+    if not cfg.output.parent.is_dir():
+        raise UserError(f"--output {cfg.output}: folder {cfg.output.parent} does not exist")
+    study = load_study(cfg.study, check_videos=False)
+    with Store(study, cfg.database, create=False) as store:
+        rows = store.rows()
+    write_rows(rows, cfg.output)
+    return {
+        "output": str(cfg.output),
+        "answers": len(rows),
+        "participants": len({r["participant"] for r in rows}),
+    }

@@ -1,0 +1,195 @@
+"""``legible-il study report``: report.md, results.json and scores.png in the study folder.
+
+The numbers are :func:`legible_il.study.analysis.analyse`'s; people and simulated
+participants get sections of their own (and bars of their own in scores.png), never mixed.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from legible_il.study.config import ReportConfig
+
+__all__ = ["report", "write_plot", "write_report"]
+
+
+def _fmt(stat: dict[str, Any] | None, digits: int = 3) -> str:
+    if not stat or stat.get("mean") is None:
+        return "n/a"
+    sem = f" ± {stat['sem']:.{digits}f}" if stat.get("sem") is not None else ""
+    return f"{stat['mean']:.{digits}f}{sem}"
+
+
+def _pct(v: float | None) -> str:
+    return "n/a" if v is None else f"{v:.0%}"
+
+
+def _num(v: float | None, digits: int = 3) -> str:
+    return "n/a" if v is None else f"{v:.{digits}f}"
+
+
+def _section(title: str, g: dict[str, Any]) -> list[str]:
+    rank = g["agreement"]["rank"]
+    ci = rank.get("ci95")
+    rho = (
+        f"{rank['spearman']:.2f}" + (f" (95% CI {ci[0]:.2f} to {ci[1]:.2f})" if ci else "")
+        if rank.get("spearman") is not None
+        else rank.get("note", "n/a")
+    )
+    lines = [
+        f"## {title}",
+        "",
+        f"{g['participants']} participants ({g['completed']} completed), {g['answers']} answers; "
+        f"mean score {_fmt(g['score'])} (mean ± sem over participants), right guesses "
+        f"{_pct(g['correct_share'])}.",
+        "",
+        "| condition | n | score (mean ± sem) | right guesses | no pause | t_pause (s) | "
+        "automatic observer | its right guesses | its t_pause (s) | guess agreement | "
+        "between-participant sd |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for c in g["conditions"]:
+        lines.append(
+            f"| {c['label']} | {c['n_participants']} | {_fmt(c['score'])} | "
+            f"{_pct(c['correct_share'])} | {_pct(c['no_pause_share'])} | {_fmt(c['t_pause_s'], 2)} | "
+            f"{_fmt(c['automatic_score'])} | {_pct(c['automatic_correct_share'])} | "
+            f"{_fmt(c['automatic_t_pause_s'], 2)} | {_pct(c['guess_agreement'])} | "
+            f"{_num(c['between_participant_sd'])} |"
+        )
+    lines += [
+        "",
+        f"People and the automatic observer, per clip ({rank['clips']} clips): Spearman rank "
+        f"correlation {rho}; mean score difference (these participants minus the automatic "
+        f"observer) {_num(g['agreement']['mean_difference'])}; guess agreement "
+        f"{_pct(g['agreement']['guess_agreement'])} of answers name what the automatic observer "
+        "named (\"not sure\" included).",
+        "",
+        f"Between participants: the standard deviation of their mean scores is "
+        f"{_num(g['variability']['between_participant_sd'])}; two participants give the same "
+        f"answer to a clip {_pct(g['variability']['participant_guess_agreement'])} of the time.",
+        "",
+        "| clip | condition | n | score | right guesses | t_pause (s) | automatic score | "
+        "automatic guess |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for c in g["clips"]:
+        lines.append(
+            f"| {c['clip']} | {c['condition']} | {c['n']} | {c['score']:.3f} | "
+            f"{_pct(c['correct_share'])} | {_num(c['t_pause_s'], 2)} | {c['automatic_score']:.3f} | "
+            f"{c['automatic_guess'] or 'none'} |"
+        )
+    return lines + [""]
+
+
+def write_report(study: Any, results: dict[str, Any], path: Path) -> None:
+    lines = [
+        f"# Study report: {study.title}",
+        "",
+        f"Study {study.id}, {len(study.trials)} clips in {len(study.conditions)} conditions "
+        f"({len(study.practice)} practice clip(s) not scored). Score: Eq. 3, (t_video - "
+        "t_pause) / t_video for a right guess, 0 for a wrong one or none; t_pause is the "
+        "video's own time at the press. The automatic observer's numbers are on exactly the "
+        "same clips (the parameters of each eval folder). Excluded: "
+        f"{results['excluded']['practice']} practice answers, "
+        f"{results['excluded']['interrupted']} interrupted clips (the page was reloaded or "
+        "left while a clip played).",
+        "",
+    ]
+    if results.get("people"):
+        lines += _section("People", results["people"])
+    else:
+        lines += ["## People", "", "No answers from people yet.", ""]
+    if results.get("simulated"):
+        lines += _section(
+            "Simulated participants (not people: `legible-il study simulate`)", results["simulated"]
+        )
+    lines += ["Plot: scores.png. Every answer: `legible-il study export`."]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def write_plot(results: dict[str, Any], path: Path) -> None:
+    """Bars per condition, as the paper's Fig. 3: people (mean ± sem over participants),
+    simulated participants when there are any, and the automatic observer on the same clips."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    groups = [
+        (name, label, style)
+        for name, label, style in (
+            ("people", "people", {"color": "tab:blue"}),
+            ("simulated", "simulated participants", {"color": "0.75", "hatch": "//", "edgecolor": "0.3"}),
+        )
+        if results.get(name)
+    ]
+    first = results[groups[0][0]] if groups else None
+    conditions = first["conditions"] if first else []
+    keys = [c["key"] for c in conditions]
+    labels = [c["label"].replace(": ", ":\n").replace(", watched", ",\nwatched") for c in conditions]
+    width = 0.8 / (len(groups) + 1)
+    fig, ax = plt.subplots(figsize=(max(5.0, 1.6 * len(keys) + 1.5), 4.2), dpi=110)
+    x = np.arange(len(keys))
+    for k, (name, label, style) in enumerate(groups):
+        by_key = {c["key"]: c for c in results[name]["conditions"]}
+        means = [by_key[key]["score"]["mean"] or 0.0 if key in by_key else 0.0 for key in keys]
+        sems = [by_key[key]["score"]["sem"] or 0.0 if key in by_key else 0.0 for key in keys]
+        bars = ax.bar(x + (k - len(groups) / 2) * width, means, width, yerr=sems, capsize=3, label=label, **style)
+        for bar, key in zip(bars, keys, strict=True):
+            n = by_key[key]["n_participants"] if key in by_key else 0
+            ax.text(bar.get_x() + bar.get_width() / 2, 0.01, f"n={n}", ha="center", va="bottom", fontsize=7)
+    auto = [c["automatic_score"]["mean"] or 0.0 for c in conditions]
+    auto_sem = [c["automatic_score"]["sem"] or 0.0 for c in conditions]
+    ax.bar(
+        x + (len(groups) - len(groups) / 2) * width,
+        auto,
+        width,
+        yerr=auto_sem,
+        capsize=3,
+        color="tab:orange",
+        label="automatic observer (same clips)",
+    )
+    ax.set_xticks(x, labels, fontsize=8)
+    ax.set_ylim(0, 1)
+    ax.set_ylabel("legibility score (Eq. 3)")
+    ax.set_title("Legibility per condition: mean ± sem over participants", fontsize=10)
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def report(cfg: ReportConfig) -> dict[str, Any]:
+    from legible_il.errors import UserError
+    from legible_il.study.analysis import analyse
+    from legible_il.study.folder import load_study
+    from legible_il.study.store import Store
+
+    if cfg.bootstrap < 0:
+        raise UserError(f"--bootstrap {cfg.bootstrap}: it must be 0 or more")
+    study = load_study(cfg.study, check_videos=False)
+    with Store(study, cfg.database, create=False) as store:
+        rows = store.rows()
+    results = analyse(study, rows, bootstrap=cfg.bootstrap)
+    results = {"study": study.id, "title": study.title, **results}
+    root = Path(cfg.study)
+    (root / "results.json").write_text(json.dumps(results, indent=2, allow_nan=False) + "\n")
+    write_report(study, results, root / "report.md")
+    write_plot(results, root / "scores.png")
+    summary = {
+        "report": str(root / "report.md"),
+        "results": str(root / "results.json"),
+        "plot": str(root / "scores.png"),
+    }
+    for name in ("people", "simulated"):
+        g = results.get(name)
+        summary[name] = (
+            None
+            if not g
+            else {"participants": g["participants"], "answers": g["answers"], "score": g["score"]["mean"]}
+        )
+    return summary
