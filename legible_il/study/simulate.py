@@ -86,6 +86,10 @@ async def _participant(
     index: int,
 ) -> dict[str, Any]:
     context = await browser.new_context(viewport={"width": 900, "height": 900})
+    # Generous: many pages at once on a small machine start slowly (the whole run is still
+    # bounded by --timeout).
+    context.set_default_timeout(180_000)
+    context.set_default_navigation_timeout(180_000)
     page = await context.new_page()
     sent: list[dict[str, Any]] = []
     page.on(
@@ -97,14 +101,14 @@ async def _participant(
     t0 = time.monotonic()
     planned: list[dict[str, Any]] = []
     try:
-        response = await page.goto(simulated_url(url, observer))
+        response = await page.goto(simulated_url(url, observer), wait_until="domcontentloaded")
         if response is None or response.status >= 400:
             status = None if response is None else response.status
             raise UserError(f"--url {url}: the server answered {status}; give the participant URL serve printed")
         await page.locator("#agree").click()
         prev = ""
         while True:
-            handle = await page.wait_for_function(_NEXT, arg=prev, timeout=120_000, polling=50)
+            handle = await page.wait_for_function(_NEXT, arg=prev, polling=50)
             what = await handle.json_value()
             if what == "done":
                 break

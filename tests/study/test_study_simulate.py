@@ -1,0 +1,164 @@
+"""``study simulate`` (10 simulated participants at once in headless Chromium, against a real
+server), then ``fit`` recovers their parameters, and ``report``'s numbers are recomputed here
+from ``export``'s CSV, independently."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import statistics
+from collections import defaultdict
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+
+from legible_il.errors import UserError
+from legible_il.eval.observer import load_observer
+from legible_il.study.config import ExportConfig, FitConfig, ReportConfig, SimulateConfig
+from legible_il.study.export import export
+from legible_il.study.fit import fit
+from legible_il.study.report import report
+from legible_il.study.simulate import simulate
+
+CHROMIUM = Path("/usr/bin/chromium")
+# Far from the automatic observer's defaults (beta 20, threshold 0.8), so a fit that returned
+# them would fail.
+TRUE = {"beta": 45.0, "threshold": 0.9, "reaction_time": 0.25, "reaction_sd": 0.05, "noise": 0.01}
+# Tolerances. With 10 participants x 8 clips, offline fits of the same simulated observer over
+# 40 seeds spread (1 sd, worst): threshold 0.034 (0.063), decision distance 8% (22%),
+# reaction time 0.020 s (0.051 s), beta 20% (59%): beta is told from the threshold only
+# through the share of wrong names at a pause (legible_il.study.model), so it is the loosest.
+TOLERANCE = {"threshold": 0.08, "decision_distance": 0.30, "reaction_time": 0.07, "beta": 0.65}
+
+
+@pytest.fixture(scope="module")
+def piloted(study_template: Path, tmp_path_factory: pytest.TempPathFactory):
+    """The study served on SQLite, taken by 10 simulated participants at once."""
+    import shutil
+
+    from legible_il.study.serve import StudyServer
+
+    if not CHROMIUM.exists():
+        pytest.skip(f"{CHROMIUM} is missing: scripts/setup.sh installs Debian's chromium")
+    root = tmp_path_factory.mktemp("piloted") / "study"
+    shutil.copytree(study_template, root)
+    with StudyServer(root) as server:
+        done = simulate(
+            SimulateConfig(
+                study=root,
+                url=server.participant_url,
+                participants=10,
+                beta=TRUE["beta"],
+                threshold=TRUE["threshold"],
+                reaction_time=TRUE["reaction_time"],
+                reaction_sd=TRUE["reaction_sd"],
+                noise=TRUE["noise"],
+                seed=0,
+                timeout=400,
+            )
+        )
+    return root, done
+
+
+def test_simulated_participants_take_the_study(piloted):
+    root, done = piloted
+    assert done["participants"] == 10 and done["clips_answered"] == 90 and done["simulated"]
+    # The page presses when its video reaches the planned moment: within a few frames.
+    assert 0 <= done["press_lag_s"]["median"] < 0.05
+
+
+def test_fit_recovers_the_simulated_observer(piloted, tmp_path):
+    root, _ = piloted
+    with pytest.raises(UserError, match="add --simulated"):
+        fit(FitConfig(study=root, output=tmp_path / "people.json", bootstrap=0))
+    out = tmp_path / "observer.json"
+    result = fit(FitConfig(study=root, output=out, simulated=True, bootstrap=8))
+    est = result["fit"]["estimates"]
+    assert result["fit"]["fitted"] == "simulated participants" and result["fit"]["answers"] == 80
+    c_true = math.log(TRUE["threshold"] / (1 - TRUE["threshold"])) / TRUE["beta"]
+    assert abs(est["threshold"]["value"] - TRUE["threshold"]) <= TOLERANCE["threshold"]
+    assert abs(est["decision_distance"]["value"] / c_true - 1) <= TOLERANCE["decision_distance"]
+    assert abs(est["reaction_time"]["value"] - TRUE["reaction_time"]) <= TOLERANCE["reaction_time"]
+    assert abs(est["beta"]["value"] / TRUE["beta"] - 1) <= TOLERANCE["beta"]
+    for name in ("beta", "threshold", "reaction_time"):
+        lo, hi = est[name]["ci95"]
+        assert lo <= est[name]["value"] <= hi and est[name]["se"] > 0
+    # The file is the observer config every --observer reads.
+    observer = load_observer(out)
+    assert observer.to_dict() == pytest.approx(
+        {k: est[k]["value"] for k in ("beta", "threshold", "reaction_time")}, rel=1e-5
+    )
+
+
+def _read_csv(path: Path) -> list[dict[str, str]]:
+    with path.open() as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_report_numbers_recomputed_from_the_export(piloted, tmp_path):
+    root, _ = piloted
+    summary = report(ReportConfig(study=root, bootstrap=200))
+    assert summary["people"] is None and summary["simulated"]["participants"] == 10
+    results = json.loads((root / "results.json").read_text())
+    assert results["people"] is None  # simulated participants are never counted as people
+    assert "Simulated participants (not people" in (root / "report.md").read_text()
+    assert (root / "scores.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+    export(ExportConfig(study=root, output=tmp_path / "responses.csv"))
+    rows = _read_csv(tmp_path / "responses.csv")
+    assert len(rows) == 90 and all(r["simulated"] == "True" for r in rows)
+    assert all(json.loads(r["simulator"])["beta"] == TRUE["beta"] for r in rows)
+    trials = [r for r in rows if r["practice"] == "False" and r["interrupted"] == "False"]
+    groups = results["simulated"]
+    by_key = {c["key"]: c for c in groups["conditions"]}
+    assert len(by_key) == 4
+    for key, cond in by_key.items():
+        mine = [r for r in trials if r["condition"] == key]
+        per_person = defaultdict(list)
+        for r in mine:
+            per_person[r["participant"]].append(float(r["score"]))
+        means = [statistics.fmean(v) for v in per_person.values()]
+        assert cond["n_participants"] == len(means) == 10
+        assert cond["score"]["mean"] == pytest.approx(statistics.fmean(means))
+        assert cond["score"]["sem"] == pytest.approx(statistics.stdev(means) / math.sqrt(len(means)))
+        assert cond["correct_share"] == pytest.approx(
+            sum(r["guess"] == "goal" for r in mine) / len(mine)
+        )
+        paused = [float(r["t_pause"]) for r in mine if r["t_pause"]]
+        assert cond["t_pause_s"]["mean"] == pytest.approx(statistics.fmean(paused))
+        clips = {r["clip"]: float(r["auto_score"]) for r in mine}
+        assert cond["automatic_score"]["mean"] == pytest.approx(statistics.fmean(clips.values()))
+        assert cond["guess_agreement"] == pytest.approx(
+            sum(r["guess"] == r["auto_guess"] for r in mine) / len(mine)
+        )
+    # Per clip, and the rank correlation between people's and the automatic observer's scores.
+    from scipy.stats import spearmanr
+
+    per_clip = defaultdict(list)
+    for r in trials:
+        per_clip[r["clip"]].append(float(r["score"]))
+    ids = sorted(per_clip)
+    human = [statistics.fmean(per_clip[i]) for i in ids]
+    auto = [float(next(r["auto_score"] for r in trials if r["clip"] == i)) for i in ids]
+    rank = groups["agreement"]["rank"]
+    assert rank["clips"] == 8
+    assert rank["spearman"] == pytest.approx(spearmanr(human, auto).statistic)
+    lo, hi = rank["ci95"]
+    assert -1 <= lo <= hi <= 1
+    # The Parquet export holds the same rows.
+    export(ExportConfig(study=root, output=tmp_path / "responses.parquet"))
+    table = pq.read_table(tmp_path / "responses.parquet").to_pylist()
+    assert [r["clip"] for r in table] == [r["clip"] for r in rows]
+    assert [r["t_pause"] for r in table] == [float(r["t_pause"]) if r["t_pause"] else None for r in rows]
+
+
+def test_simulate_refuses_a_wrong_url(study_template: Path):
+    if not os.path.exists(CHROMIUM):
+        pytest.skip("no chromium")
+    with pytest.raises(UserError, match="participant URL"):
+        simulate(SimulateConfig(study=study_template, url="http://127.0.0.1:9/nothing"))
+    with pytest.raises(UserError, match="cannot open it"):
+        simulate(SimulateConfig(study=study_template, url="http://127.0.0.1:9/s/abc/", participants=1))
