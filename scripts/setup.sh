@@ -34,10 +34,12 @@ step() {
 need_apt=()
 # EGL through Mesa renders MuJoCo offscreen on a CPU; FFmpeg's shared libraries let LeRobot
 # decode dataset videos with torchcodec (without them it logs a traceback and falls back);
-# Debian's chromium is the browser the teleop panel's tests drive (Playwright downloads none).
+# Debian's chromium is the browser the teleop panel's tests drive (Playwright downloads none);
+# postgresql is the database the study tests start a throw-away cluster of (they start and
+# stop it themselves; the package's own cluster service is not needed).
 for pkg in libegl1 libegl-mesa0 libgl1-mesa-dri libglvnd0 \
            libavutil57 libavcodec59 libavformat59 libavdevice59 libavfilter8 libswscale6 \
-           libswresample4 chromium; do
+           libswresample4 chromium postgresql; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "ok installed" || need_apt+=("$pkg")
 done
 install_apt() {

@@ -29,7 +29,7 @@ from legible_il.study.folder import Study
 __all__ = ["analyse", "analysed_rows"]
 
 
-def _stat(values: list[float]) -> dict[str, float | None]:
+def _stat(values: list[Any]) -> dict[str, float | None]:
     vals = [float(v) for v in values if v is not None and math.isfinite(v)]
     if not vals:
         return {"mean": None, "sem": None, "sd": None, "n": 0}
@@ -47,11 +47,12 @@ def _share(flags: list[bool]) -> float | None:
 
 
 def _spearman(x: np.ndarray, y: np.ndarray) -> float | None:
-    from scipy.stats import spearmanr
+    from scipy.stats import rankdata
 
     if len(x) < 3 or np.ptp(x) == 0 or np.ptp(y) == 0:
         return None
-    rho = float(spearmanr(x, y).statistic)  # type: ignore[attr-defined]
+    # Spearman's rho: Pearson's correlation of the ranks (ties get their mean rank).
+    rho = float(np.corrcoef(rankdata(x), rankdata(y))[0, 1])
     return rho if math.isfinite(rho) else None
 
 
@@ -118,12 +119,18 @@ def _group(study: Study, rows: list[dict[str, Any]], bootstrap: int, seed: int) 
                 "correct_share": _share([r["guess"] == "goal" for r in mine]),
                 "no_pause_share": _share([r["t_pause"] is None for r in mine]),
                 "t_pause_s": _stat([r["t_pause"] for r in mine if r["t_pause"] is not None]),
-                "automatic_score": _stat([float(c.automatic.get("score") or 0.0) for c in cond_clips]),
+                "automatic_score": _stat(
+                    [float(c.automatic.get("score") or 0.0) for c in cond_clips]
+                ),
                 "automatic_correct_share": _share(
                     [c.automatic.get("guess") == "goal" for c in cond_clips]
                 ),
                 "automatic_t_pause_s": _stat(
-                    [c.automatic.get("t_pause") for c in cond_clips if c.automatic.get("t_pause") is not None]
+                    [
+                        c.automatic.get("t_pause")
+                        for c in cond_clips
+                        if c.automatic.get("t_pause") is not None
+                    ]
                 ),
                 "guess_agreement": _share(
                     [(r["guess"] or None) == auto_guess.get(r["clip"]) for r in mine]
@@ -143,10 +150,13 @@ def _group(study: Study, rows: list[dict[str, Any]], bootstrap: int, seed: int) 
             {
                 "clip": cid,
                 "condition": clip.condition,
+                "label": study.condition(clip.condition).label,
                 "n": len(mine),
                 "score": float(np.mean([r["score"] for r in mine])),
                 "correct_share": _share([r["guess"] == "goal" for r in mine]),
-                "t_pause_s": _stat([r["t_pause"] for r in mine if r["t_pause"] is not None])["mean"],
+                "t_pause_s": _stat([r["t_pause"] for r in mine if r["t_pause"] is not None])[
+                    "mean"
+                ],
                 "automatic_score": float(clip.automatic.get("score") or 0.0),
                 "automatic_guess": clip.automatic.get("guess"),
                 "automatic_t_pause_s": clip.automatic.get("t_pause"),
@@ -162,7 +172,9 @@ def _group(study: Study, rows: list[dict[str, Any]], bootstrap: int, seed: int) 
     for r in rows:
         overall_person[r["participant"]].append(float(r["score"]))
     person_means = [float(np.mean(v)) for v in overall_person.values()]
-    between = [c["participant_agreement"] for c in per_clip if c["participant_agreement"] is not None]
+    between = [
+        c["participant_agreement"] for c in per_clip if c["participant_agreement"] is not None
+    ]
     return {
         "participants": len(people),
         "completed": len({r["participant"] for r in rows if r["completed"]}),
@@ -175,7 +187,11 @@ def _group(study: Study, rows: list[dict[str, Any]], bootstrap: int, seed: int) 
             "rank": _rank_agreement(human, auto, bootstrap, rng),
             "mean_difference": float(np.mean(human - auto)) if len(per_clip) else None,
             "guess_agreement": _share(
-                [(r["guess"] or None) == clips[r["clip"]].automatic.get("guess") for r in rows if r["clip"] in clips]
+                [
+                    (r["guess"] or None) == clips[r["clip"]].automatic.get("guess")
+                    for r in rows
+                    if r["clip"] in clips
+                ]
             ),
         },
         "variability": {

@@ -21,6 +21,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, HTMLResponse, JSONResponse, RedirectResponse, Response
 from pydantic import BaseModel, ConfigDict, Field
+from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from legible_il.study.folder import Study
@@ -89,7 +90,9 @@ def make_app(
     extra_origins = {o.rstrip("/") for o in origins}
 
     @app.middleware("http")
-    async def guard(request: Request, call_next: Callable[[Request], Awaitable[Response]]) -> Response:
+    async def guard(
+        request: Request, call_next: Callable[[Request], Awaitable[Response]]
+    ) -> Response:
         if request.method in STATE_CHANGING:
             origin = request.headers.get("origin")
             own = f"{request.url.scheme}://{request.headers.get('host', '')}"
@@ -120,9 +123,16 @@ def make_app(
     async def refused(_request: Request, exc: StoreError) -> JSONResponse:
         return _error(exc.status, exc.message)
 
+    @app.exception_handler(OperationalError)
+    async def database_down(_request: Request, _exc: OperationalError) -> JSONResponse:
+        # Nothing was committed (the transaction rolled back); the page tries again.
+        return _error(503, "the database is busy or unreachable; try again in a moment")
+
     def participant(token: str) -> None:
         if not secrets.compare_digest(token.encode(), participant_token.encode()):
-            raise StarletteHTTPException(404, "unknown study link: check the address you were given")
+            raise StarletteHTTPException(
+                404, "unknown study link: check the address you were given"
+            )
 
     def results(token: str) -> None:
         if not secrets.compare_digest(token.encode(), results_token.encode()):
@@ -154,7 +164,9 @@ def make_app(
     @app.get("/s/{token}/", response_class=HTMLResponse)
     def participant_page(token: str) -> HTMLResponse:
         participant(token)
-        return HTMLResponse(page.replace("{{TITLE}}", _html(study.title)), headers={"Cache-Control": "no-store"})
+        return HTMLResponse(
+            page.replace("{{TITLE}}", _html(study.title)), headers={"Cache-Control": "no-store"}
+        )
 
     @app.get("/s/{token}/api/study")
     def study_texts(token: str) -> dict[str, Any]:
@@ -208,7 +220,11 @@ def make_app(
         clip = study.clip(name.removesuffix(".mp4")) if name.endswith(".mp4") else None
         if clip is None:
             raise StarletteHTTPException(404, f"no such clip: {name}")
-        return FileResponse(study.video(clip), media_type="video/mp4", headers={"Cache-Control": "private, max-age=3600"})
+        return FileResponse(
+            study.video(clip),
+            media_type="video/mp4",
+            headers={"Cache-Control": "private, max-age=3600"},
+        )
 
     # -- the researcher's side --------------------------------------------------------------
 
@@ -241,7 +257,9 @@ def make_app(
 
         progress = store.progress()
         analysed = analyse(study, store.rows(), bootstrap=0)
-        return HTMLResponse(_results_html(study, progress, analysed), headers={"Cache-Control": "no-store"})
+        return HTMLResponse(
+            _results_html(study, progress, analysed), headers={"Cache-Control": "no-store"}
+        )
 
     return app
 
@@ -261,12 +279,17 @@ def _fmt(stat: dict[str, Any] | None) -> str:
 
 def _results_html(study: Study, progress: dict[str, Any], analysed: dict[str, Any]) -> str:
     rows = []
-    for group, title in (("people", "People"), ("simulated", "Simulated participants (not people)")):
+    for group, title in (
+        ("people", "People"),
+        ("simulated", "Simulated participants (not people)"),
+    ):
         result = analysed.get(group)
         if not result:
             continue
-        rows.append(f"<h2>{title}</h2><table><tr><th>condition</th><th>n</th><th>score</th>"
-                    "<th>right guesses</th><th>automatic observer</th></tr>")
+        rows.append(
+            f"<h2>{title}</h2><table><tr><th>condition</th><th>n</th><th>score</th>"
+            "<th>right guesses</th><th>automatic observer</th></tr>"
+        )
         for c in result["conditions"]:
             right = c["correct_share"]
             rows.append(

@@ -31,6 +31,7 @@ from legible_il.study.folder import (
     DEFAULT_CONSENT,
     DEFAULT_INSTRUCTIONS,
     FORMAT,
+    PRACTICE_NOTE,
     STUDY_FILE,
     load_study,
 )
@@ -76,7 +77,9 @@ def _load_source(folder: Path) -> _Source:
         meta = json.loads(meta_path.read_text())
         runs = read_runs(runs_path)
     except (OSError, ValueError, KeyError) as err:
-        raise UserError(f"{where}: cannot read eval.json or runs.jsonl ({err}); re-run legible-il eval") from None
+        raise UserError(
+            f"{where}: cannot read eval.json or runs.jsonl ({err}); re-run legible-il eval"
+        ) from None
     if not runs:
         raise UserError(f"{where}: runs.jsonl holds no episodes; re-run legible-il eval")
     try:
@@ -84,9 +87,15 @@ def _load_source(folder: Path) -> _Source:
     except (TypeError, ValueError) as err:
         raise UserError(f"{meta_path}: its observer is not valid ({err})") from None
     for i, run in enumerate(runs):
-        missing = [k for k in ("query", "dt", "goal", "distractor", "ee_path", "qpos", "scores") if k not in run]
+        missing = [
+            k
+            for k in ("query", "dt", "goal", "distractor", "ee_path", "qpos", "scores")
+            if k not in run
+        ]
         if missing:
-            raise UserError(f"{runs_path} line {i + 1}: lacks {', '.join(missing)}; re-run legible-il eval")
+            raise UserError(
+                f"{runs_path} line {i + 1}: lacks {', '.join(missing)}; re-run legible-il eval"
+            )
         if len(run["ee_path"]) != len(run["qpos"]) or len(run["ee_path"]) < 2:
             raise UserError(f"{runs_path} line {i + 1}: ee_path and qpos disagree in length")
     source = dict(meta.get("source") or {"kind": "unknown"})
@@ -110,10 +119,14 @@ def _check(cfg: CreateConfig) -> None:
     for name, value in (("width", cfg.width), ("height", cfg.height)):
         if not (64 <= value <= 1920 and value % 2 == 0):
             raise UserError(f"--{name} {value}: it must be an even number of pixels in [64, 1920]")
-    if cfg.completion_url is not None and not cfg.completion_url.startswith(("https://", "http://")):
+    if cfg.completion_url is not None and not cfg.completion_url.startswith(
+        ("https://", "http://")
+    ):
         raise UserError(f"--completion-url {cfg.completion_url}: give an http(s) URL")
     if cfg.output.exists():
-        raise UserError(f"--output {cfg.output}: it exists already; give a new folder for the study")
+        raise UserError(
+            f"--output {cfg.output}: it exists already; give a new folder for the study"
+        )
 
 
 def create_study(cfg: CreateConfig) -> dict[str, Any]:
@@ -138,7 +151,12 @@ def create_study(cfg: CreateConfig) -> dict[str, Any]:
                 if key not in candidates:
                     candidates[key] = []
                     conditions.append(
-                        {"key": key, "source": s.label, "told": str(run["query"]), "watched": watched}
+                        {
+                            "key": key,
+                            "source": s.label,
+                            "told": str(run["query"]),
+                            "watched": watched,
+                        }
                     )
                 candidates[key].append((si, ri, watched))
 
@@ -185,7 +203,7 @@ def create_study(cfg: CreateConfig) -> dict[str, Any]:
             "id": uuid.uuid4().hex,
             "title": cfg.title,
             "consent": DEFAULT_CONSENT,
-            "instructions": DEFAULT_INSTRUCTIONS,
+            "instructions": DEFAULT_INSTRUCTIONS + (PRACTICE_NOTE if cfg.practice else ""),
             "completion_url": cfg.completion_url,
             "seed": cfg.seed,
             "clips_per_condition": cfg.clips_per_condition,
@@ -288,7 +306,13 @@ def _render_all(
                     "distractor": [float(v) for v in run["distractor"]],
                     "letters": letters,
                     "boxes": object_boxes(
-                        run["goal"], run["distractor"], view, scene, sim.cfg.task, cfg.width, cfg.height
+                        run["goal"],
+                        run["distractor"],
+                        view,
+                        scene,
+                        sim.cfg.task,
+                        cfg.width,
+                        cfg.height,
                     ),
                     "path": np.round(clip.take(run["ee_path"]), 6).tolist(),
                     "automatic": {

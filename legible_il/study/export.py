@@ -74,7 +74,16 @@ def write_rows(rows: list[dict[str, Any]], output: Path) -> None:
             "correct": pa.bool_(),
             **{
                 k: pa.float64()
-                for k in ("t_video", "t_pause", "score", "click_x", "click_y", "auto_score", "auto_t_pause", "answered_at")
+                for k in (
+                    "t_video",
+                    "t_pause",
+                    "score",
+                    "click_x",
+                    "click_y",
+                    "auto_score",
+                    "auto_t_pause",
+                    "answered_at",
+                )
             },
         }
         schema = pa.schema([(c, types.get(c, pa.string())) for c in COLUMNS])

@@ -151,7 +151,11 @@ def fit(cfg: FitConfig) -> dict[str, Any]:
     index = {c.id: i for i, c in enumerate(study.trials)}
     evidence = [clip_evidence(c) for c in study.trials]
     answers = answers_of(mine, index)
-    participants = [r["participant"] for r in mine if r["clip"] in index and not r["practice"] and not r["interrupted"]]
+    participants = [
+        r["participant"]
+        for r in mine
+        if r["clip"] in index and not r["practice"] and not r["interrupted"]
+    ]
     if not answers:
         other = [r for r in rows if bool(r["simulated"]) != cfg.simulated and not r["practice"]]
         hint = (
@@ -161,7 +165,9 @@ def fit(cfg: FitConfig) -> dict[str, Any]:
         )
         raise UserError(f"{study.root}: no answers of {who} to fit{hint}")
     if len(set(participants)) < 2:
-        raise UserError(f"{study.root}: answers of {len(set(participants))} {who}; a fit needs at least 2")
+        raise UserError(
+            f"{study.root}: answers of {len(set(participants))} {who}; a fit needs at least 2"
+        )
     result = fit_answers(evidence, answers, participants, bootstrap=cfg.bootstrap, seed=cfg.seed)
     best: NoisyObserver = result["observer"]
     observer = ObserverConfig(

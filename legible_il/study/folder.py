@@ -45,9 +45,9 @@ DEFAULT_INSTRUCTIONS = (
     "start it. As soon as you are confident which object the robot is reaching for, press "
     "the big Pause button (or the space bar): the earlier you are right, the better. Then "
     "click that object on the frozen picture. If the video ends before you are sure, say "
-    "'not sure'. Each video plays once: there is no replay and no going back. The first "
-    "video is a practice round and does not count."
+    "'not sure'. Each video plays once: there is no replay and no going back."
 )
+PRACTICE_NOTE = " The first video is a practice round and does not count."
 
 
 @dataclass(frozen=True)
@@ -61,7 +61,9 @@ class Condition:
 
     @property
     def label(self) -> str:
-        view = self.told if self.told == self.watched else f"told {self.told}, watched {self.watched}"
+        view = (
+            self.told if self.told == self.watched else f"told {self.told}, watched {self.watched}"
+        )
         return f"{self.source}: {view}"
 
 
@@ -164,9 +166,13 @@ class Study:
 
 def _need(data: dict[str, Any], key: str, kind: type | tuple[type, ...], where: str) -> Any:
     if key not in data:
-        raise UserError(f"{where}: field {key!r} is missing; re-make it with legible-il study create")
+        raise UserError(
+            f"{where}: field {key!r} is missing; re-make it with legible-il study create"
+        )
     value = data[key]
-    if not isinstance(value, kind) or (kind is not bool and isinstance(value, bool) and kind is int):
+    if not isinstance(value, kind) or (
+        kind is not bool and isinstance(value, bool) and kind is int
+    ):
         raise UserError(f"{where}: field {key!r} is {value!r}, not of the expected type")
     return value
 
@@ -249,7 +255,9 @@ def load_study(root: Path | str, *, check_videos: bool = True) -> Study:
                 watched=_need(c, "watched", str, w),
             )
         )
-    clips = [_clip(c, f"{where} clips[{i}]") for i, c in enumerate(_need(data, "clips", list, where))]
+    clips = [
+        _clip(c, f"{where} clips[{i}]") for i, c in enumerate(_need(data, "clips", list, where))
+    ]
     keys = {c.key for c in conditions}
     for i, c in enumerate(clips):
         if c.condition not in keys:
@@ -262,9 +270,7 @@ def load_study(root: Path | str, *, check_videos: bool = True) -> Study:
     if completion is not None and not (
         isinstance(completion, str) and completion.startswith(("https://", "http://"))
     ):
-        raise UserError(
-            f"{where}: completion_url {completion!r} must be an http(s) URL or null"
-        )
+        raise UserError(f"{where}: completion_url {completion!r} must be an http(s) URL or null")
     study = Study(
         root=root,
         id=_need(data, "id", str, where),

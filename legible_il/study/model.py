@@ -73,7 +73,7 @@ class NoisyObserver:
 
     @property
     def decision_distance(self) -> float:
-        """``c = logit(threshold) / beta``: the evidence, in image-plane metres, at which it is sure."""
+        """``c = logit(threshold) / beta``: the evidence (image-plane m) at which it is sure."""
         return math.log(self.threshold / (1 - self.threshold)) / self.beta
 
     def to_dict(self) -> dict[str, float]:

@@ -30,7 +30,7 @@ def _num(v: float | None, digits: int = 3) -> str:
     return "n/a" if v is None else f"{v:.{digits}f}"
 
 
-def _section(title: str, g: dict[str, Any]) -> list[str]:
+def _section(title: str, g: dict[str, Any], who: str) -> list[str]:
     rank = g["agreement"]["rank"]
     ci = rank.get("ci95")
     rho = (
@@ -53,18 +53,19 @@ def _section(title: str, g: dict[str, Any]) -> list[str]:
     for c in g["conditions"]:
         lines.append(
             f"| {c['label']} | {c['n_participants']} | {_fmt(c['score'])} | "
-            f"{_pct(c['correct_share'])} | {_pct(c['no_pause_share'])} | {_fmt(c['t_pause_s'], 2)} | "
+            f"{_pct(c['correct_share'])} | {_pct(c['no_pause_share'])} | "
+            f"{_fmt(c['t_pause_s'], 2)} | "
             f"{_fmt(c['automatic_score'])} | {_pct(c['automatic_correct_share'])} | "
             f"{_fmt(c['automatic_t_pause_s'], 2)} | {_pct(c['guess_agreement'])} | "
             f"{_num(c['between_participant_sd'])} |"
         )
     lines += [
         "",
-        f"People and the automatic observer, per clip ({rank['clips']} clips): Spearman rank "
-        f"correlation {rho}; mean score difference (these participants minus the automatic "
+        f"{who} and the automatic observer, per clip ({rank['clips']} clips): Spearman rank "
+        f"correlation {rho}; mean score difference ({who.lower()} minus the automatic "
         f"observer) {_num(g['agreement']['mean_difference'])}; guess agreement "
         f"{_pct(g['agreement']['guess_agreement'])} of answers name what the automatic observer "
-        "named (\"not sure\" included).",
+        'named ("not sure" included).',
         "",
         f"Between participants: the standard deviation of their mean scores is "
         f"{_num(g['variability']['between_participant_sd'])}; two participants give the same "
@@ -76,11 +77,12 @@ def _section(title: str, g: dict[str, Any]) -> list[str]:
     ]
     for c in g["clips"]:
         lines.append(
-            f"| {c['clip']} | {c['condition']} | {c['n']} | {c['score']:.3f} | "
-            f"{_pct(c['correct_share'])} | {_num(c['t_pause_s'], 2)} | {c['automatic_score']:.3f} | "
+            f"| {c['clip']} | {c['label']} | {c['n']} | {c['score']:.3f} | "
+            f"{_pct(c['correct_share'])} | {_num(c['t_pause_s'], 2)} | "
+            f"{c['automatic_score']:.3f} | "
             f"{c['automatic_guess'] or 'none'} |"
         )
-    return lines + [""]
+    return [*lines, ""]
 
 
 def write_report(study: Any, results: dict[str, Any], path: Path) -> None:
@@ -98,12 +100,14 @@ def write_report(study: Any, results: dict[str, Any], path: Path) -> None:
         "",
     ]
     if results.get("people"):
-        lines += _section("People", results["people"])
+        lines += _section("People", results["people"], "People")
     else:
         lines += ["## People", "", "No answers from people yet.", ""]
     if results.get("simulated"):
         lines += _section(
-            "Simulated participants (not people: `legible-il study simulate`)", results["simulated"]
+            "Simulated participants (not people: `legible-il study simulate`)",
+            results["simulated"],
+            "Simulated participants",
         )
     lines += ["Plot: scores.png. Every answer: `legible-il study export`."]
     path.write_text("\n".join(lines) + "\n")
@@ -118,18 +122,21 @@ def write_plot(results: dict[str, Any], path: Path) -> None:
     import matplotlib.pyplot as plt
     import numpy as np
 
+    looks: dict[str, dict[str, Any]] = {
+        "people": {"color": "tab:blue"},
+        "simulated": {"color": "0.75", "hatch": "//", "edgecolor": "0.3"},
+    }
     groups = [
-        (name, label, style)
-        for name, label, style in (
-            ("people", "people", {"color": "tab:blue"}),
-            ("simulated", "simulated participants", {"color": "0.75", "hatch": "//", "edgecolor": "0.3"}),
-        )
+        (name, label, looks[name])
+        for name, label in (("people", "people"), ("simulated", "simulated participants"))
         if results.get(name)
     ]
     first = results[groups[0][0]] if groups else None
     conditions = first["conditions"] if first else []
     keys = [c["key"] for c in conditions]
-    labels = [c["label"].replace(": ", ":\n").replace(", watched", ",\nwatched") for c in conditions]
+    labels = [
+        c["label"].replace(": ", ":\n").replace(", watched", ",\nwatched") for c in conditions
+    ]
     width = 0.8 / (len(groups) + 1)
     fig, ax = plt.subplots(figsize=(max(5.0, 1.6 * len(keys) + 1.5), 4.2), dpi=110)
     x = np.arange(len(keys))
@@ -137,10 +144,25 @@ def write_plot(results: dict[str, Any], path: Path) -> None:
         by_key = {c["key"]: c for c in results[name]["conditions"]}
         means = [by_key[key]["score"]["mean"] or 0.0 if key in by_key else 0.0 for key in keys]
         sems = [by_key[key]["score"]["sem"] or 0.0 if key in by_key else 0.0 for key in keys]
-        bars = ax.bar(x + (k - len(groups) / 2) * width, means, width, yerr=sems, capsize=3, label=label, **style)
+        bars = ax.bar(
+            x + (k - len(groups) / 2) * width,
+            means,
+            width,
+            yerr=sems,
+            capsize=3,
+            label=label,
+            **style,
+        )
         for bar, key in zip(bars, keys, strict=True):
             n = by_key[key]["n_participants"] if key in by_key else 0
-            ax.text(bar.get_x() + bar.get_width() / 2, 0.01, f"n={n}", ha="center", va="bottom", fontsize=7)
+            ax.text(
+                bar.get_x() + bar.get_width() / 2,
+                0.01,
+                f"n={n}",
+                ha="center",
+                va="bottom",
+                fontsize=7,
+            )
     auto = [c["automatic_score"]["mean"] or 0.0 for c in conditions]
     auto_sem = [c["automatic_score"]["sem"] or 0.0 for c in conditions]
     ax.bar(
@@ -155,7 +177,12 @@ def write_plot(results: dict[str, Any], path: Path) -> None:
     ax.set_xticks(x, labels, fontsize=8)
     ax.set_ylim(0, 1)
     ax.set_ylabel("legibility score (Eq. 3)")
-    ax.set_title("Legibility per condition: mean ± sem over participants", fontsize=10)
+    only_simulated = [name for name, _, _ in groups] == ["simulated"]
+    ax.set_title(
+        "Legibility per condition: mean ± sem over participants, the automatic observer's over "
+        "clips" + ("\n(simulated participants only: no people yet)" if only_simulated else ""),
+        fontsize=9,
+    )
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
@@ -180,7 +207,7 @@ def report(cfg: ReportConfig) -> dict[str, Any]:
     (root / "results.json").write_text(json.dumps(results, indent=2, allow_nan=False) + "\n")
     write_report(study, results, root / "report.md")
     write_plot(results, root / "scores.png")
-    summary = {
+    summary: dict[str, Any] = {
         "report": str(root / "report.md"),
         "results": str(root / "results.json"),
         "plot": str(root / "scores.png"),
@@ -190,6 +217,10 @@ def report(cfg: ReportConfig) -> dict[str, Any]:
         summary[name] = (
             None
             if not g
-            else {"participants": g["participants"], "answers": g["answers"], "score": g["score"]["mean"]}
+            else {
+                "participants": g["participants"],
+                "answers": g["answers"],
+                "score": g["score"]["mean"],
+            }
         )
     return summary

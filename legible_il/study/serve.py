@@ -88,7 +88,9 @@ class StudyServer:
                 sock.bind((self.host, self.port))
             except OSError as err:
                 sock.close()
-                raise UserError(f"--host {self.host} --port {self.port}: cannot bind ({err})") from None
+                raise UserError(
+                    f"--host {self.host} --port {self.port}: cannot bind ({err})"
+                ) from None
             self.port = sock.getsockname()[1]
             origins = (self.public_url,) if self.public_url else ()
             app = make_app(
@@ -99,7 +101,10 @@ class StudyServer:
             )
             self._server = uvicorn.Server(config)
             self._thread = threading.Thread(
-                target=self._server.run, kwargs={"sockets": [sock]}, name="study-server", daemon=True
+                target=self._server.run,
+                kwargs={"sockets": [sock]},
+                name="study-server",
+                daemon=True,
             )
             self._thread.start()
             deadline = time.monotonic() + timeout
@@ -159,8 +164,11 @@ def serve(cfg: ServeConfig) -> dict[str, Any]:
                 "anyone who has a URL below can take part or read the results",
                 file=sys.stderr,
             )
-        print(f"study:           {study.root} ({len(study.trials)} clips, "
-              f"{len(study.practice)} practice)", flush=True)
+        print(
+            f"study:           {study.root} ({len(study.trials)} clips, "
+            f"{len(study.practice)} practice)",
+            flush=True,
+        )
         print(f"database:        {_shown(server.store.url)}", flush=True)
         print(f"participant URL: {server.participant_url}", flush=True)
         print(f"results URL:     {server.results_url}", flush=True)

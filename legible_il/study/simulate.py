@@ -94,9 +94,11 @@ async def _participant(
     sent: list[dict[str, Any]] = []
     page.on(
         "request",
-        lambda r: sent.append(json.loads(r.post_data or "{}"))
-        if r.method == "POST" and r.url.endswith("/answers")
-        else None,
+        lambda r: (
+            sent.append(json.loads(r.post_data or "{}"))
+            if r.method == "POST" and r.url.endswith("/answers")
+            else None
+        ),
     )
     t0 = time.monotonic()
     planned: list[dict[str, Any]] = []
@@ -104,7 +106,9 @@ async def _participant(
         response = await page.goto(simulated_url(url, observer), wait_until="domcontentloaded")
         if response is None or response.status >= 400:
             status = None if response is None else response.status
-            raise UserError(f"--url {url}: the server answered {status}; give the participant URL serve printed")
+            raise UserError(
+                f"--url {url}: the server answered {status}; give the participant URL serve printed"
+            )
         await page.locator("#agree").click()
         prev = ""
         while True:
@@ -113,7 +117,9 @@ async def _participant(
             if what == "done":
                 break
             if what == "error":
-                raise RuntimeError(f"the page reports: {await page.locator('#error').text_content()}")
+                raise RuntimeError(
+                    f"the page reports: {await page.locator('#error').text_content()}"
+                )
             if what == "instructions":
                 await page.locator("#begin").click()
                 continue
@@ -128,8 +134,8 @@ async def _participant(
                 await page.evaluate(_WATCH, decision.t_press)
             await page.locator("#play").click()
             state = await page.wait_for_function(
-                "() => ['choosing', 'ended'].includes(document.getElementById('stage').dataset.phase)"
-                " && document.getElementById('stage').dataset.phase",
+                "() => { const p = document.getElementById('stage').dataset.phase;"
+                " return ['choosing', 'ended'].includes(p) && p; }",
                 timeout=clip.duration * 1000 + 60_000,
                 polling=20,
             )
@@ -208,7 +214,9 @@ def simulate(cfg: SimulateConfig) -> dict[str, Any]:
         ) from None
     except Exception as err:
         if type(err).__name__ == "Error" and "net::" in str(err):  # Playwright: no server there
-            raise UserError(f"--url {cfg.url}: cannot open it ({str(err).splitlines()[0]})") from None
+            raise UserError(
+                f"--url {cfg.url}: cannot open it ({str(err).splitlines()[0]})"
+            ) from None
         raise
     lags = [lag for d in done for lag in d["lags"]]
     return {

@@ -14,11 +14,14 @@ nothing.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import secrets
+import threading
 import time
 import uuid
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -125,14 +128,14 @@ class StoreError(Exception):
 
 
 def eq3_score(t_pause: float | None, guess: str | None, t_video: float) -> float:
-    """Eq. 3: ``(t_video - t_pause) / t_video`` for a right guess, 0 otherwise or without a pause."""
+    """Eq. 3: ``(t_video - t_pause) / t_video`` for a right guess; 0 if wrong or never paused."""
     if t_pause is None or guess != "goal":
         return 0.0
     return min(1.0, max(0.0, (t_video - t_pause) / t_video))
 
 
 def database_url(study_root: Path, url: str | None) -> str:
-    """The SQLAlchemy URL: the study folder's SQLite by default; ``postgresql://`` through psycopg."""
+    """The SQLAlchemy URL: the study folder's SQLite by default; ``postgresql://`` via psycopg."""
     if url is None:
         return f"sqlite:///{(study_root / DATABASE_FILE).resolve()}"
     for plain in ("postgresql://", "postgres://"):
@@ -149,6 +152,9 @@ def safe_url(url: str) -> str:
         return "<unparsable URL>"
 
 
+_READ_ONLY = "legible_il_read_only"
+
+
 def _sqlite_setup(engine: Engine) -> None:
     @event.listens_for(engine, "connect")
     def _connect(dbapi_connection: Any, _record: Any) -> None:
@@ -158,14 +164,16 @@ def _sqlite_setup(engine: Engine) -> None:
         cursor.execute("PRAGMA journal_mode=WAL")
         cursor.execute("PRAGMA synchronous=FULL")  # an answered clip survives a power cut
         cursor.execute("PRAGMA foreign_keys=ON")
-        cursor.execute("PRAGMA busy_timeout=10000")
+        cursor.execute("PRAGMA busy_timeout=30000")  # another process writing (report, fit)
         cursor.close()
 
     @event.listens_for(engine, "begin")
     def _begin(conn: Any) -> None:
-        # IMMEDIATE takes the write lock at the start: a read-then-write transaction never
-        # fails to upgrade its lock ("database is locked") while another one writes.
-        conn.exec_driver_sql("BEGIN IMMEDIATE")
+        # A writing transaction takes the write lock at its start (IMMEDIATE): a
+        # read-then-write one never fails to upgrade its lock while another one writes. A
+        # reading one is deferred: in WAL mode it waits for nobody.
+        reading = conn.get_execution_options().get(_READ_ONLY, False)
+        conn.exec_driver_sql("BEGIN" if reading else "BEGIN IMMEDIATE")
 
 
 @dataclass
@@ -186,6 +194,10 @@ class Store:
         """Make the database and its tables if missing (serve); False: they must exist
         (report, export, fit)."""
         self._engine: Engine | None = None
+        self._reader: Engine | None = None
+        # SQLite has one writer at a time: this process's writers queue here, in order,
+        # rather than spin on the file lock (other processes still wait on the busy timeout).
+        self._write_lock: threading.Lock | None = None
 
     # -- lifetime -------------------------------------------------------------------------
 
@@ -250,12 +262,15 @@ class Store:
             engine.dispose()
             raise
         self._engine = engine
+        self._reader = engine.execution_options(**{_READ_ONLY: True})
+        self._write_lock = threading.Lock() if sqlite else None
         return self
 
     def close(self) -> None:
         if self._engine is not None:
             self._engine.dispose()
             self._engine = None
+            self._reader = None
 
     def __enter__(self) -> Store:
         return self.connect()
@@ -269,15 +284,27 @@ class Store:
             raise RuntimeError("Store.connect() first")
         return self._engine
 
-    def _session(self) -> Session:
-        return Session(self.engine, expire_on_commit=False)
+    @contextlib.contextmanager
+    def _write(self) -> Iterator[Session]:
+        """A writing transaction, committed at the end (rolled back on an error)."""
+        lock = self._write_lock or contextlib.nullcontext()
+        with lock, Session(self.engine, expire_on_commit=False) as s, s.begin():
+            yield s
+
+    @contextlib.contextmanager
+    def _read(self) -> Iterator[Session]:
+        """A reading transaction."""
+        if self._reader is None:
+            raise RuntimeError("Store.connect() first")
+        with Session(self._reader, expire_on_commit=False) as s, s.begin():
+            yield s
 
     # -- tokens ---------------------------------------------------------------------------
 
     def tokens(self) -> tuple[str, str]:
         """The participant and the results URL tokens, made on first use and kept."""
         out = []
-        with self._session() as s, s.begin():
+        with self._write() as s:
             for key in ("participant_token", "results_token"):
                 row = s.get(Meta, key)
                 if row is None:
@@ -291,7 +318,9 @@ class Store:
     def _participant(self, s: Session, pid: str) -> Participant:
         row = s.scalar(select(Participant).where(Participant.id == pid))
         if row is None:
-            raise StoreError(404, "unknown participant: this page's saved progress is not in the study")
+            raise StoreError(
+                404, "unknown participant: this page's saved progress is not in the study"
+            )
         return row
 
     def _now(self, s: Session, row: Participant) -> _Now:
@@ -343,7 +372,7 @@ class Store:
     ) -> dict[str, Any]:
         """A new participant (or, for a Prolific id already here, that participant: a return
         from the platform in another browser resumes); their state."""
-        with self._session() as s, s.begin():
+        with self._write() as s:
             if prolific_pid:
                 found = s.scalar(
                     select(Participant).where(
@@ -371,13 +400,13 @@ class Store:
             return self._state(row, _Now(order=order, answered=0))
 
     def state(self, pid: str) -> dict[str, Any]:
-        with self._session() as s, s.begin():
+        with self._read() as s:
             row = self._participant(s, pid)
             return self._state(row, self._now(s, row))
 
     def start(self, pid: str, clip_id: str) -> dict[str, Any]:
         """Note that the participant's current clip started playing (a reload then skips it)."""
-        with self._session() as s, s.begin():
+        with self._write() as s:
             row = self._participant(s, pid)
             now = self._now(s, row)
             self._current(now, clip_id)
@@ -410,7 +439,7 @@ class Store:
             StoreError: 404 unknown participant; 409 not their current clip or answered
                 already; 422 a pause outside the clip, or a choice that does not fit it.
         """
-        with self._session() as s, s.begin():
+        with self._write() as s:
             row = self._participant(s, pid)
             now = self._now(s, row)
             self._current(now, clip_id)
@@ -423,7 +452,9 @@ class Store:
                 if t_pause is not None or letter is not None:
                     raise StoreError(422, "an interrupted clip has no pause and no choice")
             elif t_pause is not None:
-                if not (math.isfinite(t_pause) and 0.0 <= t_pause <= clip.duration + PAUSE_TOLERANCE):
+                if not (
+                    math.isfinite(t_pause) and 0.0 <= t_pause <= clip.duration + PAUSE_TOLERANCE
+                ):
                     raise StoreError(
                         422,
                         f"t_pause {t_pause} s is outside the clip (0 to {clip.duration:.3f} s)",
@@ -460,14 +491,16 @@ class Store:
             try:
                 s.flush()
             except IntegrityError:
-                raise StoreError(409, "this clip is answered already; an answer cannot be changed") from None
+                raise StoreError(
+                    409, "this clip is answered already; an answer cannot be changed"
+                ) from None
             return self._state(row, now)
 
     # -- reading --------------------------------------------------------------------------
 
     def rows(self) -> list[dict[str, Any]]:
         """Every answer with its participant and clip: the rows of ``study export``."""
-        with self._session() as s:
+        with self._read() as s:
             result = s.execute(
                 select(Answer, Participant)
                 .join(Participant, Answer.participant_number == Participant.number)
@@ -513,11 +546,17 @@ class Store:
 
     def progress(self) -> dict[str, Any]:
         """Counts for the results page."""
-        with self._session() as s:
-            people = s.scalar(select(func.count()).select_from(Participant).where(~Participant.simulated))
-            sims = s.scalar(select(func.count()).select_from(Participant).where(Participant.simulated))
+        with self._read() as s:
+            people = s.scalar(
+                select(func.count()).select_from(Participant).where(~Participant.simulated)
+            )
+            sims = s.scalar(
+                select(func.count()).select_from(Participant).where(Participant.simulated)
+            )
             done = s.scalar(
-                select(func.count()).select_from(Participant).where(Participant.completed_at.is_not(None))
+                select(func.count())
+                .select_from(Participant)
+                .where(Participant.completed_at.is_not(None))
             )
             answers = s.scalar(select(func.count()).select_from(Answer))
         return {

@@ -19,7 +19,10 @@ BIN = Path("/usr/lib/postgresql/15/bin")
 def available() -> str | None:
     """None when a cluster can be started here, else why not."""
     if not (BIN / "initdb").is_file() or not (BIN / "pg_ctl").is_file():
-        return f"PostgreSQL is not installed ({BIN}/initdb missing): scripts/setup.sh installs postgresql"
+        return (
+            f"PostgreSQL is not installed ({BIN}/initdb missing): scripts/setup.sh installs "
+            "postgresql"
+        )
     if os.geteuid() == 0:
         try:
             pwd.getpwnam("postgres")
@@ -63,7 +66,8 @@ def cluster(fsync: bool = False) -> Iterator[str]:
             "-t",
             "60",
             "-o",
-            f"-k {root} -p {port} -c listen_addresses=127.0.0.1 -c fsync={'on' if fsync else 'off'}",
+            f"-k {root} -p {port} -c listen_addresses=127.0.0.1 "
+            f"-c fsync={'on' if fsync else 'off'}",
             "start",
         )
         yield f"postgresql://postgres@127.0.0.1:{port}/postgres"

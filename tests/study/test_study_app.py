@@ -105,7 +105,11 @@ def test_bad_answers_get_4xx_json_and_change_nothing(app):
         r = http.post(answers, json=body)
         assert r.status_code == status, (body, r.text)
         assert isinstance(r.json()["error"], str)
-    r = http.post(answers, content=b'{"clip": "x", "t_pause": NaN}', headers={"Content-Type": "application/json"})
+    r = http.post(
+        answers,
+        content=b'{"clip": "x", "t_pause": NaN}',
+        headers={"Content-Type": "application/json"},
+    )
     assert r.status_code == 422
     assert http.get(f"{api(server)}/participants/nobody").status_code == 404
     assert server.store.progress()["answers"] == 0
@@ -127,7 +131,9 @@ def test_results_side(app):
         ).json()
     page = http.get(f"/r/{server.results_token}/")
     assert page.status_code == 200 and "People" in page.text
-    rows = list(csv.DictReader(io.StringIO(http.get(f"/r/{server.results_token}/responses.csv").text)))
+    rows = list(
+        csv.DictReader(io.StringIO(http.get(f"/r/{server.results_token}/responses.csv").text))
+    )
     assert len(rows) == 9 and {r["participant"] for r in rows} == {pid}
     summary = http.get(f"/r/{server.results_token}/summary.json").json()
     assert summary["progress"]["completed"] == 1

@@ -114,7 +114,9 @@ def test_a_participant_completes_the_study(backend, request, study, serve, brows
     study = load_study(study.root)
     server = serve(study, database=database, port=port)
 
-    page = open_page(browser, server.participant_url + "?PROLIFIC_PID=pp1&STUDY_ID=st1&SESSION_ID=se1")
+    page = open_page(
+        browser, server.participant_url + "?PROLIFIC_PID=pp1&STUDY_ID=st1&SESSION_ID=se1"
+    )
     page.get_by_role("button", name="I agree").click()
     page.get_by_role("button", name="Begin").click()
     phase(page, "ready")
@@ -146,9 +148,15 @@ def test_a_participant_completes_the_study(backend, request, study, serve, brows
         assert r["t_pause"] == e["t_pause"] and r["guess"] == e["guess"]
         clip_info = study.clip(r["clip"])
         assert clip_info is not None
-        assert r["score"] == pytest.approx(eq3_score(r["t_pause"], r["guess"] or None, clip_info.t_video))
+        assert r["score"] == pytest.approx(
+            eq3_score(r["t_pause"], r["guess"] or None, clip_info.t_video)
+        )
         assert not r["simulated"]
-        assert (r["prolific_pid"], r["prolific_study_id"], r["prolific_session_id"]) == ("pp1", "st1", "se1")
+        assert (r["prolific_pid"], r["prolific_study_id"], r["prolific_session_id"]) == (
+            "pp1",
+            "st1",
+            "se1",
+        )
     assert rows[0]["practice"] and rows[0]["clip"] == study.practice[0].id
 
 
@@ -222,7 +230,8 @@ def test_a_double_submit_is_refused(study, serve, browser):
     # The same answer again, as a second click or a resent request would post it.
     reply = page.evaluate(
         """async (clip) => {
-            const id = Object.entries(localStorage).find(([k]) => k.startsWith('legible-il-study:'))[1];
+            const id = Object.entries(localStorage)
+                .find(([k]) => k.startsWith('legible-il-study:'))[1];
             const r = await fetch(`api/participants/${id}/answers`, {method: 'POST',
                 headers: {'Content-Type': 'application/json'},
                 body: JSON.stringify({clip, t_pause: 0.1, letter: 'A'})});

@@ -106,9 +106,22 @@ def test_bad_input_is_one_line_and_exit_2(study, eval_demo, tmp_path: Path):
             ["study", "serve", str(study.root), "--database", "postgresql://u:pw@127.0.0.1:9/db"],
             "cannot connect",
         ),
-        (["study", "create", "--eval", str(tmp_path / "old_eval"), "--output", str(tmp_path / "s")], "re-run legible-il eval"),
+        (
+            [
+                "study",
+                "create",
+                "--eval",
+                str(tmp_path / "old_eval"),
+                "--output",
+                str(tmp_path / "s"),
+            ],
+            "re-run legible-il eval",
+        ),
         (["study", "report", str(study.root)], "no answers yet"),
-        (["study", "export", str(study.root), "--output", str(tmp_path / "x.txt")], ".csv or a .parquet"),
+        (
+            ["study", "export", str(study.root), "--output", str(tmp_path / "x.txt")],
+            ".csv or a .parquet",
+        ),
         (["study", "fit", str(study.root), "--output", str(tmp_path / "o.json")], "no answers yet"),
     ]
     for args, message in cases:

@@ -25,10 +25,13 @@ from legible_il.task.viewpoint import Viewpoint
 
 
 def decoded(path: Path) -> list[np.ndarray]:
-    with av.open(str(path)) as container:
+    container = av.open(str(path))
+    try:
         stream = container.streams.video[0]
         assert stream.codec_context.name == "h264"
         return [f.to_ndarray(format="rgb24") for f in container.decode(stream)]
+    finally:
+        container.close()
 
 
 def test_clips_are_the_eval_clips_and_the_automatic_observer_answers_them(study, eval_demo):
@@ -118,7 +121,9 @@ def test_the_folder_is_self_contained(study, tmp_path):
     shutil.copytree(study.root, moved)
     again = load_study(moved)
     assert [c.id for c in again.clips] == [c.id for c in study.clips]
-    assert all(again.video(c).is_file() and again.video(c).is_relative_to(moved) for c in again.clips)
+    assert all(
+        again.video(c).is_file() and again.video(c).is_relative_to(moved) for c in again.clips
+    )
 
 
 def test_a_different_object_colour_is_refused():
@@ -139,7 +144,7 @@ def test_bad_input_is_refused(eval_demo, study, tmp_path):
     (old / "runs.jsonl").write_text("")
     with pytest.raises(UserError, match="no episodes"):
         create(eval=(old,))
-    with pytest.raises(UserError, match="no eval.json"):
+    with pytest.raises(UserError, match=r"no eval\.json"):
         create(eval=(tmp_path,))
     with pytest.raises(UserError, match="exists already"):
         create(output=study.root)

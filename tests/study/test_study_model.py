@@ -54,7 +54,9 @@ def test_without_noise_it_pauses_where_the_automatic_observer_does(study, beta, 
 
 
 def test_named_object_is_right_as_often_as_the_threshold():
-    ev = ClipEvidence(evidence=np.linspace(0, 0.3, 91), dt=1 / 30, duration=91 / 30)
+    ev = ClipEvidence(
+        evidence=np.linspace(0.0, 0.3, 91, dtype=np.float64), dt=1 / 30, duration=91 / 30
+    )
     o = NoisyObserver(20.0, 0.75, 0.2, 0.05, 0.005)
     named = [decide(ev, o, np.random.default_rng(k)).named for k in range(4000)]
     assert named.count("goal") / len(named) == pytest.approx(0.75, abs=0.025)
@@ -62,7 +64,8 @@ def test_named_object_is_right_as_often_as_the_threshold():
 
 def test_likelihood_matches_the_simulation():
     """The likelihood's P(no pause) and P(goal named) agree with simulated frequencies."""
-    ev = ClipEvidence(evidence=np.linspace(0, 0.12, 61) ** 1.3, dt=1 / 30, duration=61 / 30)
+    rising = np.asarray(np.linspace(0.0, 0.12, 61) ** 1.3, dtype=np.float64)
+    ev = ClipEvidence(evidence=rising, dt=1 / 30, duration=61 / 30)
     o = NoisyObserver(25.0, 0.85, 0.4, 0.1, 0.01)
     draws = [decide(ev, o, np.random.default_rng(k)) for k in range(3000)]
     p_none = sum(d.t_press is None for d in draws) / len(draws)
@@ -79,7 +82,9 @@ def test_likelihood_matches_the_simulation():
 
 
 def test_fit_recovers_known_parameters_offline(study):
-    true = NoisyObserver(beta=30.0, threshold=0.85, reaction_time=0.3, reaction_sd=0.06, noise=0.008)
+    true = NoisyObserver(
+        beta=30.0, threshold=0.85, reaction_time=0.3, reaction_sd=0.06, noise=0.008
+    )
     evidence = [clip_evidence(c) for c in study.trials]
     answers, who = [], []
     for p in range(40):

@@ -11,6 +11,7 @@ import os
 import statistics
 from collections import defaultdict
 from pathlib import Path
+from typing import Any, cast
 
 import pyarrow.parquet as pq
 import pytest
@@ -64,7 +65,7 @@ def piloted(study_template: Path, tmp_path_factory: pytest.TempPathFactory):
 
 
 def test_simulated_participants_take_the_study(piloted):
-    root, done = piloted
+    _root, done = piloted
     assert done["participants"] == 10 and done["clips_answered"] == 90 and done["simulated"]
     # The page presses when its video reaches the planned moment: within a few frames.
     assert 0 <= done["press_lag_s"]["median"] < 0.05
@@ -123,7 +124,9 @@ def test_report_numbers_recomputed_from_the_export(piloted, tmp_path):
         means = [statistics.fmean(v) for v in per_person.values()]
         assert cond["n_participants"] == len(means) == 10
         assert cond["score"]["mean"] == pytest.approx(statistics.fmean(means))
-        assert cond["score"]["sem"] == pytest.approx(statistics.stdev(means) / math.sqrt(len(means)))
+        assert cond["score"]["sem"] == pytest.approx(
+            statistics.stdev(means) / math.sqrt(len(means))
+        )
         assert cond["correct_share"] == pytest.approx(
             sum(r["guess"] == "goal" for r in mine) / len(mine)
         )
@@ -145,14 +148,16 @@ def test_report_numbers_recomputed_from_the_export(piloted, tmp_path):
     auto = [float(next(r["auto_score"] for r in trials if r["clip"] == i)) for i in ids]
     rank = groups["agreement"]["rank"]
     assert rank["clips"] == 8
-    assert rank["spearman"] == pytest.approx(spearmanr(human, auto).statistic)
+    assert rank["spearman"] == pytest.approx(float(cast(Any, spearmanr(human, auto)).statistic))
     lo, hi = rank["ci95"]
     assert -1 <= lo <= hi <= 1
     # The Parquet export holds the same rows.
     export(ExportConfig(study=root, output=tmp_path / "responses.parquet"))
     table = pq.read_table(tmp_path / "responses.parquet").to_pylist()
     assert [r["clip"] for r in table] == [r["clip"] for r in rows]
-    assert [r["t_pause"] for r in table] == [float(r["t_pause"]) if r["t_pause"] else None for r in rows]
+    assert [r["t_pause"] for r in table] == [
+        float(r["t_pause"]) if r["t_pause"] else None for r in rows
+    ]
 
 
 def test_simulate_refuses_a_wrong_url(study_template: Path):
@@ -161,4 +166,6 @@ def test_simulate_refuses_a_wrong_url(study_template: Path):
     with pytest.raises(UserError, match="participant URL"):
         simulate(SimulateConfig(study=study_template, url="http://127.0.0.1:9/nothing"))
     with pytest.raises(UserError, match="cannot open it"):
-        simulate(SimulateConfig(study=study_template, url="http://127.0.0.1:9/s/abc/", participants=1))
+        simulate(
+            SimulateConfig(study=study_template, url="http://127.0.0.1:9/s/abc/", participants=1)
+        )

@@ -48,7 +48,9 @@ def test_answers_in_order_once_each(store: Store):
         clip = store.study.clip(r["clip"])
         assert clip is not None
         assert r["guess"] == ("" if r["t_pause"] is None else clip.letters["A"])
-        assert r["score"] == pytest.approx(eq3_score(r["t_pause"], r["guess"] or None, clip.t_video))
+        assert r["score"] == pytest.approx(
+            eq3_score(r["t_pause"], r["guess"] or None, clip.t_video)
+        )
     assert rows[0]["practice"] and not any(r["practice"] for r in rows[1:])
     assert all(r["completed"] for r in rows)
 
@@ -63,12 +65,22 @@ def test_refused_requests_change_nothing(store: Store):
     cases = [
         ((pid, first), {"t_pause": 1.0, "letter": "A"}, 409, "answered already"),  # double submit
         ((pid, other), {"t_pause": 1.0, "letter": "A"}, 409, "not your current clip"),
-        ((pid, current["id"]), {"t_pause": current["duration"] + 1, "letter": "A"}, 422, "outside the clip"),
+        (
+            (pid, current["id"]),
+            {"t_pause": current["duration"] + 1, "letter": "A"},
+            422,
+            "outside the clip",
+        ),
         ((pid, current["id"]), {"t_pause": -0.1, "letter": "A"}, 422, "outside the clip"),
         ((pid, current["id"]), {"t_pause": float("nan"), "letter": "A"}, 422, "outside the clip"),
         ((pid, current["id"]), {"t_pause": 1.0, "letter": "C"}, 422, "choose one of"),
         ((pid, current["id"]), {"t_pause": None, "letter": "A"}, 422, "not sure"),
-        ((pid, current["id"]), {"t_pause": None, "letter": None, "interrupted": True}, 422, "started"),
+        (
+            (pid, current["id"]),
+            {"t_pause": None, "letter": None, "interrupted": True},
+            422,
+            "started",
+        ),
         (("nobody", current["id"]), {"t_pause": 1.0, "letter": "A"}, 404, "unknown participant"),
     ]
     for args, kwargs, status, message in cases:
@@ -116,12 +128,20 @@ def test_resume_and_interrupted_clip(store: Store):
 
 
 def test_prolific_ids_are_kept_and_resume(store: Store):
-    a = store.create_participant(prolific_pid="PID1", prolific_study_id="S1", prolific_session_id="X1")
+    a = store.create_participant(
+        prolific_pid="PID1", prolific_study_id="S1", prolific_session_id="X1"
+    )
     store.answer(a["participant"], a["clip"]["id"], t_pause=0.3, letter="A")
-    again = store.create_participant(prolific_pid="PID1", prolific_study_id="S1", prolific_session_id="X2")
+    again = store.create_participant(
+        prolific_pid="PID1", prolific_study_id="S1", prolific_session_id="X2"
+    )
     assert again["participant"] == a["participant"] and again["position"] == 1
     row = store.rows()[0]
-    assert (row["prolific_pid"], row["prolific_study_id"], row["prolific_session_id"]) == ("PID1", "S1", "X1")
+    assert (row["prolific_pid"], row["prolific_study_id"], row["prolific_session_id"]) == (
+        "PID1",
+        "S1",
+        "X1",
+    )
     other = store.create_participant(prolific_pid="PID2")
     assert other["participant"] != a["participant"]
 

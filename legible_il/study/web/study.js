@@ -35,7 +35,12 @@
       init.headers["Content-Type"] = "application/json";
       init.body = JSON.stringify(body);
     }
-    const res = await fetch(base + "api/" + path, init);
+    let res = await fetch(base + "api/" + path, init);
+    // 503: the database was busy and nothing was stored; try again, a little later each time.
+    for (let wait = 500; res.status === 503 && wait <= 4000; wait *= 2) {
+      await new Promise((resolve) => setTimeout(resolve, wait));
+      res = await fetch(base + "api/" + path, init);
+    }
     let data = null;
     try {
       data = await res.json();
