@@ -133,7 +133,10 @@ class FitConfig:
     """The answers database (default: the study folder's SQLite)."""
     simulated: bool = False
     """Fit the simulated participants instead of the people (never both together)."""
-    bootstrap: int = 200
-    """Bootstrap resamples of the participants for the uncertainty (0: none)."""
+    bootstrap: int = 100
+    """Bootstrap resamples of the participants for the uncertainty (0: none); each is a
+    refit (a few tenths of a second on a free core)."""
     seed: int = 0
     """Seed of the bootstrap."""
+    progress: bool = True
+    """Show a progress bar over the bootstrap."""

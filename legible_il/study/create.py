@@ -19,7 +19,7 @@ from __future__ import annotations
 import json
 import shutil
 import uuid
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -136,7 +136,7 @@ def create_study(cfg: CreateConfig) -> dict[str, Any]:
     labels = [s.label for s in sources]
     for i, s in enumerate(sources):
         if labels.count(s.label) > 1:  # two evals of one kind: tell them apart by folder
-            sources[i] = _Source(**{**s.__dict__, "label": f"{s.label} ({s.folder.name})"})
+            sources[i] = replace(s, label=f"{s.label} ({s.folder.name})")
     if len({s.label for s in sources}) != len(sources):
         raise UserError("--eval: two folders have the same name and source; give distinct folders")
 

@@ -98,8 +98,9 @@ def fit_answers(
     answers: list[Answer],
     participant_of: list[str],
     *,
-    bootstrap: int = 200,
+    bootstrap: int = 100,
     seed: int = 0,
+    progress: bool = False,
 ) -> dict[str, Any]:
     """The maximum-likelihood observer for ``answers`` (``participant_of[k]`` is answer k's
     participant) and its bootstrap uncertainty over participants."""
@@ -112,7 +113,9 @@ def fit_answers(
     names = ("beta", "threshold", "reaction_time", "reaction_sd", "noise", "decision_distance")
     samples: dict[str, list[float]] = {n: [] for n in names}
     start = _pack(best)
-    for _ in range(bootstrap):
+    from tqdm import tqdm
+
+    for _ in tqdm(range(bootstrap), desc="bootstrap", unit="refit", disable=not progress):
         chosen = rng.choice(len(people), size=len(people), replace=True)
         picked = [answers[k] for i in chosen for k in by_person[people[i]]]
         o, _ll = _maximise(clips, picked, [start])
@@ -168,7 +171,14 @@ def fit(cfg: FitConfig) -> dict[str, Any]:
         raise UserError(
             f"{study.root}: answers of {len(set(participants))} {who}; a fit needs at least 2"
         )
-    result = fit_answers(evidence, answers, participants, bootstrap=cfg.bootstrap, seed=cfg.seed)
+    result = fit_answers(
+        evidence,
+        answers,
+        participants,
+        bootstrap=cfg.bootstrap,
+        seed=cfg.seed,
+        progress=cfg.progress,
+    )
     best: NoisyObserver = result["observer"]
     observer = ObserverConfig(
         beta=round(best.beta, 6),

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import asdict, dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -152,13 +153,9 @@ class Study:
     def condition(self, key: str) -> Condition:
         return next(c for c in self.conditions if c.key == key)
 
-    @property
+    @cached_property
     def _by_id(self) -> dict[str, ClipInfo]:
-        cache = self.__dict__.get("_by_id_cache")
-        if cache is None:
-            cache = {c.id: c for c in self.clips}
-            object.__setattr__(self, "_by_id_cache", cache)
-        return cache
+        return {c.id: c for c in self.clips}
 
     def video(self, clip: ClipInfo) -> Path:
         return self.root / clip.file
@@ -170,9 +167,8 @@ def _need(data: dict[str, Any], key: str, kind: type | tuple[type, ...], where: 
             f"{where}: field {key!r} is missing; re-make it with legible-il study create"
         )
     value = data[key]
-    if not isinstance(value, kind) or (
-        kind is not bool and isinstance(value, bool) and kind is int
-    ):
+    # bool is an int in Python: true/false is no count, size or time.
+    if not isinstance(value, kind) or (isinstance(value, bool) and kind is not bool):
         raise UserError(f"{where}: field {key!r} is {value!r}, not of the expected type")
     return value
 

@@ -161,7 +161,8 @@ def serve(cfg: ServeConfig) -> dict[str, Any]:
         if not is_loopback(cfg.host):
             print(
                 f"legible-il: warning: --host {cfg.host} serves the study to other machines; "
-                "anyone who has a URL below can take part or read the results",
+                "anyone who has a URL below can take part or read the results (give "
+                "--public-url with the address participants use, behind HTTPS)",
                 file=sys.stderr,
             )
         print(

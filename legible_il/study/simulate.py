@@ -226,7 +226,9 @@ def simulate(cfg: SimulateConfig) -> dict[str, Any]:
         "observer": observer.to_dict(),
         "simulated": True,
         "press_lag_s": {
+            "mean": float(np.mean(lags)) if lags else None,
             "median": float(np.median(lags)) if lags else None,
+            "min": float(np.min(lags)) if lags else None,
             "max": float(np.max(lags)) if lags else None,
             "note": "recorded t_pause minus the planned press time (the page's own clock)",
         },

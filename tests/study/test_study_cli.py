@@ -83,38 +83,40 @@ def test_serve_prints_two_urls_and_stops_on_sigterm(study, host):
 
 
 def test_tokens_survive_a_restart(study):
+    from legible_il.study.serve import StudyServer
+
     seen = []
     for _ in range(2):
-        proc = _serve(str(study.root), "--port", "0")
-        try:
-            seen.append(_urls(proc)["participant"].split("/")[-2])
-            proc.send_signal(signal.SIGTERM)
-            proc.communicate(timeout=60)
-        finally:
-            if proc.poll() is None:
-                proc.kill()
-                proc.wait()
+        with StudyServer(study.root) as server:
+            seen.append((server.participant_token, server.results_token))
+            assert httpx.get(server.participant_url, timeout=20).status_code == 200
     assert seen[0] == seen[1]
 
 
-def test_bad_input_is_one_line_and_exit_2(study, eval_demo, tmp_path: Path):
+def test_bad_input_exits_2_with_one_line(study, tmp_path: Path):
+    """A real process: the exit status and the one line."""
+    out = run("study", "serve", str(tmp_path))
+    assert out.returncode == 2
+    assert out.stderr.strip().splitlines() == [
+        f"legible-il: error: {tmp_path} is not a study folder (no study.json); make one with "
+        "legible-il study create --eval DIR --output STUDY"
+    ]
+
+
+def test_bad_input_is_one_clear_line(study, eval_demo, tmp_path: Path, capsys):
+    from legible_il.cli import main
+
     (tmp_path / "old_eval").mkdir()
     (tmp_path / "old_eval" / "eval.json").write_text((eval_demo / "eval.json").read_text())
+    old = str(tmp_path / "old_eval")
     cases = [
-        (["study", "serve", str(tmp_path)], "not a study folder"),
         (
             ["study", "serve", str(study.root), "--database", "postgresql://u:pw@127.0.0.1:9/db"],
             "cannot connect",
         ),
+        (["study", "serve", str(study.root), "--port", "70000"], "--port 70000"),
         (
-            [
-                "study",
-                "create",
-                "--eval",
-                str(tmp_path / "old_eval"),
-                "--output",
-                str(tmp_path / "s"),
-            ],
+            ["study", "create", "--eval", old, "--output", str(tmp_path / "s")],
             "re-run legible-il eval",
         ),
         (["study", "report", str(study.root)], "no answers yet"),
@@ -123,11 +125,12 @@ def test_bad_input_is_one_line_and_exit_2(study, eval_demo, tmp_path: Path):
             ".csv or a .parquet",
         ),
         (["study", "fit", str(study.root), "--output", str(tmp_path / "o.json")], "no answers yet"),
+        (["study", "simulate", str(study.root), "--url", "http://127.0.0.1:9/"], "participant URL"),
     ]
     for args, message in cases:
-        out = run(*args)
-        assert out.returncode == 2, (args, out.stderr)
-        lines = out.stderr.strip().splitlines()
-        assert len(lines) == 1 and message in lines[0], (args, out.stderr)
-        assert "Traceback" not in out.stderr and "pw@" not in out.stderr
+        assert main(args) == 2, args
+        err = capsys.readouterr().err
+        lines = err.strip().splitlines()
+        assert len(lines) == 1 and message in lines[0], (args, err)
+        assert "Traceback" not in err and "pw@" not in err
     assert not (tmp_path / "s").exists()

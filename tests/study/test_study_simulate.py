@@ -32,6 +32,9 @@ TRUE = {"beta": 45.0, "threshold": 0.9, "reaction_time": 0.25, "reaction_sd": 0.
 # 40 seeds spread (1 sd, worst): threshold 0.034 (0.063), decision distance 8% (22%),
 # reaction time 0.020 s (0.051 s), beta 20% (59%): beta is told from the threshold only
 # through the share of wrong names at a pause (legible_il.study.model), so it is the loosest.
+# The recorded pauses lag the planned presses by the page's timer (a few ms on a free machine,
+# tens of ms on a loaded one): simulate measures that lag per answer, and the reaction time the
+# answers hold is the simulated one plus it.
 TOLERANCE = {"threshold": 0.08, "decision_distance": 0.30, "reaction_time": 0.07, "beta": 0.65}
 
 
@@ -67,22 +70,24 @@ def piloted(study_template: Path, tmp_path_factory: pytest.TempPathFactory):
 def test_simulated_participants_take_the_study(piloted):
     _root, done = piloted
     assert done["participants"] == 10 and done["clips_answered"] == 90 and done["simulated"]
-    # The page presses when its video reaches the planned moment: within a few frames.
-    assert 0 <= done["press_lag_s"]["median"] < 0.05
+    # The page presses when its video reaches the planned moment, never before it.
+    assert done["press_lag_s"]["min"] >= 0
+    assert done["press_lag_s"]["median"] < 0.25
 
 
 def test_fit_recovers_the_simulated_observer(piloted, tmp_path):
-    root, _ = piloted
+    root, done = piloted
     with pytest.raises(UserError, match="add --simulated"):
-        fit(FitConfig(study=root, output=tmp_path / "people.json", bootstrap=0))
+        fit(FitConfig(study=root, output=tmp_path / "people.json", bootstrap=0, progress=False))
     out = tmp_path / "observer.json"
-    result = fit(FitConfig(study=root, output=out, simulated=True, bootstrap=8))
+    result = fit(FitConfig(study=root, output=out, simulated=True, bootstrap=8, progress=False))
     est = result["fit"]["estimates"]
     assert result["fit"]["fitted"] == "simulated participants" and result["fit"]["answers"] == 80
     c_true = math.log(TRUE["threshold"] / (1 - TRUE["threshold"])) / TRUE["beta"]
     assert abs(est["threshold"]["value"] - TRUE["threshold"]) <= TOLERANCE["threshold"]
     assert abs(est["decision_distance"]["value"] / c_true - 1) <= TOLERANCE["decision_distance"]
-    assert abs(est["reaction_time"]["value"] - TRUE["reaction_time"]) <= TOLERANCE["reaction_time"]
+    recorded_reaction = TRUE["reaction_time"] + done["press_lag_s"]["mean"]
+    assert abs(est["reaction_time"]["value"] - recorded_reaction) <= TOLERANCE["reaction_time"]
     assert abs(est["beta"]["value"] / TRUE["beta"] - 1) <= TOLERANCE["beta"]
     for name in ("beta", "threshold", "reaction_time"):
         lo, hi = est[name]["ci95"]
