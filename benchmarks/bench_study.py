@@ -64,8 +64,13 @@ def postgres(url: str | None) -> Iterator[str]:
     if url:
         yield url
         return
-    sys.path.insert(0, str(ROOT / "tests" / "study"))
-    import pg  # the tests' throw-away cluster
+    import importlib.util
+
+    # The tests' throw-away cluster (tests/study/pg.py), loaded by path.
+    spec = importlib.util.spec_from_file_location("pg", ROOT / "tests" / "study" / "pg.py")
+    assert spec is not None and spec.loader is not None
+    pg: Any = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pg)
 
     why = pg.available()
     if why:
