@@ -1,4 +1,8 @@
+import numpy as np
+
 from legible_il.datasets.schema import (
+    ENVIRONMENT_STATE,
+    ENVIRONMENT_STATE_NAMES,
     OBSERVER_IMAGE,
     EpisodeInfo,
     Source,
@@ -18,6 +22,7 @@ def test_features_cover_state_scene_viewpoint_action_and_optional_video():
         "observation.goal",
         "observation.distractor",
         "observation.viewpoint",
+        "observation.environment_state",
         "action",
         "episode.success",
         "episode.source",
@@ -48,6 +53,9 @@ def test_mismatch_names_each_difference():
         )
         == []
     )
+    older = {k: v for k, v in expected.items() if k != ENVIRONMENT_STATE}
+    [problem] = features_mismatch(older, expected)
+    assert "lacks feature 'observation.environment_state'" in problem and "migrate" in problem
 
 
 def test_task_names_the_viewpoint_and_frames_carry_the_scene():
@@ -58,6 +66,16 @@ def test_task_names_the_viewpoint_and_frames_carry_the_scene():
     action = {f"joint{i}.pos": 0.0 for i in range(1, 7)}
     frame = frame_values(obs, action, info)
     assert frame["observation.state"].shape == (12,)
+    # The task as LeRobot's stock policies read it: goal, distractor, viewpoint encoding.
+    assert ENVIRONMENT_STATE_NAMES[:4] == ["goal.x", "goal.y", "goal.z", "distractor.x"]
+    assert ENVIRONMENT_STATE_NAMES[-1] == "to_observer.z"
+    np.testing.assert_array_equal(
+        frame[ENVIRONMENT_STATE],
+        np.concatenate(
+            [frame["observation.goal"], frame["observation.distractor"], info.viewpoint.encoding()]
+        ),
+    )
+    np.testing.assert_allclose(frame[ENVIRONMENT_STATE][6:], [0.0, -1.0, 0.0], atol=1e-6)
     assert frame["observation.goal"].tolist() == [0.5, 0.10000000149011612, 0.05000000074505806]
     cols = episode_columns(info, success=True)
     assert cols["episode.source"][0] == 1 and cols["episode.success"][0]

@@ -1,11 +1,13 @@
 """The legible-il dataset schema (LeRobotDataset v3.0), shared by every producer of
 demonstrations: the scripted demonstrator, the browser panel and the real arm.
 
-Per frame: the robot state, the goal and distractor, the viewpoint encoding, the action
-(joint position targets) and, optionally, the observer's video. Per episode (constant over its
-frames, so stock LeRobot tools can read them): the viewpoint's azimuth and elevation, the scene
-seed, success and the source. The task string names the viewpoint, so LeRobot's task
-conditioning sees it too. Pure Python: no LeRobot import.
+Per frame: the robot state, the goal and distractor, the viewpoint encoding, the same task
+facts again as ``observation.environment_state`` (see :data:`ENVIRONMENT_STATE_NAMES`: the one
+task feature LeRobot's stock policies, ACT and Diffusion, read besides ``observation.state``
+and images), the action (joint position targets) and, optionally, the observer's video. Per
+episode (constant over its frames, so stock LeRobot tools can read them): the viewpoint's
+azimuth and elevation, the scene seed, success and the source. The task string names the
+viewpoint, so LeRobot's task conditioning sees it too. Pure Python: no LeRobot import.
 """
 
 from __future__ import annotations
@@ -22,10 +24,13 @@ from legible_il.task.viewpoint import Viewpoint
 
 __all__ = [
     "DEFAULT_FPS",
+    "ENVIRONMENT_STATE",
+    "ENVIRONMENT_STATE_NAMES",
     "OBSERVER_IMAGE",
     "EpisodeInfo",
     "Source",
     "dataset_features",
+    "environment_state",
     "episode_columns",
     "features_mismatch",
     "frame_values",
@@ -35,6 +40,18 @@ __all__ = [
 
 DEFAULT_FPS = 30
 OBSERVER_IMAGE = "observation.images.observer"
+ENVIRONMENT_STATE = "observation.environment_state"
+ENVIRONMENT_STATE_NAMES = [
+    *(f"goal.{a}" for a in "xyz"),
+    *(f"distractor.{a}" for a in "xyz"),
+    *(f"to_observer.{a}" for a in "xyz"),
+]
+"""The order of ``observation.environment_state`` (9): the goal's reach point (3, m), the
+distractor's (3, m), the viewpoint encoding (3, the unit direction to the observer): the
+values of ``observation.goal``, ``observation.distractor`` and ``observation.viewpoint``,
+concatenated."""
+ENVIRONMENT_STATE_PARTS = ("observation.goal", "observation.distractor", "observation.viewpoint")
+"""The features ``observation.environment_state`` concatenates, in order."""
 
 
 class Source(IntEnum):
@@ -63,6 +80,11 @@ def dataset_features(image_size: tuple[int, int] | None = None) -> dict[str, dic
             "dtype": "float32",
             "shape": (3,),
             "names": ["to_observer.x", "to_observer.y", "to_observer.z"],
+        },
+        ENVIRONMENT_STATE: {
+            "dtype": "float32",
+            "shape": (len(ENVIRONMENT_STATE_NAMES),),
+            "names": list(ENVIRONMENT_STATE_NAMES),
         },
         "action": {"dtype": "float32", "shape": (6,), "names": [f"{j}.pos" for j in JOINT_NAMES]},
         "episode.viewpoint": {
@@ -96,7 +118,14 @@ def features_mismatch(existing: dict[str, Any], expected: dict[str, Any]) -> lis
     problems = []
     for key, spec in expected.items():
         if key not in existing:
-            problems.append(f"lacks feature {key!r}")
+            older = key == ENVIRONMENT_STATE and all(k in existing for k in ENVIRONMENT_STATE_PARTS)
+            hint = (
+                " (a dataset of an older legible-il: `legible-il dataset migrate SRC DST` "
+                "writes a copy that has it)"
+                if older
+                else ""
+            )
+            problems.append(f"lacks feature {key!r}{hint}")
             continue
         have = existing[key]
         if have.get("dtype") != spec["dtype"]:
@@ -137,13 +166,22 @@ def observation_values(obs: dict[str, Any], info: EpisodeInfo) -> dict[str, np.n
     the recorder writes and what a policy reads."""
     q = [obs[f"{j}.pos"] for j in JOINT_NAMES]
     dq = [obs.get(f"{j}.vel", 0.0) for j in JOINT_NAMES]
-    return {
+    values = {
         "observation.state": np.asarray(q + dq, dtype=np.float32),
         "observation.ee_pos": np.asarray([obs["ee.x"], obs["ee.y"], obs["ee.z"]], np.float32),
         "observation.goal": np.asarray(info.goal, dtype=np.float32),
         "observation.distractor": np.asarray(info.distractor, dtype=np.float32),
-        "observation.viewpoint": info.viewpoint.encoding(),
+        "observation.viewpoint": np.asarray(info.viewpoint.encoding(), dtype=np.float32),
     }
+    values[ENVIRONMENT_STATE] = environment_state(values)
+    return values
+
+
+def environment_state(values: dict[str, Any]) -> np.ndarray:
+    """``observation.environment_state`` from the goal, distractor and viewpoint features
+    (arrays of shape (..., 3)): concatenated in :data:`ENVIRONMENT_STATE_PARTS` order."""
+    parts = [np.asarray(values[k], dtype=np.float32) for k in ENVIRONMENT_STATE_PARTS]
+    return np.concatenate(parts, axis=-1)
 
 
 def frame_values(
