@@ -14,6 +14,7 @@ from typing import Annotated, Any
 import tyro
 
 from legible_il.datasets.generate import GenerateConfig
+from legible_il.datasets.migrate import MigrateConfig
 from legible_il.datasets.validate import ValidateConfig
 from legible_il.errors import UserError
 from legible_il.eval.evaluate import EvalConfig
@@ -105,6 +106,12 @@ def _dataset_validate(cfg: ValidateConfig) -> dict[str, Any]:
     return report
 
 
+def _dataset_migrate(cfg: MigrateConfig) -> dict[str, Any]:
+    from legible_il.datasets.migrate import migrate
+
+    return migrate(cfg)
+
+
 def _policy_push(cfg: PolicyPushConfig) -> dict[str, Any]:
     from legible_il.hub.policy import push_policy
 
@@ -128,6 +135,7 @@ DatasetCommand = (
     | Annotated[
         ValidateConfig, tyro.conf.subcommand("validate", description=ValidateConfig.__doc__)
     ]
+    | Annotated[MigrateConfig, tyro.conf.subcommand("migrate", description=MigrateConfig.__doc__)]
 )
 PolicyCommand = (
     Annotated[PolicyPushConfig, tyro.conf.subcommand("push", description=PolicyPushConfig.__doc__)]
@@ -159,7 +167,9 @@ Command = (
     | Annotated[RolloutConfig, tyro.conf.subcommand("rollout", description=RolloutConfig.__doc__)]
     | Annotated[
         DatasetCommand,
-        tyro.conf.subcommand("dataset", description="Datasets: push, pull, info, validate."),
+        tyro.conf.subcommand(
+            "dataset", description="Datasets: push, pull, info, validate, migrate."
+        ),
     ]
     | Annotated[PolicyCommand, tyro.conf.subcommand("policy", description="Policies: push, pull.")]
     | Annotated[RLCommand, tyro.conf.subcommand("rl", description=RLCommand.__doc__)]
@@ -177,6 +187,7 @@ _RUNNERS = {
     DatasetPullConfig: _dataset_pull,
     InfoConfig: _dataset_info,
     ValidateConfig: _dataset_validate,
+    MigrateConfig: _dataset_migrate,
     PolicyPushConfig: _policy_push,
     PolicyPullConfig: _policy_pull,
     RLCommand: _rl,

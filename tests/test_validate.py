@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from legible_il.datasets.validate import ValidateConfig, find_faults, validate
@@ -52,6 +53,34 @@ def _corrupt_schema(root: Path) -> str:
     return "meta/info.json"
 
 
+def _rewrite_column(root: Path, name: str, change) -> None:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    path = root / "data" / "chunk-000" / "file-001.parquet"
+    table = pq.read_table(path)
+    values = np.stack(table.column(name).to_numpy(zero_copy_only=False)).astype(np.float32)
+    change(values)
+    column = pa.array(list(values), type=table.schema.field(name).type)
+    pq.write_table(table.set_column(table.schema.get_field_index(name), name, column), path)
+
+
+def _corrupt_environment_state(root: Path) -> str:
+    def swap(v):  # distractor before goal: the wrong order
+        v[:, :6] = np.concatenate([v[:, 3:6], v[:, :3]], axis=1)
+
+    _rewrite_column(root, "observation.environment_state", swap)
+    return "data"
+
+
+def _corrupt_scene(root: Path) -> str:
+    def move(v):  # the goal jumps halfway through episode 1
+        v[len(v) // 2 :, 0] += 0.1
+
+    _rewrite_column(root, "observation.goal", move)
+    return "episode 1"
+
+
 CORRUPTIONS = [
     (_corrupt_truncate, "data-file"),
     (_corrupt_missing_video, "video-missing"),
@@ -59,6 +88,8 @@ CORRUPTIONS = [
     (_corrupt_video_frames, "video-frames"),
     (_corrupt_stats, "stats"),
     (_corrupt_schema, "schema"),
+    (_corrupt_environment_state, "environment-state"),
+    (_corrupt_scene, "scene"),
 ]
 
 

@@ -5,7 +5,18 @@ file readable (a truncated file has no footer); episode indices 0..N-1 without g
 data and the metadata alike; frame indices 0..len-1 and the global index contiguous; rows per
 episode as the metadata says; every video file present and readable, with as many frames as
 the episode has data rows; ``meta/stats.json`` holding mean, std, min and max of every
-feature; task indices that exist. Reads parquet with pyarrow and videos with PyAV: no torch.
+feature; task indices that exist; one scene per episode (goal, distractor and viewpoint
+constant over its frames) and ``observation.environment_state`` equal to the goal, the
+distractor and the viewpoint encoding. Reads parquet with pyarrow and videos with PyAV: no
+torch.
+
+Three layouts are told apart (``layout`` in the report): ``legible-il`` (the current schema);
+``legible-il, older`` (without ``observation.environment_state``, a ``migrate`` fault: LeRobot's
+stock policies cannot see the task in it; ``legible-il dataset migrate`` writes a current
+copy); and ``lerobot-record`` (recorded by LeRobot's own ``lerobot-record`` with the simulated
+xArm6 and ``--robot.auto_scene=true``: everything the robot observes in
+``observation.state``). The last is a sound dataset: the report says so, and that
+``legible-il dataset migrate`` makes a copy legible-il's tools and stock policies train on.
 """
 
 from __future__ import annotations
@@ -20,9 +31,62 @@ import tyro
 
 from legible_il.errors import UserError
 
-__all__ = ["Fault", "ValidateConfig", "find_faults", "validate"]
+__all__ = [
+    "LAYOUT_CURRENT",
+    "LAYOUT_LEROBOT_RECORD",
+    "LAYOUT_OLDER",
+    "Fault",
+    "ValidateConfig",
+    "dataset_layout",
+    "find_faults",
+    "lerobot_record_state_names",
+    "validate",
+]
 
 _LEROBOT_COLUMNS = ("timestamp", "frame_index", "episode_index", "index", "task_index")
+LAYOUT_CURRENT = "legible-il"
+LAYOUT_OLDER = "legible-il, older"
+LAYOUT_LEROBOT_RECORD = "lerobot-record"
+_HOME_TOLERANCE = 1e-3
+"""rad: an automatic scene starts with the arm exactly at home."""
+
+
+def lerobot_record_state_names() -> list[str]:
+    """``observation.state`` of a lerobot-record dataset of the simulated xArm6 with
+    ``auto_scene``: its observation features, in order."""
+    from legible_il.robots.xarm6 import JOINT_NAMES
+
+    return [
+        *(f"{j}.pos" for j in JOINT_NAMES),
+        *(f"{j}.vel" for j in JOINT_NAMES),
+        "ee.x",
+        "ee.y",
+        "ee.z",
+        *(f"goal.{a}" for a in "xyz"),
+        *(f"distractor.{a}" for a in "xyz"),
+        *(f"to_observer.{a}" for a in "xyz"),
+        "viewpoint.azimuth_deg",
+        "viewpoint.elevation_deg",
+    ]
+
+
+def dataset_layout(features: dict[str, Any]) -> str | None:
+    """Which layout a dataset's features (info.json) are in; None for none of them."""
+    from legible_il.datasets.schema import (
+        ENVIRONMENT_STATE,
+        ENVIRONMENT_STATE_PARTS,
+        OBSERVER_IMAGE,
+    )
+
+    if ENVIRONMENT_STATE in features:
+        return LAYOUT_CURRENT
+    if all(k in features for k in ENVIRONMENT_STATE_PARTS):
+        return LAYOUT_OLDER
+    state = features.get("observation.state", {})
+    extra = set(features) - {"observation.state", "action", OBSERVER_IMAGE, *_LEROBOT_COLUMNS}
+    if list(state.get("names") or []) == lerobot_record_state_names() and not extra:
+        return LAYOUT_LEROBOT_RECORD
+    return None
 
 
 @dataclass(frozen=True)
@@ -92,7 +156,12 @@ def _video_frames(path: Path) -> int:
 
 
 def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
-    from legible_il.datasets.schema import OBSERVER_IMAGE, dataset_features, features_mismatch
+    from legible_il.datasets.schema import (
+        ENVIRONMENT_STATE,
+        OBSERVER_IMAGE,
+        dataset_features,
+        features_mismatch,
+    )
 
     path = root / "meta" / "info.json"
     try:
@@ -120,9 +189,46 @@ def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
     feats = info["features"]
     image = feats.get(OBSERVER_IMAGE)
     size = tuple(image["shape"][:2]) if image else None
-    for problem in features_mismatch(feats, dataset_features(size)):  # type: ignore[arg-type]
+    layout = dataset_layout(feats)
+    if layout == LAYOUT_LEROBOT_RECORD:
+        _check_lerobot_record_features(feats, faults)
+        return info
+    expected = dataset_features(size)
+    if layout == LAYOUT_OLDER:
+        faults.append(
+            Fault(
+                "migrate",
+                "meta/info.json",
+                f"a dataset of an older legible-il, without {ENVIRONMENT_STATE!r} (the task "
+                "as LeRobot's stock policies read it): `legible-il dataset migrate SRC DST` "
+                "writes a copy in the current layout",
+            )
+        )
+        expected.pop(ENVIRONMENT_STATE)
+    for problem in features_mismatch(feats, expected):  # type: ignore[arg-type]
         faults.append(Fault("schema", "meta/info.json", problem))
     return info
+
+
+def _check_lerobot_record_features(feats: dict[str, Any], faults: list[Fault]) -> None:
+    from legible_il.robots.xarm6 import JOINT_NAMES
+
+    state = feats["observation.state"]
+    n = len(lerobot_record_state_names())
+    if state.get("dtype") != "float32" or tuple(state.get("shape", ())) != (n,):
+        faults.append(
+            Fault("schema", "meta/info.json", f"'observation.state' is not float32 of shape ({n},)")
+        )
+    action = feats.get("action", {})
+    names = [f"{j}.pos" for j in JOINT_NAMES]
+    if list(action.get("names") or []) != names or tuple(action.get("shape", ())) != (6,):
+        faults.append(
+            Fault(
+                "schema",
+                "meta/info.json",
+                f"'action' is not the joint position targets {names} (a torque recording?)",
+            )
+        )
 
 
 def find_faults(root: Path) -> list[Fault]:
@@ -164,6 +270,7 @@ def find_faults(root: Path) -> list[Fault]:
             faults.append(Fault("schema", "data", f"data files lack columns {absent}"))
         else:
             _check_rows(data, lengths, n_episodes, info, faults)
+            _check_scenes(data, dataset_layout(info["features"]), faults)
 
     if episodes is not None:
         for key, spec in info["features"].items():
@@ -211,6 +318,83 @@ def _check_rows(
         faults.append(
             Fault("tasks", "data", f"task_index outside 0..{int(n_tasks) - 1} (info.json)")
         )
+
+
+def _columns(data: Any, name: str) -> np.ndarray:
+    col = data.column(name).combine_chunks()
+    flat = col.flatten() if hasattr(col, "flatten") else col  # (1,) features are scalars
+    values = np.asarray(flat.to_numpy(zero_copy_only=False), dtype=np.float64)
+    return values.reshape(len(col), -1)
+
+
+def _check_scenes(data: Any, layout: str | None, faults: list[Fault]) -> None:
+    """One scene per episode; the environment state is what it is made of; a lerobot-record
+    episode starts at home (else the robot did not start a scene between two episodes)."""
+    from legible_il.datasets.schema import ENVIRONMENT_STATE, ENVIRONMENT_STATE_PARTS
+
+    names = data.column_names
+    if layout == LAYOUT_LEROBOT_RECORD and "observation.state" in names:
+        state = _columns(data, "observation.state")
+        if state.shape[1] != len(lerobot_record_state_names()):
+            return
+        scene, joints = state[:, 15:], state[:, :6]
+    elif layout in (LAYOUT_CURRENT, LAYOUT_OLDER) and all(
+        k in names for k in ENVIRONMENT_STATE_PARTS
+    ):
+        scene = np.concatenate([_columns(data, k) for k in ENVIRONMENT_STATE_PARTS], axis=1)
+        joints = None
+        if ENVIRONMENT_STATE in names:
+            env = _columns(data, ENVIRONMENT_STATE)
+            if env.shape != scene.shape or not np.allclose(env, scene, atol=1e-6):
+                faults.append(
+                    Fault(
+                        "environment-state",
+                        "data",
+                        f"{ENVIRONMENT_STATE!r} is not {' + '.join(ENVIRONMENT_STATE_PARTS)}, "
+                        "in that order",
+                    )
+                )
+    else:
+        return
+    ep = np.asarray(data.column("episode_index").to_numpy(), dtype=np.int64)
+    frame = np.asarray(data.column("frame_index").to_numpy(), dtype=np.int64)
+    for e in np.unique(ep).tolist():
+        rows = np.flatnonzero(ep == e)
+        rows = rows[np.argsort(frame[rows], kind="stable")]
+        changed = np.flatnonzero(np.any(np.abs(scene[rows] - scene[rows[0]]) > 1e-6, axis=1))
+        if len(changed):
+            faults.append(
+                Fault(
+                    "scene",
+                    f"episode {e}",
+                    f"the goal, distractor or viewpoint changes at frame {int(changed[0])}: "
+                    "an episode holds one scene (under lerobot-record: the host stalled for "
+                    "--robot.new_scene_after_s or more mid-episode; raise it)",
+                )
+            )
+        if joints is None:
+            continue
+        away = np.abs(joints[rows]).max(axis=1) > _HOME_TOLERANCE
+        if away[0]:
+            faults.append(
+                Fault(
+                    "scene",
+                    f"episode {e}",
+                    "does not start at the home pose: the simulated arm started no scene "
+                    "before it (LeRobot's pause between episodes was shorter than "
+                    "--robot.new_scene_after_s; lower it)",
+                )
+            )
+        back = np.flatnonzero(~away & (np.cumsum(away) > 0))
+        if len(back):
+            faults.append(
+                Fault(
+                    "scene",
+                    f"episode {e}",
+                    f"the arm is back at the home pose at frame {int(back[0])}: the arm "
+                    "was sent home mid-episode",
+                )
+            )
 
 
 def _check_videos(
@@ -305,8 +489,23 @@ def validate(cfg: ValidateConfig) -> dict[str, Any]:
     if not root.is_dir():
         raise UserError(f"{root}: no such folder; give a dataset folder")
     faults = find_faults(root)
-    return {
+    report: dict[str, Any] = {
         "dataset": str(root),
         "ok": not faults,
+        "layout": _layout_of(root),
         "faults": [asdict(f) for f in faults],
     }
+    if report["layout"] == LAYOUT_LEROBOT_RECORD:
+        report["note"] = (
+            "recorded by lerobot-record: legible-il train and eval --dataset, and LeRobot's "
+            "stock ACT and Diffusion, need the legible-il layout: legible-il dataset migrate "
+            f"{root} DST --demonstrator scripted (or human)"
+        )
+    return report
+
+
+def _layout_of(root: Path) -> str | None:
+    try:
+        return dataset_layout(json.loads((root / "meta" / "info.json").read_text())["features"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
