@@ -82,3 +82,28 @@ def test_demonstrator_contract(tmp_path):
     with pytest.raises(RuntimeError, match="start"):
         teleop.get_action()
     teleop.disconnect()
+
+
+def test_demonstrator_follows_the_scenes_of_an_auto_scene_robot(tmp_path):
+    import time
+
+    robot = XArm6Sim(XArm6SimConfig(auto_scene=True, calibration_dir=tmp_path))
+    teleop = ScriptedDemonstrator(ScriptedDemonstratorConfig(calibration_dir=tmp_path))
+    teleop.connect()
+    with pytest.raises(RuntimeError, match="auto_scene"):
+        teleop.get_action()  # no such robot connected yet
+    robot.connect()
+    try:
+        for k in range(2):
+            for _ in range(400):  # LeRobot's record loop: observation, action, send
+                robot.get_observation()
+                robot.send_action(teleop.get_action())
+                if teleop.done:
+                    break
+            index, scene = robot.scene
+            assert index == k and scene is not None and teleop.done
+            assert success(robot.sim.ee_pos, scene.goal, TaskConfig().success_radius)
+            time.sleep(robot.config.new_scene_after_s + 0.05)
+    finally:
+        robot.disconnect()
+        teleop.disconnect()

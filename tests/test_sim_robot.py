@@ -58,3 +58,46 @@ def test_scene_sampling_is_seeded(tmp_path):
         scenes.append(scene.objects)
         robot.disconnect()
     np.testing.assert_array_equal(*scenes)
+
+
+def test_auto_scene_starts_a_scene_after_each_pause_and_reports_it(tmp_path):
+    import time
+
+    from legible_il.robots.sim import SCENE_FEATURES
+    from legible_il.task.sampling import TaskConfig, episode_plan, sample_scene
+
+    cams = {"observer": SimCameraConfig(viewpoint="scene", width=32, height=24)}
+    cfg = XArm6SimConfig(
+        auto_scene=True, new_scene_after_s=0.2, cameras=cams, calibration_dir=tmp_path
+    )
+    robot = XArm6Sim(cfg)
+    assert list(robot.observation_features)[15 : 15 + len(SCENE_FEATURES)] == SCENE_FEATURES
+    robot.connect()
+    try:
+        views = [Viewpoint.top(), Viewpoint.side()]
+        for k in range(2):
+            obs = robot.get_observation()
+            # Scene k of seed 0, as legible-il generate draws it; the arm at home.
+            expected = sample_scene(TaskConfig(), *episode_plan(0, k, views))
+            index, scene = robot.scene
+            assert index == k and scene is not None
+            np.testing.assert_allclose(robot.sim.goal, expected.goal)
+            assert [obs["goal.x"], obs["goal.y"]] == pytest.approx(expected.goal[:2])
+            assert obs["viewpoint.elevation_deg"] == (90.0 if k == 0 else 0.0)
+            assert all(obs[f"joint{i}.pos"] == 0.0 for i in range(1, 7))
+            assert obs["observer"].shape == (24, 32, 3)
+            target = {f"joint{i}.pos": 0.0 for i in range(1, 7)} | {"joint1.pos": 0.3}
+            for _ in range(10):  # the control loop: no pause, the same scene
+                robot.send_action(target)
+                robot.get_observation()
+            assert robot.scene[0] == k and robot.sim.qpos[0] > 0.05
+            robot.send_action(target)
+            time.sleep(0.25)  # LeRobot saving the episode
+    finally:
+        robot.disconnect()
+
+
+def test_a_camera_following_the_scene_needs_auto_scene(tmp_path):
+    cams = {"observer": SimCameraConfig(viewpoint="scene")}
+    with pytest.raises(ValueError, match="auto_scene"):
+        XArm6Sim(XArm6SimConfig(cameras=cams, calibration_dir=tmp_path))

@@ -48,8 +48,9 @@ class GenerateConfig:
 
 def episode_plan(seed: int, index: int, viewpoints: list[Any]) -> tuple[Any, int]:
     """Viewpoint and scene seed of episode ``index`` (round robin over the viewpoints)."""
-    scene_seed = int(np.random.SeedSequence([seed, index]).generate_state(1, dtype=np.uint32)[0])
-    return viewpoints[index % len(viewpoints)], scene_seed
+    from legible_il.task.sampling import episode_plan as plan
+
+    return plan(seed, index, viewpoints)
 
 
 def _validate(cfg: GenerateConfig) -> list[Any]:

@@ -3,10 +3,17 @@
 Feature names follow LeRobot's flat convention (``joint1.pos``, ...). The simulated scene's
 goal and distractor are set with :meth:`XArm6Sim.set_scene`; like the real arm, the robot's
 own observation holds only what the robot senses (joints, end effector, cameras).
+
+Under LeRobot's own recording loop (``lerobot-record``) nobody calls ``set_scene``: with
+``auto_scene`` the robot places its own scenes, one per LeRobot episode, and reports each in
+its observation (see :class:`XArm6SimConfig`). LeRobot 0.6 gives a robot no episode hooks;
+the one sign of a new episode it does give is the pause in which it saves the last one.
 """
 
 from __future__ import annotations
 
+import time
+import weakref
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -18,12 +25,27 @@ from numpy.typing import ArrayLike
 
 from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_NAMES, Actuation
-from legible_il.task.sampling import Scene, TaskConfig, sample_scene
+from legible_il.task.sampling import Scene, TaskConfig, episode_plan, sample_scene
 from legible_il.task.viewpoint import Viewpoint
 
-__all__ = ["SimCameraConfig", "XArm6Sim", "XArm6SimConfig"]
+__all__ = ["SCENE_FEATURES", "SimCameraConfig", "XArm6Sim", "XArm6SimConfig", "auto_scene_robot"]
 
 ROBOT_TYPE = "legible_il_xarm6_sim"
+SCENE_FEATURES = [
+    *(f"goal.{a}" for a in "xyz"),
+    *(f"distractor.{a}" for a in "xyz"),
+    *(f"to_observer.{a}" for a in "xyz"),
+    "viewpoint.azimuth_deg",
+    "viewpoint.elevation_deg",
+]
+"""What an ``auto_scene`` robot adds to its observation: the goal's and the distractor's
+reach points (m), the viewpoint encoding (the unit direction to the observer) and the
+viewpoint's angles (degrees; the direction alone loses the azimuth of the top view)."""
+SCENE_CAMERA = "scene"
+"""A camera ``viewpoint`` that follows the scene's observer."""
+
+# The connected auto_scene robots, for a scripted demonstrator that follows their scenes.
+_AUTO_SCENE: weakref.WeakSet[XArm6Sim] = weakref.WeakSet()
 
 
 @dataclass
@@ -31,7 +53,8 @@ class SimCameraConfig:
     """A camera rendered from an observer viewpoint."""
 
     viewpoint: str = "side"
-    """``top``, ``side`` or ``AZ,EL``."""
+    """``top``, ``side``, ``AZ,EL``, or ``scene``: the current scene's observer (with
+    ``auto_scene``)."""
     width: int = 320
     height: int = 240
     fps: int = 30
@@ -50,7 +73,21 @@ class XArm6SimConfig(RobotConfig):
     seed: int | None = 0
     """Seed of :meth:`XArm6Sim.sample_scene`; the simulation itself has no randomness."""
     cameras: dict[str, SimCameraConfig] = field(default_factory=dict)
-    """Observer cameras by name; each adds an (height, width, 3) image to the observation."""
+    """Observer cameras by name; each adds an (height, width, 3) image to the observation
+    (``observer`` becomes LeRobot's ``observation.images.observer``, legible-il's video)."""
+    auto_scene: bool = False
+    """Place its own scenes, for LeRobot's recording loop: at the first observation, and at
+    the first one after each pause of ``new_scene_after_s`` or more in the control loop
+    (LeRobot saves an episode in that pause), the next scene, the arm back home: scene k of
+    ``seed``, the scenes ``legible-il generate --seed`` records. The observation then
+    reports the scene (:data:`SCENE_FEATURES`). legible-il's own commands leave it off and
+    place scenes with ``set_scene``."""
+    viewpoints: list[str] = field(default_factory=lambda: ["top", "side"])
+    """Observers of the automatic scenes, round robin: each 'top', 'side' or 'AZ,EL'."""
+    new_scene_after_s: float = 0.25
+    """Least pause between a ``send_action`` and the next observation that starts a new
+    automatic scene, s: LeRobot's control loop pauses 1/fps at most, saving an episode
+    takes longer (0.7 s measured on a loaded 2-core machine)."""
 
 
 class XArm6Sim(Robot):
@@ -65,7 +102,26 @@ class XArm6Sim(Robot):
         self.actuation = Actuation(config.actuation)
         self._sim: Simulation | None = None
         self._rng = np.random.default_rng(config.seed)
-        self._cameras = {k: (Viewpoint.parse(c.viewpoint), c) for k, c in config.cameras.items()}
+        self._cameras = {
+            k: (None if c.viewpoint == SCENE_CAMERA else Viewpoint.parse(c.viewpoint), c)
+            for k, c in config.cameras.items()
+        }
+        if not config.auto_scene and any(v is None for v, _ in self._cameras.values()):
+            raise ValueError(
+                f"a camera with viewpoint {SCENE_CAMERA!r} needs auto_scene=True (the robot "
+                "knows the observer only of the scenes it places)"
+            )
+        self._viewpoints = [Viewpoint.parse(v) for v in config.viewpoints]
+        if config.auto_scene and not self._viewpoints:
+            raise ValueError("auto_scene needs at least one of viewpoints ('top', 'side', 'AZ,EL')")
+        self._scene: Scene | None = None
+        self._scene_index = -1
+        self._last_action_t: float | None = None
+
+    @property
+    def cameras(self) -> dict[str, SimCameraConfig]:
+        """The rendered cameras by name (LeRobot's record loop sizes its image writer by them)."""
+        return dict(self.config.cameras)
 
     # -- features ----------------------------------------------------------------------
 
@@ -74,6 +130,8 @@ class XArm6Sim(Robot):
         feats: dict[str, Any] = {f"{j}.pos": float for j in JOINT_NAMES}
         feats |= {f"{j}.vel": float for j in JOINT_NAMES}
         feats |= {"ee.x": float, "ee.y": float, "ee.z": float}
+        if self.config.auto_scene:
+            feats |= dict.fromkeys(SCENE_FEATURES, float)
         feats |= {k: (c.height, c.width, 3) for k, (_, c) in self._cameras.items()}
         return feats
 
@@ -104,10 +162,13 @@ class XArm6Sim(Robot):
         self._sim = Simulation.build(
             SimulationConfig(actuation=self.actuation, control_hz=self.config.control_hz)
         )
+        if self.config.auto_scene:
+            _AUTO_SCENE.add(self)
 
     def disconnect(self) -> None:
         if self._sim is None:
             raise DeviceNotConnectedError(f"{self} is not connected")
+        _AUTO_SCENE.discard(self)
         self._sim.close()
         self._sim = None
 
@@ -132,16 +193,48 @@ class XArm6Sim(Robot):
         """Back to ``qpos`` at rest, time 0 (simulation only)."""
         self.sim.reset(qpos)
 
+    @property
+    def scene(self) -> tuple[int, Scene | None]:
+        """The automatic scene: its index (-1 before the first; a follower plans anew when it
+        changes) and the scene."""
+        return self._scene_index, self._scene
+
+    def _maybe_next_scene(self) -> None:
+        """The first automatic scene, or the next one after a pause in the control loop."""
+        paused = (
+            self._last_action_t is not None
+            and time.monotonic() - self._last_action_t >= self.config.new_scene_after_s
+        )
+        if self._scene is not None and not paused:
+            return
+        self._scene_index += 1
+        viewpoint, seed = episode_plan(self.config.seed or 0, self._scene_index, self._viewpoints)
+        self._scene = sample_scene(self.sim.cfg.task, viewpoint, seed)
+        self.sim.reset(HOME_QPOS, self._scene.goal, self._scene.distractor)
+
     # -- I/O ---------------------------------------------------------------------------
 
     def get_observation(self) -> dict[str, Any]:
         sim = self.sim
+        if self.config.auto_scene:
+            self._maybe_next_scene()
         q, dq, ee = sim.qpos, sim.qvel, sim.ee_pos
         obs: dict[str, Any] = {f"{j}.pos": float(q[i]) for i, j in enumerate(JOINT_NAMES)}
         obs |= {f"{j}.vel": float(dq[i]) for i, j in enumerate(JOINT_NAMES)}
         obs |= {"ee.x": float(ee[0]), "ee.y": float(ee[1]), "ee.z": float(ee[2])}
+        scene = self._scene
+        if self.config.auto_scene and scene is not None:
+            values = [
+                *scene.goal,
+                *scene.distractor,
+                *scene.viewpoint.encoding(),
+                scene.viewpoint.azimuth,
+                scene.viewpoint.elevation,
+            ]
+            obs |= {k: float(v) for k, v in zip(SCENE_FEATURES, values, strict=True)}
         for key, (viewpoint, cam) in self._cameras.items():
-            obs[key] = sim.render(viewpoint, cam.width, cam.height)
+            view = viewpoint or (scene.viewpoint if scene is not None else Viewpoint.side())
+            obs[key] = sim.render(view, cam.width, cam.height)
         return obs
 
     def send_action(self, action: dict[str, Any]) -> dict[str, Any]:
@@ -153,4 +246,18 @@ class XArm6Sim(Robot):
         if missing:
             raise ValueError(f"action lacks {missing}; expected keys {keys}")
         applied = sim.step([float(action[k]) for k in keys])
+        self._last_action_t = time.monotonic()
         return {k: float(v) for k, v in zip(keys, applied, strict=True)}
+
+
+def auto_scene_robot() -> XArm6Sim:
+    """The one connected simulated xArm6 that places its own scenes (``auto_scene``), whose
+    scenes a scripted demonstrator under LeRobot's recording loop follows."""
+    robots = list(_AUTO_SCENE)
+    if len(robots) != 1:
+        raise RuntimeError(
+            f"{len(robots)} connected simulated xArm6 robots place their own scenes; the "
+            "scripted demonstrator follows exactly one: give lerobot-record "
+            f"--robot.type={ROBOT_TYPE} --robot.auto_scene=true, or call start(scene, qpos)"
+        )
+    return robots[0]

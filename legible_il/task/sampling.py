@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from legible_il.errors import UserError
 from legible_il.task.viewpoint import Viewpoint
 
-__all__ = ["Region", "Scene", "TaskConfig", "is_ambiguous", "sample_scene"]
+__all__ = ["Region", "Scene", "TaskConfig", "episode_plan", "is_ambiguous", "sample_scene"]
 
 
 @dataclass(frozen=True)
@@ -119,6 +119,14 @@ def is_ambiguous(
 
 
 _SHOULDER = np.array([0.0, 0.0, 0.267])
+
+
+def episode_plan(seed: int, index: int, viewpoints: list[Viewpoint]) -> tuple[Viewpoint, int]:
+    """Viewpoint and scene seed of episode ``index`` of a recording seeded ``seed`` (round
+    robin over the viewpoints): ``legible-il generate`` and the simulated arm's automatic
+    scenes under ``lerobot-record`` draw the same scenes."""
+    scene_seed = int(np.random.SeedSequence([seed, index]).generate_state(1, dtype=np.uint32)[0])
+    return viewpoints[index % len(viewpoints)], scene_seed
 
 
 def sample_scene(

@@ -3,6 +3,11 @@ targets a careful human at the panel would, for a given scene and observer viewp
 
 It plans a legible flange path (:mod:`legible_il.teleop.planner`) and follows it with the same
 IK as the browser panel (:mod:`legible_il.teleop.ik`), one target per control period.
+
+legible-il's generator tells it each scene (:meth:`ScriptedDemonstrator.start`). Under LeRobot's
+own recording loop (``lerobot-record``) nobody does: it then follows the scenes of the
+simulated xArm6 beside it, which places them itself (``--robot.auto_scene=true``), planning
+anew from the arm's joints whenever that robot starts a scene.
 """
 
 from __future__ import annotations
@@ -53,6 +58,7 @@ class ScriptedDemonstrator(Teleoperator):
         self._ik: IKFollower | None = None
         self.path: LegiblePath | None = None
         self._index = 0
+        self._following: int | None = None  # the followed robot's scene index
 
     @property
     def action_features(self) -> dict[str, type]:
@@ -106,11 +112,26 @@ class ScriptedDemonstrator(Teleoperator):
     def done(self) -> bool:
         return self.path is not None and self._index >= len(self.path.positions)
 
+    def _follow(self) -> None:
+        """Plan for the auto-scene robot's current scene when it has started a new one."""
+        from legible_il.robots.sim import auto_scene_robot
+
+        robot = auto_scene_robot()
+        index, scene = robot.scene
+        if scene is None:
+            raise RuntimeError(
+                "the simulated xArm6 has placed no scene yet: read an observation first"
+            )
+        if index != self._following:
+            self.start(scene, robot.sim.qpos)
+            self._following = index
+
     def get_action(self) -> dict[str, Any]:
         if self._ik is None:
             raise DeviceNotConnectedError(f"{self} is not connected; call connect() first")
-        if self.path is None:
-            raise RuntimeError("call start(scene, qpos) before get_action()")
+        if self.path is None or self._following is not None:
+            self._follow()
+        assert self.path is not None
         target = self.path.positions[min(self._index, len(self.path.positions) - 1)]
         self._index += 1
         q = self._ik.step(target, 1.0 / self.config.control_hz)
