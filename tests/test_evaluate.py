@@ -183,8 +183,15 @@ def test_bad_input(tmp_path):
     other = tmp_path / "act"
     other.mkdir()
     (other / "config.json").write_text(json.dumps({"type": "act"}))
+    unknown = tmp_path / "unknown"
+    unknown.mkdir()
+    (unknown / "config.json").write_text(json.dumps({"type": "nonesuch"}))
     cases = [
-        (EvalConfig(output=tmp_path / "o", policy=str(other)), "'act' policy, not a legible-il"),
+        (EvalConfig(output=tmp_path / "o", policy=str(other)), "cannot load its 'act' policy"),
+        (
+            EvalConfig(output=tmp_path / "o", policy=str(unknown)),
+            "'nonesuch' policy: no installed LeRobot plugin provides it",
+        ),
         (EvalConfig(output=tmp_path / "o", policy=str(tmp_path)), "no config.json"),
         (
             EvalConfig(output=tmp_path / "o", demonstrator=True, viewpoints=("front",)),
@@ -208,5 +215,5 @@ def test_policy_with_other_input_features_is_refused(trained_policy, tmp_path):
     config = json.loads((bent / "config.json").read_text())
     config["input_features"]["observation.state"]["shape"] = [14]
     (bent / "config.json").write_text(json.dumps(config))
-    with pytest.raises(UserError, match=r"--policy .*(cannot load it|do not match)"):
+    with pytest.raises(UserError, match=r"--policy .*(cannot load its|does not provide)"):
         evaluate(EvalConfig(output=tmp_path / "o", policy=str(bent), episodes=1))

@@ -36,7 +36,8 @@ class EvalConfig:
     output: Path
     """Folder for eval.json, report.md and the plots."""
     policy: str | None = None
-    """A trained policy: the run folder of legible-il train, its policy/ folder, or a Hub
+    """A trained policy, any LeRobot policy type (legible_mlp, legible_sac, act, diffusion,
+    ...): the run folder of legible-il train or lerobot-train, a policy folder, or a Hub
     repo id (user/name), pulled on demand."""
     dataset: str | None = None
     """A recorded dataset (a folder or a Hub repo id): its episodes are scored as they were
@@ -119,55 +120,62 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
 
 
 def _load_policy(path: str) -> Any:
-    from legible_il.policies.kinds import POLICY_CLASSES, policy_folder
+    """Any LeRobot policy (``legible_mlp``, ``legible_sac``, ACT, Diffusion, ...) with its
+    processors, checked against the observation features the simulation provides."""
+    from legible_il.policies.kinds import policy_folder
 
     folder = policy_folder(path)
     config = folder / "config.json"
     if not config.is_file():
         raise UserError(
             f"--policy {path}: no config.json there; give the run folder of legible-il train "
-            "or its policy/ folder"
+            "or lerobot-train, or a policy folder (config.json + model.safetensors)"
         )
     try:
         kind = json.loads(config.read_text()).get("type")
     except json.JSONDecodeError as err:
         raise UserError(f"{config} is not valid JSON ({err})") from None
-    if kind not in POLICY_CLASSES:
-        raise UserError(
-            f"--policy {path}: {config} holds a {kind!r} policy, not a legible-il "
-            f"one ({', '.join(sorted(POLICY_CLASSES))})"
-        )
-    from legible_il.policies.mlp import INPUT_KEYS
-    from legible_il.policies.rollout import load_policy
+    from legible_il.datasets.schema import dataset_features
+    from legible_il.policies.runner import UnknownPolicyType, load_runner
 
     try:
-        policy = load_policy(str(folder))
+        runner = load_runner(folder)
+    except (UnknownPolicyType, FileNotFoundError) as err:
+        raise UserError(f"--policy {path}: {err}") from None
     except Exception as err:  # a broken or mismatched checkpoint
-        raise UserError(f"--policy {path}: cannot load it ({err})") from None
-    feats = policy.config.input_features or {}
-    expected = {
-        "observation.state": 12,
-        "observation.ee_pos": 3,
-        "observation.goal": 3,
-        "observation.distractor": 3,
-        "observation.viewpoint": 3,
+        raise UserError(f"--policy {path}: cannot load its {kind!r} policy ({err})") from None
+    provided = {
+        k: tuple(v["shape"]) for k, v in dataset_features().items() if k.startswith("observation.")
     }
-    wrong = [k for k in INPUT_KEYS if k not in feats or int(feats[k].shape[0]) != expected[k]]
+    feats = runner.config.input_features or {}
+    wrong = {k: tuple(f.shape) for k, f in feats.items() if provided.get(k) != tuple(f.shape)}
     if wrong:
         raise UserError(
-            f"--policy {path}: its input features {wrong} do not match the simulation's "
-            f"({expected})"
+            f"--policy {path}: its {kind!r} policy reads {wrong}, which the simulation does not "
+            f"provide (it provides {provided}); images are not rendered for policies"
         )
-    return policy
+    action = (runner.config.output_features or {}).get("action")
+    if action is None or tuple(action.shape) != (6,):
+        shape = None if action is None else tuple(action.shape)
+        raise UserError(f"--policy {path}: its action has shape {shape}, the xArm6 takes (6,)")
+    return runner
 
 
 def _rollout_policy(
     cfg: EvalConfig, policy: Any, scenes: list[Any]
 ) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Batched lockstep rollouts: one policy forward pass per control step for all."""
+    """Batched lockstep rollouts: one policy call per control step for all (a chunking policy
+    answers most calls from its action queue). An arm that is done is no longer stepped; its
+    last observation stays in the batch, so the batch keeps its size."""
     import torch
 
-    from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
+    from legible_il.datasets.schema import (
+        EpisodeInfo,
+        Source,
+        as_point,
+        observation_values,
+        task_string,
+    )
     from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
     from legible_il.policies.rollout import clip_command, policy_actuation
     from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
@@ -194,6 +202,8 @@ def _rollout_policy(
         hold = round(HOLD_AFTER_ARRIVAL * hz)
         arrived: list[int | None] = [None] * len(robots)
         done = [False] * len(robots)
+        policy.reset()  # new episodes: empties ACT's and Diffusion's action queues
+        tasks = [task_string(s.viewpoint) for s in chunk]
         for step in range(round(cfg.max_seconds * hz)):
             if all(done):
                 break
@@ -201,7 +211,10 @@ def _rollout_policy(
                 observation_values(robot.get_observation(), info)
                 for robot, info in zip(robots, infos, strict=True)
             ]
-            batch = {k: torch.from_numpy(np.stack([r[k] for r in rows])) for k in rows[0]}
+            batch: dict[str, Any] = {
+                k: torch.from_numpy(np.stack([r[k] for r in rows])) for k in rows[0]
+            }
+            batch["task"] = tasks
             q = policy.select_action(batch).numpy().astype(float)
             q = clip_command(q, actuation)
             for k, (robot, target, scene) in enumerate(zip(robots, q, chunk, strict=True)):
@@ -210,11 +223,10 @@ def _rollout_policy(
                 robot.send_action(dict(zip(robot.action_features, target.tolist(), strict=True)))
                 traces[k].append(robot.sim.ee_pos)
                 joints[k].append(robot.sim.qpos)
-                if arrived[k] is None and np.linalg.norm(robot.sim.ee_pos - scene.goal) <= (
-                    ARRIVAL_RADIUS
-                ):
-                    arrived[k] = step
-                done[k] = arrived[k] is not None and step - arrived[k] >= hold
+                at = arrived[k]
+                if at is None and np.linalg.norm(robot.sim.ee_pos - scene.goal) <= ARRIVAL_RADIUS:
+                    arrived[k] = at = step
+                done[k] = at is not None and step - at >= hold
         paths += [(np.array(t), np.array(j)) for t, j in zip(traces, joints, strict=True)]
         for robot in robots:
             robot.disconnect()
@@ -364,7 +376,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
                 for (p, q), s in zip(paths, scenes, strict=True)
             ]
         source = (
-            {"kind": "policy", "path": cfg.policy}
+            {"kind": "policy", "path": cfg.policy, "type": policy.type}
             if policy is not None
             else {"kind": "demonstrator"}
         )

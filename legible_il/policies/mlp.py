@@ -8,7 +8,9 @@ action, joint position targets, predicted as the step from the current joint pos
 (normalised by the steps' own std): the targets of a smooth demonstration differ from the
 joints by millimetres, which an absolute regression would drown in its error. Normalisation
 statistics are buffers of the model, so ``save_pretrained`` (safetensors + config.json) holds
-everything a rollout needs.
+everything a rollout needs; its LeRobot processors (:func:`make_legible_mlp_pre_post_processors`)
+only batch and move tensors. Trained by ``lerobot-train --policy.type=legible_mlp``, it takes
+its statistics from the dataset LeRobot hands it, as ``legible-il train`` does.
 """
 
 from __future__ import annotations
@@ -31,6 +33,8 @@ __all__ = [
     "LegibleMLPPolicy",
     "default_input_features",
     "default_output_features",
+    "make_legible_mlp_pre_post_processors",
+    "make_plain_pre_post_processors",
 ]
 
 POLICY_TYPE = "legible_mlp"
@@ -149,6 +153,40 @@ class LegibleMLPPolicy(PreTrainedPolicy):
         self.register_buffer("input_std", torch.ones(config.input_size))
         self.register_buffer("step_mean", torch.zeros(JOINTS))
         self.register_buffer("step_std", torch.ones(JOINTS))
+        meta = kwargs.get("dataset_meta")
+        if meta is not None and not config.pretrained_path:
+            # lerobot-train makes a fresh policy with the dataset's metadata: the statistics
+            # come from its frames, as legible-il train computes them.
+            self.fit_normalization(meta.root)
+
+    def fit_normalization(self, dataset: Any, episodes: Any = None) -> None:
+        """Statistics from a dataset folder: its own stats for the recorded features, the
+        frames of ``episodes`` (all when None) for the relative positions and the steps."""
+        import numpy as np
+
+        from legible_il.policies.data import load_demonstrations
+
+        demos = load_demonstrations(dataset, (*INPUT_KEYS, ACTION_KEY))
+        rows = (
+            np.arange(len(demos))
+            if episodes is None
+            else np.flatnonzero(np.isin(demos.episode_index, list(episodes)))
+        )
+        tensors = {k: torch.from_numpy(np.array(v[rows])) for k, v in demos.columns.items()}
+        derived = self.features(tensors)
+        raw = self.config.raw_input_size
+
+        def recorded(stat: str) -> Tensor:
+            values = [demos.stats[k][stat].reshape(-1) for k in INPUT_KEYS]
+            return torch.as_tensor(np.concatenate(values), dtype=torch.float32)
+
+        steps = tensors[ACTION_KEY] - tensors["observation.state"][:, :JOINTS]
+        self.set_normalization(
+            torch.cat([recorded("mean"), derived[:, raw:].mean(0)]),
+            torch.cat([recorded("std"), derived[:, raw:].std(0)]),
+            steps.mean(0),
+            steps.std(0),
+        )
 
     def set_normalization(
         self, input_mean: Tensor, input_std: Tensor, step_mean: Tensor, step_std: Tensor
@@ -202,3 +240,31 @@ class LegibleMLPPolicy(PreTrainedPolicy):
     def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
         """(B, 6) joint position targets for the current observation."""
         return self.predict_action_chunk(batch)[:, 0]
+
+
+def make_plain_pre_post_processors(config: PreTrainedConfig) -> tuple[Any, Any]:
+    """LeRobot's processors for a policy that normalises inside its model: rename (none),
+    add the batch dimension and move to the policy's device; the action back to the CPU."""
+    from lerobot.processor import (
+        AddBatchDimensionProcessorStep,
+        DeviceProcessorStep,
+        RenameObservationsProcessorStep,
+    )
+    from lerobot.processor.factory import make_policy_processor_pipelines
+
+    return make_policy_processor_pipelines(
+        input_steps=[
+            RenameObservationsProcessorStep(rename_map={}),
+            AddBatchDimensionProcessorStep(),
+            DeviceProcessorStep(device=config.device),
+        ],
+        output_steps=[DeviceProcessorStep(device="cpu")],
+    )
+
+
+def make_legible_mlp_pre_post_processors(
+    config: LegibleMLPConfig, dataset_stats: Any = None, **kwargs: Any
+) -> tuple[Any, Any]:
+    """What LeRobot's policy factory calls for ``legible_mlp`` (by its naming convention);
+    the statistics live in the model, so ``dataset_stats`` is not needed."""
+    return make_plain_pre_post_processors(config)

@@ -104,7 +104,12 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
 
     from legible_il.hub.resolve import resolve_dataset
     from legible_il.policies.data import load_demonstrations
-    from legible_il.policies.mlp import INPUT_KEYS, LegibleMLPConfig, LegibleMLPPolicy
+    from legible_il.policies.mlp import (
+        INPUT_KEYS,
+        LegibleMLPConfig,
+        LegibleMLPPolicy,
+        make_legible_mlp_pre_post_processors,
+    )
 
     keys = (*INPUT_KEYS, "action")
     root = resolve_dataset(cfg.dataset, progress=cfg.progress)
@@ -135,28 +140,7 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
     # The dataset features are normalised with the dataset's stats; the relative positions
     # and the action step (not in the dataset) with the training frames' own.
     train_rows = torch.as_tensor(np.flatnonzero(~is_val))
-    derived = policy.features({k: v[train_rows] for k, v in tensors.items()})
-    raw = policy_cfg.raw_input_size
-    mean = torch.cat(
-        [
-            torch.as_tensor(
-                np.concatenate([demos.stats[k]["mean"].reshape(-1) for k in INPUT_KEYS]),
-                dtype=torch.float32,
-            ),
-            derived[:, raw:].mean(0),
-        ]
-    )
-    std = torch.cat(
-        [
-            torch.as_tensor(
-                np.concatenate([demos.stats[k]["std"].reshape(-1) for k in INPUT_KEYS]),
-                dtype=torch.float32,
-            ),
-            derived[:, raw:].std(0),
-        ]
-    )
-    steps = tensors["action"][train_rows] - tensors["observation.state"][train_rows, :6]
-    policy.set_normalization(mean, std, steps.mean(0), steps.std(0))
+    policy.fit_normalization(root, episodes=sorted(set(episodes.tolist()) - val_set))
 
     train_idx = train_rows
     val_batch = {k: v[torch.as_tensor(np.flatnonzero(is_val))] for k, v in tensors.items()}
@@ -243,6 +227,9 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
     accelerator.wait_for_everyone()
     if accelerator.is_main_process:
         model.save_pretrained(cfg.output / "policy")
+        # LeRobot's policy folder holds its processors too (lerobot-eval loads them).
+        for pipeline in make_legible_mlp_pre_post_processors(model.config):
+            pipeline.save_pretrained(cfg.output / "policy")
         _plot(log, cfg.output / "loss.png")
         summary = {
             **result,

@@ -1,5 +1,6 @@
 """Export a trained SB3 SAC actor as a ``legible_sac`` policy folder (config.json +
-model.safetensors): what ``legible-il eval --policy`` loads, no pickles involved."""
+model.safetensors, and LeRobot's processor files): what ``legible-il eval --policy`` and
+``lerobot-eval --policy.path`` load, no pickles involved."""
 
 from __future__ import annotations
 
@@ -18,7 +19,11 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
 
     ``torque_scale``: the run's (action 1.0 = that fraction of the effort limits).
     """
-    from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+    from legible_il.rl.policy import (
+        LegibleSACConfig,
+        LegibleSACPolicy,
+        make_legible_sac_pre_post_processors,
+    )
     from legible_il.robots.xarm6 import EFFORT_LIMITS
 
     actor = model.actor
@@ -33,6 +38,8 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
     policy.latent_pi.load_state_dict(actor.latent_pi.state_dict())
     policy.mu.load_state_dict(actor.mu.state_dict())
     policy.save_pretrained(folder)
+    for pipeline in make_legible_sac_pre_post_processors(config):  # LeRobot's policy folder
+        pipeline.save_pretrained(folder)
     return folder
 
 

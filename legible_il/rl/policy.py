@@ -22,9 +22,15 @@ from legible_il.policies.mlp import (
     FramePolicyPresets,
     default_input_features,
     default_output_features,
+    make_plain_pre_post_processors,
 )
 
-__all__ = ["POLICY_TYPE", "LegibleSACConfig", "LegibleSACPolicy"]
+__all__ = [
+    "POLICY_TYPE",
+    "LegibleSACConfig",
+    "LegibleSACPolicy",
+    "make_legible_sac_pre_post_processors",
+]
 
 POLICY_TYPE = "legible_sac"
 ACTION_KEY = "action"
@@ -114,3 +120,11 @@ class LegibleSACPolicy(PreTrainedPolicy):
     def select_action(self, batch: dict[str, Tensor], **kwargs: Any) -> Tensor:
         """(B, 6) joint torques for the current observation, N m."""
         return self.predict_action_chunk(batch)[:, 0]
+
+
+def make_legible_sac_pre_post_processors(
+    config: LegibleSACConfig, dataset_stats: Any = None, **kwargs: Any
+) -> tuple[Any, Any]:
+    """What LeRobot's policy factory calls for ``legible_sac``: the actor reads raw features
+    and outputs N m, so the processors only batch and move tensors."""
+    return make_plain_pre_post_processors(config)
