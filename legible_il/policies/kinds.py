@@ -9,7 +9,7 @@ from pathlib import Path
 
 from legible_il.errors import UserError
 
-__all__ = ["POLICY_ACTUATION", "POLICY_CLASSES", "policy_folder", "saved_actuation"]
+__all__ = ["POLICY_ACTUATION", "POLICY_CLASSES", "POLICY_SUBFOLDERS", "policy_folder", "saved_actuation"]
 
 POLICY_CLASSES = {
     "legible_mlp": ("legible_il.policies.mlp", "LegibleMLPPolicy"),
@@ -50,7 +50,18 @@ def saved_actuation(folder: str | Path) -> str:
     return actuation
 
 
+POLICY_SUBFOLDERS = ("policy", "pretrained_model", "checkpoints/last/pretrained_model")
+"""Where a run keeps its policy: legible-il train's and rl's ``policy/``; a lerobot-train
+checkpoint's ``pretrained_model/``; a lerobot-train output folder's newest checkpoint."""
+
+
 def policy_folder(path: str | Path) -> Path:
-    """The folder holding config.json: a run folder's ``policy/``, else ``path`` itself."""
+    """The folder holding config.json: a run folder's ``policy/``, else ``path`` itself, else
+    the first other of :data:`POLICY_SUBFOLDERS` under it that has one."""
     root = Path(path)
-    return root / "policy" if (root / "policy" / "config.json").is_file() else root
+    if (root / "policy" / "config.json").is_file() or (root / "config.json").is_file():
+        return root / "policy" if (root / "policy" / "config.json").is_file() else root
+    for sub in POLICY_SUBFOLDERS[1:]:
+        if (root / sub / "config.json").is_file():
+            return root / sub
+    return root

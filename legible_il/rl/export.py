@@ -1,7 +1,8 @@
 """Export a trained SB3 SAC actor as a ``legible_sac`` policy folder (config.json +
-model.safetensors): what ``legible-il eval --policy`` loads, no pickles involved. Reading
-the checkpoint is a pickle load (SB3 zips hold cloudpickle): only one inside the run folder,
-unless the user vouches for it (``--trust-checkpoint``)."""
+model.safetensors, and LeRobot's processor files): what ``legible-il eval --policy`` and
+``lerobot-eval --policy.path`` load, no pickles involved. Reading the checkpoint is a pickle
+load (SB3 zips hold cloudpickle): only one inside the run folder, unless the user vouches for
+it (``--trust-checkpoint``)."""
 
 from __future__ import annotations
 
@@ -21,7 +22,11 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
 
     ``torque_scale``: the run's (action 1.0 = that fraction of the effort limits).
     """
-    from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+    from legible_il.rl.policy import (
+        LegibleSACConfig,
+        LegibleSACPolicy,
+        make_legible_sac_pre_post_processors,
+    )
     from legible_il.robots.xarm6 import EFFORT_LIMITS
 
     actor = model.actor
@@ -36,6 +41,8 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
     policy.latent_pi.load_state_dict(actor.latent_pi.state_dict())
     policy.mu.load_state_dict(actor.mu.state_dict())
     policy.save_pretrained(folder)
+    for pipeline in make_legible_sac_pre_post_processors(config):  # LeRobot's policy folder
+        pipeline.save_pretrained(folder)
     return folder
 
 
