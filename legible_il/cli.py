@@ -16,6 +16,7 @@ import tyro
 from legible_il.datasets.generate import GenerateConfig
 from legible_il.datasets.info import InfoConfig
 from legible_il.datasets.validate import ValidateConfig
+from legible_il.emulator.config import EmulatorConfig
 from legible_il.errors import UserError
 from legible_il.eval.evaluate import EvalConfig
 from legible_il.eval.score import ScoreConfig
@@ -74,6 +75,12 @@ def _rollout(cfg: RolloutConfig) -> dict[str, Any]:
     from legible_il.policies.deploy import run_rollout
 
     return run_rollout(cfg)
+
+
+def _emulate_xarm(cfg: EmulatorConfig) -> dict[str, Any]:
+    from legible_il.emulator.server import run
+
+    return run(cfg)
 
 
 def _dataset_push(cfg: DatasetPushConfig) -> dict[str, Any]:
@@ -158,6 +165,10 @@ Command = (
     | Annotated[RecordConfig, tyro.conf.subcommand("record", description=RecordConfig.__doc__)]
     | Annotated[RolloutConfig, tyro.conf.subcommand("rollout", description=RolloutConfig.__doc__)]
     | Annotated[
+        EmulatorConfig,
+        tyro.conf.subcommand("emulate-xarm", description=EmulatorConfig.__doc__),
+    ]
+    | Annotated[
         DatasetCommand,
         tyro.conf.subcommand("dataset", description="Datasets: push, pull, info, validate."),
     ]
@@ -173,6 +184,7 @@ _RUNNERS = {
     EvalConfig: _eval,
     RecordConfig: _record,
     RolloutConfig: _rollout,
+    EmulatorConfig: _emulate_xarm,
     DatasetPushConfig: _dataset_push,
     DatasetPullConfig: _dataset_pull,
     InfoConfig: _dataset_info,

@@ -1,4 +1,5 @@
-"""Shared test set-up: offscreen rendering through EGL, as the package does by default."""
+"""Shared test set-up: offscreen rendering through EGL, as the package does by default; the
+xArm controller emulator the real-arm tests drive through UFACTORY's SDK."""
 
 import os
 
@@ -36,3 +37,35 @@ def demos_video(tmp_path_factory):
     root = tmp_path_factory.mktemp("demos_video") / "demos2v"
     generate(GenerateConfig(dataset=root, episodes=2, width=64, height=48, progress=False))
     return root
+
+
+@pytest.fixture(scope="session")
+def emulator_process(tmp_path_factory):
+    """One xArm controller emulator for the session (UFACTORY's SDK talks to it over TCP)."""
+    from emulated_arm import EmulatedArm
+
+    arm = EmulatedArm(tmp_path_factory.mktemp("emulator") / "emulator.log")
+    try:
+        arm.start()
+    except PermissionError as err:  # port 502 needs root or CAP_NET_BIND_SERVICE
+        pytest.skip(f"cannot start the xArm emulator: {err}")
+    yield arm
+    arm.stop()
+
+
+@pytest.fixture
+def emulator(emulator_process):
+    """The session's emulator, power-cycled: at home, stopped, motors off, no faults, no
+    clients."""
+    emulator_process.reset()
+    return emulator_process
+
+
+@pytest.fixture
+def xarm_ip(request) -> str:
+    """The arm the ``hardware`` tests drive: LEGIBLE_IL_XARM_IP (a physical xArm6), else the
+    emulator."""
+    ip = os.environ.get("LEGIBLE_IL_XARM_IP")
+    if ip:
+        return ip
+    return request.getfixturevalue("emulator").ip
