@@ -24,6 +24,8 @@ USED = [
     "get_joint_states",
     "set_servo_angle_j",
     "emergency_stop",
+    "register_report_callback",
+    "release_report_callback",
 ]
 PROPERTIES = [
     "connected",

@@ -17,8 +17,14 @@ Faithful to xarm-python-sdk 1.18.4 where it matters to a caller:
   180 deg/s.
 
 What a real controller does and this does not: collision detection, self-collision, payload,
-the Cartesian API, reports (their values are computed on demand instead). Faults are injected
-with :meth:`inject_error`, :meth:`inject_warning` and :meth:`drop_connection`.
+the Cartesian API, the network. Report values are computed on demand; report callbacks
+(``register_report_callback``) are called at the SDK's default 5 Hz while connected. Faults
+are injected with :meth:`inject_error`, :meth:`inject_warning` and :meth:`drop_connection`.
+
+The tests drive the real SDK against :mod:`legible_il.emulator` instead; this stays as the
+in-process baseline of ``benchmarks/bench_emulator.py`` (the same stream without the SDK and
+the network) and for firmware behaviour the emulator does not claim to know (an old
+controller without ``get_joint_states``).
 """
 
 from __future__ import annotations
@@ -93,6 +99,8 @@ class FakeXArmAPI:
         self.joint_states_code = 0
         """Code ``get_joint_states`` answers while connected (firmware before 1.9.0 has no
         such command)."""
+        self._report_callbacks: list[Callable[[dict[str, Any]], None]] = []
+        self._reporter: threading.Thread | None = None
         if not do_not_open:
             self.connect()
 
@@ -152,6 +160,29 @@ class FakeXArmAPI:
             self._connected = True
             self._t = time.monotonic()
             self.calls.append("connect")
+        self._reporter = threading.Thread(target=self._report, name="fake-xarm-report", daemon=True)
+        self._reporter.start()
+
+    def _report(self) -> None:
+        """What the SDK's report thread does for callbacks: one call per report (5 Hz)."""
+        while self._connected:
+            for callback in list(self._report_callbacks):
+                callback({"error_code": self._error, "warn_code": self._warn})
+            time.sleep(0.2)
+
+    def register_report_callback(
+        self, callback: Any = None, report_cartesian=True, report_joints=True, report_state=True,
+        report_error_code=True, report_warn_code=True, report_mtable=True, report_mtbrake=True,
+        report_cmd_num=True,
+    ) -> bool:  # fmt: skip
+        if callback not in self._report_callbacks:
+            self._report_callbacks.append(callback)
+        return True
+
+    def release_report_callback(self, callback: Any = None) -> bool:
+        if callback in self._report_callbacks:
+            self._report_callbacks.remove(callback)
+        return True
 
     def disconnect(self) -> None:
         with self._lock:

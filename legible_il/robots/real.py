@@ -8,7 +8,8 @@ takes), interpolating between the targets of ``send_action`` (30 Hz teleop or po
 streamed target first passed through :class:`legible_il.robots.safety.SafetyFilter`.
 
 The stream thread also watches the arm: any controller error or warning, a lost connection, a
-failed SDK call or a missed control deadline stops the arm (``set_state(4)``) and is kept in
+failed SDK call, a missed control deadline or a gap in the controller's reports (which carry
+its errors and warnings) stops the arm (``set_state(4)``) and is kept in
 :attr:`XArm6Real.fault` with the SDK's code and meaning; :meth:`XArm6Real.send_action` then
 raises :class:`ArmStoppedError` until :meth:`XArm6Real.clear_fault`.
 
@@ -18,6 +19,8 @@ until :meth:`XArm6Real.enable_motion`.
 
 from __future__ import annotations
 
+import logging
+import sys
 import threading
 import time
 from collections import deque
@@ -88,6 +91,9 @@ class XArm6RealConfig(RobotConfig):
     """Clear the controller's errors and warnings at connect (otherwise connect refuses)."""
     max_late: float = 0.05
     """A stream cycle later than this (s) counts as a missed deadline and stops the arm."""
+    max_report_gap: float = 1.0
+    """No report from the controller for this long (s) stops the arm: its errors and warnings
+    arrive in the reports (5 a second on the SDK's default report port)."""
     realtime: bool = True
     """Stream at real-time priority (SCHED_FIFO, one above the panel's control loop) when
     the OS allows it; ``priority_note`` says why not otherwise."""
@@ -103,11 +109,50 @@ class XArm6RealConfig(RobotConfig):
             )
         if not 0 < self.control_hz <= self.stream_hz:
             raise ValueError(f"control_hz = {self.control_hz}: it must lie in (0, stream_hz]")
+        if not self.max_report_gap > 0:
+            raise ValueError(f"max_report_gap = {self.max_report_gap}: it must be positive (s)")
+
+
+class _Stderr:
+    """sys.stderr as it is at each write (test runners and redirections swap it)."""
+
+    def write(self, text: str) -> int:
+        return sys.stderr.write(text)
+
+    def flush(self) -> None:
+        sys.stderr.flush()
+
+
+def _stderr_print(*args: Any, **kwargs: Any) -> None:
+    kwargs.setdefault("file", sys.stderr)
+    print(*args, **kwargs)
+
+
+def _sdk_output_to_stderr() -> None:
+    """The SDK logs and prints its status lines ("ROBOT_IP: ...", "change protocol identifier",
+    "xArm is ready to move") to stdout, some from its report thread, where legible-il's
+    commands print their JSON results: send them to stderr."""
+    import importlib
+
+    from xarm.core.utils import log as sdk_log
+
+    for logger in (sdk_log.logger, sdk_log.origin_logger):
+        for handler in logger.handlers:
+            if isinstance(handler, logging.StreamHandler) and not isinstance(
+                handler.stream, _Stderr
+            ):
+                handler.setStream(_Stderr())  # type: ignore[arg-type]
+    for name in ("xarm.x3.base", "xarm.x3.xarm", "xarm.core.wrapper.uxbus_cmd_tcp"):
+        module: Any = importlib.import_module(name)
+        module.print = _stderr_print  # shadows the builtin print there
 
 
 def _sdk_api(ip: str) -> Any:
-    from xarm.wrapper import XArmAPI
+    import contextlib
 
+    with contextlib.redirect_stdout(sys.stderr):  # it prints its version on import
+        from xarm.wrapper import XArmAPI
+    _sdk_output_to_stderr()
     # is_radian: every angle in and out is in radians, like the rest of legible-il.
     return XArmAPI(ip, is_radian=True, do_not_open=True)
 
@@ -148,6 +193,7 @@ class XArm6Real(Robot):
         """Why the stream runs at normal priority, if it was asked for real-time and refused."""
         self.on_fault: Callable[[Fault], None] | None = None
         """Called (on the stream thread) when a fault stops the arm."""
+        self._last_report = 0.0
 
     # -- features ----------------------------------------------------------------------
 
@@ -245,6 +291,12 @@ class XArm6Real(Robot):
         self._check(api.set_state(0), "set_state(0)")
         self.safety = SafetyFilter(cfg.safety, joint_limits=limits)
         self._obs_filter = SafetyFilter(cfg.safety, model=self.safety.model)  # FK for obs
+        self._last_report = time.monotonic()
+        api.register_report_callback(
+            self._on_report, report_cartesian=False, report_joints=False, report_state=False,
+            report_error_code=False, report_warn_code=False, report_mtable=False,
+            report_mtbrake=False, report_cmd_num=False,
+        )  # fmt: skip
         code, q = api.get_servo_angle(is_radian=True)
         self._check(code, "get_servo_angle")
         q0 = np.asarray(q[:6], dtype=float)
@@ -265,6 +317,9 @@ class XArm6Real(Robot):
             self._api = None
             raise
 
+    def _on_report(self, _: dict[str, Any]) -> None:
+        self._last_report = time.monotonic()  # on the SDK's report thread
+
     def disconnect(self) -> None:
         if self._api is None:
             raise DeviceNotConnectedError(f"{self} is not connected")
@@ -273,6 +328,7 @@ class XArm6Real(Robot):
         if self._thread is not None:
             self._thread.join()
             self._thread = None
+        api.release_report_callback(self._on_report)
         try:
             if api.connected:
                 # Stop, then leave position mode holding the pose: no servo target stays live.
@@ -354,6 +410,14 @@ class XArm6Real(Robot):
             raise ConnectionError(f"the xArm at {self.config.ip} is not connected")
         self._check(api.clean_error(), "clean_error")
         self._check(api.clean_warn(), "clean_warn")
+        code, (error, warn) = api.get_err_warn_code()  # also refreshes the SDK's codes
+        self._check(code, "get_err_warn_code")
+        if error or warn:
+            raise ArmStoppedError(
+                Fault(FaultKind.ERROR, error, error_meaning(error))
+                if error
+                else Fault(FaultKind.WARNING, warn, warning_meaning(warn))
+            )
         self._check(api.motion_enable(True), "motion_enable")
         self._check(api.set_mode(1), "set_mode(1)")
         self._check(api.set_state(0), "set_state(0)")
@@ -368,8 +432,13 @@ class XArm6Real(Robot):
         api = self._api
         if api is None or not api.connected:
             return Fault(FaultKind.DISCONNECTED, code, f"{what}: the controller does not answer")
-        if code == 1 and api.error_code:  # HAS_ERROR: name the controller's error
-            return Fault(FaultKind.ERROR, api.error_code, error_meaning(api.error_code))
+        if code == 1:  # HAS_ERROR: name the controller's error, asked if not yet reported
+            error = api.error_code
+            if not error:
+                asked, (error, _) = api.get_err_warn_code()
+                error = error if asked == 0 else 0
+            if error:
+                return Fault(FaultKind.ERROR, error, error_meaning(error))
         return Fault(FaultKind.API, code, f"{what} returned {code} ({api_code_meaning(code)})")
 
     def _trip(self, fault: Fault) -> None:
@@ -426,11 +495,28 @@ class XArm6Real(Robot):
             return
         if self._fault is not None:
             return
-        if api.error_code:
-            self._trip(Fault(FaultKind.ERROR, api.error_code, error_meaning(api.error_code)))
+        error, warn = api.error_code, api.warn_code  # from the latest report
+        if error or warn:
+            # A report can predate a clean_error (they come 5 a second): ask the controller.
+            asked, codes = api.get_err_warn_code()
+            if asked == 0:
+                error, warn = codes
+        if error:
+            self._trip(Fault(FaultKind.ERROR, error, error_meaning(error)))
             return
-        if api.warn_code:
-            self._trip(Fault(FaultKind.WARNING, api.warn_code, warning_meaning(api.warn_code)))
+        if warn:
+            self._trip(Fault(FaultKind.WARNING, warn, warning_meaning(warn)))
+            return
+        gap = time.monotonic() - self._last_report
+        if gap > self.config.max_report_gap:
+            self._trip(
+                Fault(
+                    FaultKind.REPORTS,
+                    None,
+                    f"no report from the controller for {gap:.1f} s: its errors and warnings "
+                    "cannot be seen",
+                )
+            )
             return
         with self._lock:
             if not self._motion:

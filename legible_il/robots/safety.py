@@ -74,6 +74,7 @@ class FaultKind(StrEnum):
     WARNING = "controller warning"
     API = "SDK call failed"
     DISCONNECTED = "connection lost"
+    REPORTS = "reports lost"
     DEADLINE = "missed control deadline"
     EMERGENCY_STOP = "emergency stop"
 
