@@ -36,6 +36,11 @@ class EmulatorConfig:
     """Firmware version the controller reports (major.minor.revision)."""
     servo_hz: float = 250.0
     """Controller cycle: servo targets are taken and the physics stepped this often, Hz."""
+    realtime: bool = True
+    """Run the controller's cycle and its command and report connections at real-time
+    priority (SCHED_FIFO 12) where the OS allows it, as the real controller runs on a
+    real-time Linux box of its own; on a shared machine the clients then see its timing, not
+    the machine's load."""
     collision_force: float = 20.0
     """Contact force between the arm and the table (error 31) or between two links (error 22)
     above which the controller stops the arm, N."""

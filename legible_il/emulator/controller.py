@@ -46,6 +46,7 @@ from numpy.typing import NDArray
 
 from legible_il.emulator.config import EmulatorConfig
 from legible_il.emulator.protocol import Flag
+from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
 
 if TYPE_CHECKING:
     from legible_il.robots.simulation import Simulation
@@ -64,6 +65,9 @@ LIMIT_SLACK = math.radians(0.1)
 """The SDK's own tolerance on its joint range check; the controller clamps within it."""
 ARM_BODIES = ("link_base", "link1", "link2", "link3", "link4", "link5", "link6")
 ALL_JOINTS = 0x3F
+CONTROLLER_PRIORITY = CONTROL_PRIORITY + 2
+"""SCHED_FIFO priority of the emulated controller's threads: above a client's control loop
+and stream (10 and 11), as a controller of its own would never wait for them."""
 
 
 def joint_limits(sn: str, arm_type: int) -> NDArray[np.float64]:
@@ -185,6 +189,8 @@ class Controller:
         """Cycles that ran more than one period late (the host stalled the emulator)."""
         self.crashed: str | None = None
         """Why the cycle stopped, if it failed (the emulator then exits)."""
+        self.priority_note: str | None = None
+        """Why the cycle runs at normal priority, if real-time was asked for and refused."""
         self._configure(cfg.sn, cfg.arm_type)
         self._reset_state()
 
@@ -263,6 +269,8 @@ class Controller:
     # -- the cycle -----------------------------------------------------------------------
 
     def _run(self) -> None:
+        if self.cfg.realtime:
+            self.priority_note = promote_current_thread(CONTROLLER_PRIORITY)
         period = 1.0 / self.cfg.servo_hz
         next_t = time.perf_counter()
         while not self._stop.is_set():
@@ -309,10 +317,11 @@ class Controller:
             and np.abs(self.sim.qvel).max() < 1e-5
             and self.sim.data.ncon == 0
         )
-        if not settled:  # at rest on its servos, stepping would change nothing: spare the CPU
-            self.sim.step(command)
-            self._stepped = command
-            self._check_contacts()
+        if settled:  # at rest on its servos: stepping would change nothing, spare the CPU (the
+            return  # commands publish what they change themselves)
+        self.sim.step(command)
+        self._stepped = command
+        self._check_contacts()
         self._publish()
 
     def _check_contacts(self) -> None:
@@ -586,6 +595,7 @@ class Controller:
             "emergency_stop_pressed": self._estop,
             "late_cycles": self.late_cycles,
             "crashed": self.crashed,
+            "priority_note": self.priority_note,
             "sn": self.sn,
             "arm_type": self.arm_type,
         }

@@ -27,7 +27,7 @@ from collections import deque
 from typing import Any
 
 from legible_il.emulator.config import EmulatorConfig
-from legible_il.emulator.controller import Controller
+from legible_il.emulator.controller import CONTROLLER_PRIORITY, Controller
 from legible_il.emulator.faults import Faults
 from legible_il.emulator.protocol import (
     HEARTBEAT,
@@ -44,6 +44,7 @@ from legible_il.emulator.protocol import (
 from legible_il.emulator.registers import Identity, describe, handle, register_name
 from legible_il.emulator.reports import NORMAL_PORT, REALTIME_PORT, RICH_PORT, build_report
 from legible_il.errors import UserError
+from legible_il.realtime import promote_current_thread
 
 __all__ = ["COMMAND_PORT", "REPORT_HZ", "EmulatorServer", "run"]
 
@@ -189,7 +190,12 @@ class EmulatorServer:
         while (left := self.faults.stall_left()) > 0 and not self._stopping.is_set():
             time.sleep(min(left, 0.02))
 
+    def _promote(self) -> None:
+        if self.cfg.realtime:
+            promote_current_thread(CONTROLLER_PRIORITY)  # refused: the cycle's note says so
+
     def _commands(self, conn: socket.socket, who: str) -> None:
+        self._promote()
         reader = RequestReader()
         conn.settimeout(0.2)
         try:
@@ -253,6 +259,7 @@ class EmulatorServer:
         return reply(request, self.controller.flags() | Flag.INVALID)
 
     def _reports(self, conn: socket.socket, port: int, who: str) -> None:
+        self._promote()
         period = 1.0 / REPORT_HZ[port]
         pending: deque[tuple[float, bytes]] = deque()
         conn.settimeout(2.0)

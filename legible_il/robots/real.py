@@ -91,9 +91,10 @@ class XArm6RealConfig(RobotConfig):
     """Clear the controller's errors and warnings at connect (otherwise connect refuses)."""
     max_late: float = 0.05
     """A stream cycle later than this (s) counts as a missed deadline and stops the arm."""
-    max_report_gap: float = 1.0
+    max_report_gap: float = 2.0
     """No report from the controller for this long (s) stops the arm: its errors and warnings
-    arrive in the reports (5 a second on the SDK's default report port)."""
+    arrive in the reports (5 a second on the SDK's default report port). Time the stream
+    itself was held up (the process stalled) does not count."""
     realtime: bool = True
     """Stream at real-time priority (SCHED_FIFO, one above the panel's control loop) when
     the OS allows it; ``priority_note`` says why not otherwise."""
@@ -147,6 +148,24 @@ def _sdk_output_to_stderr() -> None:
         module.print = _stderr_print  # shadows the builtin print there
 
 
+def _promote_sdk_readers(priority: int) -> str | None:
+    """Run the SDK's socket readers at real-time ``priority``: every servo command waits for
+    its reply on the command socket's reader, so a reader left at normal priority would make
+    a real-time stream wait behind every other process. None, or why not."""
+    import os
+
+    from xarm.core.comm import SocketPort
+
+    for thread in threading.enumerate():
+        if isinstance(thread, SocketPort) and thread.native_id is not None:
+            try:
+                policy = os.SCHED_FIFO | os.SCHED_RESET_ON_FORK
+                os.sched_setscheduler(thread.native_id, policy, os.sched_param(priority))
+            except (OSError, AttributeError) as err:
+                return f"the SDK's socket readers run at normal priority ({err})"
+    return None
+
+
 def _sdk_api(ip: str) -> Any:
     import contextlib
 
@@ -194,6 +213,7 @@ class XArm6Real(Robot):
         self.on_fault: Callable[[Fault], None] | None = None
         """Called (on the stream thread) when a fault stops the arm."""
         self._last_report = 0.0
+        self._held_up = 0.0
 
     # -- features ----------------------------------------------------------------------
 
@@ -277,15 +297,17 @@ class XArm6Real(Robot):
         self._check(code, "get_err_warn_code")
         if error or warn:
             if not cfg.clear_errors:
-                what = f"error {error} ({error_meaning(error)})" if error else ""
-                what += " and " if error and warn else ""
-                what += f"warning {warn} ({warning_meaning(warn)})" if warn else ""
                 raise ConnectionError(
-                    f"the xArm reports {what}; fix the cause, then clear it (UFACTORY Studio, "
-                    "or connect with clear_errors=True / --clear-errors)"
+                    f"the xArm reports {self._codes_text(error, warn)}; fix the cause, then "
+                    "clear it (UFACTORY Studio, or connect with clear_errors=True / "
+                    "--clear-errors)"
                 )
-            self._check(api.clean_error(), "clean_error")
-            self._check(api.clean_warn(), "clean_warn")
+            error, warn = self._clean(api)
+            if error or warn:
+                raise ConnectionError(
+                    f"the xArm still reports {self._codes_text(error, warn)} after clearing: "
+                    "fix the cause first"
+                )
         self._check(api.motion_enable(True), "motion_enable")
         self._check(api.set_mode(1), "set_mode(1)")
         self._check(api.set_state(0), "set_state(0)")
@@ -297,6 +319,8 @@ class XArm6Real(Robot):
             report_error_code=False, report_warn_code=False, report_mtable=False,
             report_mtbrake=False, report_cmd_num=False,
         )  # fmt: skip
+        if cfg.realtime and sys.platform.startswith("linux"):
+            self.priority_note = _promote_sdk_readers(CONTROL_PRIORITY + 1)
         code, q = api.get_servo_angle(is_radian=True)
         self._check(code, "get_servo_angle")
         q0 = np.asarray(q[:6], dtype=float)
@@ -317,8 +341,30 @@ class XArm6Real(Robot):
             self._api = None
             raise
 
+    @staticmethod
+    def _codes_text(error: int, warn: int) -> str:
+        what = f"error {error} ({error_meaning(error)})" if error else ""
+        what += " and " if error and warn else ""
+        return what + (f"warning {warn} ({warning_meaning(warn)})" if warn else "")
+
+    def _clean(self, api: Any) -> tuple[int, int]:
+        """Clear the controller's error and warning; the codes that still stand, asked (which
+        also refreshes the SDK's own, otherwise only updated by the next report)."""
+        from xarm.x3.code import APIState
+
+        # Their replies carry the controller's state: 1 while an error stands, 2 while a
+        # warning does (the other one, or one the controller keeps, like a pressed button).
+        for call, what in ((api.clean_error, "clean_error"), (api.clean_warn, "clean_warn")):
+            code = call()
+            if code not in (0, APIState.HAS_ERROR, APIState.HAS_WARN):
+                self._check(code, what)
+        code, (error, warn) = api.get_err_warn_code()
+        self._check(code, "get_err_warn_code")
+        return error, warn
+
     def _on_report(self, _: dict[str, Any]) -> None:
-        self._last_report = time.monotonic()  # on the SDK's report thread
+        """Called on the SDK's report thread, once a report: the watchdog's heartbeat."""
+        self._last_report = time.monotonic()
 
     def disconnect(self) -> None:
         if self._api is None:
@@ -408,10 +454,7 @@ class XArm6Real(Robot):
         api = self.api
         if not api.connected:
             raise ConnectionError(f"the xArm at {self.config.ip} is not connected")
-        self._check(api.clean_error(), "clean_error")
-        self._check(api.clean_warn(), "clean_warn")
-        code, (error, warn) = api.get_err_warn_code()  # also refreshes the SDK's codes
-        self._check(code, "get_err_warn_code")
+        error, warn = self._clean(api)
         if error or warn:
             raise ArmStoppedError(
                 Fault(FaultKind.ERROR, error, error_meaning(error))
@@ -458,7 +501,7 @@ class XArm6Real(Robot):
 
     def _stream(self) -> None:
         if self.config.realtime:
-            self.priority_note = promote_current_thread(CONTROL_PRIORITY + 1)
+            self.priority_note = promote_current_thread(CONTROL_PRIORITY + 1) or self.priority_note
         period = 1.0 / self.config.stream_hz
         next_t = time.perf_counter()
         last = None
@@ -477,6 +520,10 @@ class XArm6Real(Robot):
                 time.sleep(pause)
             else:
                 time.sleep(0.0002)  # never spin: a real-time thread would starve its core
+            if pause < -period:
+                # Held up (the interpreter lock, the host): the report thread was too, so the
+                # report watchdog counts from now, not across a stall of our own.
+                self._held_up = time.monotonic()
             if pause < -self.config.max_late:
                 if self._motion:
                     late = -1000 * pause
@@ -507,7 +554,7 @@ class XArm6Real(Robot):
         if warn:
             self._trip(Fault(FaultKind.WARNING, warn, warning_meaning(warn)))
             return
-        gap = time.monotonic() - self._last_report
+        gap = time.monotonic() - max(self._last_report, self._held_up)
         if gap > self.config.max_report_gap:
             self._trip(
                 Fault(
