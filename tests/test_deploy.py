@@ -1,5 +1,6 @@
-"""legible-il rollout: a policy on the real arm's code path (XArm6Real over FakeXArmAPI) or the
-simulation, the confirmation, the refusals, and the recorded episode."""
+"""legible-il rollout: a policy on the real arm's code path (XArm6Real through UFACTORY's SDK
+against the xArm controller emulator) or the simulation, the confirmation, the refusals, the
+recorded episode, and a trained policy reaching its goal through the command line."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from typing import Any, cast
 
 import numpy as np
 import pytest
+from emulated_arm import EmulatedArm
 from fake_arms import Fakes
 
 from legible_il.errors import UserError
@@ -73,20 +75,23 @@ def test_the_real_arm_needs_the_objects_positions(policy_dir):
         run_rollout(cfg, make_api=Fakes())
 
 
-def test_confirmed_run_on_the_fake_arm_is_recorded_as_a_policy_episode(policy_dir, tmp_path):
-    fakes = Fakes()
+def test_confirmed_run_on_the_emulated_arm_is_recorded_as_a_policy_episode(
+    policy_dir, tmp_path, emulator: EmulatedArm
+):
     answers = []
-    cfg = real(policy_dir, max_seconds=0.4, dataset=tmp_path / "runs", max_joint_speed=60.0)
-    out = run_rollout(
-        cfg, make_api=fakes, ask=lambda q: answers.append(q) or "yes", interactive=lambda: True
-    )
+    cfg = RolloutConfig(
+        policy=policy_dir, robot="xarm6", robot_ip=emulator.ip, goal=GOAL, distractor=DISTRACTOR,
+        max_seconds=0.4, dataset=tmp_path / "runs", max_joint_speed=10.0,
+    )  # fmt: skip  # slow: an untrained policy's random moves must not fold the wrist in
+    out = run_rollout(cfg, ask=lambda q: answers.append(q) or "yes", interactive=lambda: True)
     assert answers and "Keep the emergency stop in reach" in answers[0]
     assert len(out["runs"]) == 1
-    fake = fakes.fake
-    assert len(fake.servo_calls) > 20  # streamed through the real backend
-    assert fake.mode == 0  # and left in position mode
-    speeds = np.abs(np.diff([q for _, q in fake.servo_calls], axis=0)).max() * 100
-    assert speeds <= np.radians(60.0) + 1e-9
+    targets = np.array([q for _, q in emulator.servo_targets()])
+    assert len(targets) > 20  # streamed through the real backend and the SDK
+    assert emulator.status()["mode"] == 0, (emulator.status(), emulator.commands()[-12:])
+    speeds = np.abs(np.diff(targets, axis=0)).max() * 100
+    assert speeds <= np.radians(10.0) + 1e-5
+    assert emulator.status()["error"] == 0
 
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
@@ -96,6 +101,38 @@ def test_confirmed_run_on_the_fake_arm_is_recorded_as_a_policy_episode(policy_di
     item = cast(dict[str, Any], ds[0])
     assert item["episode.source"].item() == 2  # policy
     np.testing.assert_allclose(item["observation.goal"].numpy(), GOAL, atol=1e-6)
+
+
+def test_the_command_rolls_a_trained_policy_out_to_its_goal_on_the_emulated_arm(
+    trained_policy, tmp_path, emulator: EmulatedArm
+):
+    """``legible-il rollout --robot xarm6 --robot-ip`` unchanged, the real SDK on the wire: the
+    behaviour-cloned policy reaches a held-out goal; the SDK's status lines go to stderr."""
+    from legible_il.task.sampling import TaskConfig, sample_scene
+    from legible_il.task.viewpoint import Viewpoint
+
+    run_dir, _ = trained_policy
+    scene = sample_scene(TaskConfig(), Viewpoint.parse("top"), 2024)
+
+    def xyz(point: np.ndarray) -> list[str]:
+        return [f"{v:.4f}" for v in point]
+
+    out = subprocess.run(
+        [sys.executable, "-m", "legible_il.cli", "rollout", "--robot", "xarm6",
+         "--robot-ip", emulator.ip, "--policy", str(run_dir / "policy"), "--viewpoint", "top",
+         "--goal", *xyz(scene.goal), "--distractor", *xyz(scene.distractor),
+         "--max-joint-speed", "60", "--max-seconds", "12", "--yes"],
+        stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=300,
+        env={**os.environ, "MUJOCO_GL": "egl"},
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr[-3000:]
+    # LeRobot prints "Loading weights ..." before it; the SDK's lines are all on stderr.
+    result = json.loads(out.stdout[out.stdout.index("{\n") :])
+    assert result["robot"] == "xarm6" and result["runs"][0]["success"], (result, out.stderr[-3000:])
+    assert "ROBOT_IP" in out.stderr and "ROBOT_IP" not in out.stdout
+    status = emulator.status()
+    assert status["servo_commands"] > 100 and status["error"] == 0 and status["mode"] == 0
+    assert np.linalg.norm(np.array(status["tcp"][:3]) / 1000 - scene.goal) < 0.05
 
 
 def test_simulated_run_needs_no_confirmation(policy_dir):

@@ -31,6 +31,7 @@ def config(ip: str, **kw) -> XArm6RealConfig:
     kw.setdefault("pace_actions", False)
     # Generous: this shared two-core machine stalls a thread for 0.1 s at times.
     kw.setdefault("max_late", 0.5)
+    kw.setdefault("max_report_gap", 2.0)
     return XArm6RealConfig(ip=ip, **kw)
 
 
@@ -91,7 +92,8 @@ def test_adversarial_targets_are_clamped_speed_limited_and_kept_off_the_table(ar
     robot.send_action(action([hi[0], 0, 0, hi[3], 0.0, lo[5]]))
     assert wait_for(lambda: robot.safety_note is not None)
     robot.send_action(action([0.0, 0.9, -0.2, 0.0, 0.0, 0.0]))
-    assert wait_for(lambda: robot.safety_note is not None and "boundary" in robot.safety_note, 20)
+    boundary = lambda: robot.safety_note is not None and "boundary" in robot.safety_note  # noqa: E731
+    assert wait_for(boundary, 20), (robot.fault, robot.safety_note, emulator.status())
     q = np.array([q for t, q in emulator.servo_targets() if t > t0])
     margin = cfg.joint_margin - 1e-6  # fp32 on the wire
     assert (q >= lo + margin).all() and (q <= hi - margin).all()
@@ -139,7 +141,6 @@ FAULTS: list[tuple[str, Inject, FaultKind, set[int | None], str]] = [
     ("error", lambda e: e.call("error", code=31), FaultKind.ERROR, {31}, error_meaning(31)),
     ("warning", lambda e: e.call("warn", code=11), FaultKind.WARNING, {11}, "cache is full"),
     ("estop-button", lambda e: e.call("estop"), FaultKind.ERROR, {1}, "Emergency Stop Button"),
-    ("socket-drop", lambda e: e.call("close"), FaultKind.DISCONNECTED, DROPPED, "does not answer"),
     (
         "drop-at-3rd-servo",
         lambda e: e.call("close", register=29, after=3),
@@ -156,7 +157,7 @@ FAULTS: list[tuple[str, Inject, FaultKind, set[int | None], str]] = [
     ),
     (
         "reports-late",
-        lambda e: e.call("reports", delay=3.0),
+        lambda e: e.call("reports", delay=5.0),
         FaultKind.REPORTS,
         {None},
         "no report",

@@ -1,18 +1,18 @@
-"""The panel on the real arm's code path (XArm6Real over FakeXArmAPI): shadow mode, the ghost,
-faults shown with the SDK's code and meaning, the emergency stop in a real browser, and a
-dataset recorded exactly as through the simulation."""
+"""The panel on the real arm's code path (XArm6Real through UFACTORY's SDK against the xArm
+controller emulator): shadow mode, the ghost, faults shown with the SDK's code and meaning,
+the emergency stop and a cleared fault in a real browser, and a dataset recorded exactly as
+through the simulation."""
 
 from __future__ import annotations
 
 import json
-import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any, cast
 
 import numpy as np
 import pytest
-from fake_arms import Fakes
+from emulated_arm import EmulatedArm, wait_for
 from playwright.sync_api import Browser, expect
 from test_panel import (
     TIMEOUT,
@@ -33,25 +33,29 @@ from legible_il.teleop.panel_app import Panel
 __all__ = ["launch"]  # the browser fixture, shared with test_panel
 
 
-def make_panel(tmp_path: Path, name: str, fakes: Fakes | None, **overrides: Any) -> Panel:
-    if fakes is not None:
-        overrides = {"robot": "xarm6", "robot_ip": "192.0.2.1"} | overrides
-        # A loaded shared test machine stalls threads for 0.1 s at times.
-        overrides.setdefault("max_late", 0.5)
+def make_panel(tmp_path: Path, name: str, arm: EmulatedArm | None, **overrides: Any) -> Panel:
+    """The panel as ``legible-il record`` builds it: the simulation, or the real arm at the
+    emulator's address (``--robot xarm6 --robot-ip``, UFACTORY's XArmAPI)."""
+    if arm is not None:
+        overrides = {"robot": "xarm6", "robot_ip": arm.ip} | overrides
+        # A loaded shared test machine stalls threads for 0.1 s at times, a browser rendering
+        # WebGL in software and the emulator beside it for more.
+        overrides.setdefault("max_late", 1.5)
     cfg = RecordConfig(
         dataset=tmp_path / name, port=free_port(), width=64, height=48, viewpoint="top", **overrides
     )
-    panel = Panel(cfg, make_api=fakes)
+    panel = Panel(cfg)
     panel.start()
     return panel
 
 
 @pytest.fixture
-def real_panel(tmp_path: Path, request: pytest.FixtureRequest) -> Iterator[tuple[Panel, Fakes]]:
-    fakes = Fakes()
-    panel = make_panel(tmp_path, "real", fakes, **getattr(request, "param", {}))
+def real_panel(
+    tmp_path: Path, emulator: EmulatedArm, request: pytest.FixtureRequest
+) -> Iterator[tuple[Panel, EmulatedArm]]:
+    panel = make_panel(tmp_path, "real", emulator, **getattr(request, "param", {}))
     try:
-        yield panel, fakes
+        yield panel, emulator
     finally:
         panel.stop()
 
@@ -73,7 +77,7 @@ def test_the_real_arm_needs_an_address_and_sane_limits():
 
 @pytest.mark.parametrize("real_panel", [{"video": False}], indirect=True)
 def test_shadow_mode_sends_nothing_and_the_ghost_shows_the_command(real_panel):
-    panel, fakes = real_panel
+    panel, emulator = real_panel
     assert panel.real is not None
     ghost = panel.real.ghost
     wrist = next(f for b, f in ghost.frames.items() if panel.sim.model.body(b).name == "link6")
@@ -82,8 +86,8 @@ def test_shadow_mode_sends_nothing_and_the_ghost_shows_the_command(real_panel):
     run(panel, lambda: panel.set_target(drive_to))
     assert panel.wait_until(lambda: np.linalg.norm(panel.ik.ee_pos - drive_to) < 0.01, TIMEOUT)
     assert panel.wait_until(lambda: np.linalg.norm(np.array(wrist.position) - before) > 0.1)
-    assert fakes.fake.servo_calls == []  # not one command left the process
-    np.testing.assert_allclose(panel.sim.qpos, 0.0, atol=1e-9)  # the measured arm: home
+    assert emulator.status()["servo_commands"] == 0  # not one reached the controller
+    np.testing.assert_allclose(panel.sim.qpos, 0.0, atol=1e-6)  # the measured arm: home
     run(panel, panel.start_episode)
     assert not panel.recorder.recording and "Enable motion" in panel.message
     assert "shadow mode" in panel.status_text
@@ -91,13 +95,16 @@ def test_shadow_mode_sends_nothing_and_the_ghost_shows_the_command(real_panel):
 
 @pytest.mark.parametrize("real_panel", [{"video": False}], indirect=True)
 def test_error_warning_and_disconnect_stop_the_arm_and_show_in_the_panel(real_panel):
-    panel, fakes = real_panel
+    panel, emulator = real_panel
     assert panel.real is not None
-    fake = fakes.fake
     for inject, kind, text in (
-        (lambda: fake.inject_error(22), FaultKind.ERROR, "controller error 22: Self-Collision"),
-        (lambda: fake.inject_warning(12), FaultKind.WARNING, "warning 12: User instruction"),
-        (fake.drop_connection, FaultKind.DISCONNECTED, "connection lost"),
+        (
+            lambda: emulator.call("error", code=22),
+            FaultKind.ERROR,
+            "controller error 22: Self-Collision",
+        ),
+        (lambda: emulator.call("warn", code=12), FaultKind.WARNING, "warning 12: User instruction"),
+        (lambda: emulator.call("close"), FaultKind.DISCONNECTED, "connection lost"),
     ):
         run(panel, panel.real.enable_motion)
         run(panel, panel.start_episode)
@@ -108,12 +115,12 @@ def test_error_warning_and_disconnect_stop_the_arm_and_show_in_the_panel(real_pa
         assert fault is not None and fault.kind is kind
         assert not panel.recorder.recording  # the episode in progress was dropped
         assert "discarded" in panel.message or "STOPPED" in panel.message
-        sent = len(fake.servo_calls)
+        sent = emulator.status()["servo_commands"]
         ticks = panel.tick_count
         assert panel.wait_until(lambda t=ticks: panel.tick_count > t + 5, TIMEOUT)
-        assert len(fake.servo_calls) == sent
+        assert emulator.status()["servo_commands"] == sent
         if kind is not FaultKind.DISCONNECTED:
-            assert fake.state == 4
+            assert wait_for(lambda: emulator.status()["state"] == 4)
             run(panel, panel.real.clear_fault)
             assert panel.real.robot.fault is None and not panel.real.robot.motion_enabled
     assert panel.error is None  # the panel itself keeps running
@@ -132,18 +139,20 @@ def record_one(panel: Panel, goal, distractor, waypoint, ticks: int) -> SentActi
     return sent
 
 
-def test_the_panel_records_through_the_fake_arm_exactly_as_through_the_simulation(tmp_path):
+def test_the_panel_records_through_the_emulated_arm_exactly_as_through_the_simulation(
+    tmp_path, emulator
+):
     goal, distractor, waypoint = (0.45, 0.12), (0.45, -0.12), [0.42, 0.08, 0.15]
     recorded = {}
-    for name, fakes in (("sim", None), ("real", Fakes())):
-        panel = make_panel(tmp_path, name, fakes)
+    for name, arm in (("sim", None), ("real", emulator)):
+        panel = make_panel(tmp_path, name, arm)
         try:
             sent = record_one(panel, goal, distractor, waypoint, ticks=90)
             recorded[name] = (panel.recorder.root, panel.recorder.repo_id, sent.saved[0])
         finally:
             panel.stop()
-        if fakes is not None:
-            assert len(fakes.fake.servo_calls) > 100  # the real code path streamed
+        if arm is not None:
+            assert arm.status()["servo_commands"] > 100  # the real code path streamed
 
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
@@ -168,32 +177,47 @@ def test_the_panel_records_through_the_fake_arm_exactly_as_through_the_simulatio
         assert item["observation.images.observer"].shape == (3, 48, 64)
 
 
-def test_emergency_stop_from_the_browser(launch: Callable[[], Browser], tmp_path: Path):
-    fakes = Fakes()
-    panel = make_panel(tmp_path, "estop", fakes, video=False)
+def test_the_real_arm_flow_in_the_browser(launch: Callable[[], Browser], tmp_path, emulator):
+    """Connect, shadow mode, enable motion, drive, an emergency stop from a watching tab, then
+    a controller fault shown in every tab and cleared from the driving one."""
+    panel = make_panel(tmp_path, "flow", emulator, video=False)
     try:
+        assert panel.real is not None
+        real = panel.real
         page = open_tab(launch(), panel)
         assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
+        page.get_by_text("SHADOW").first.wait_for(timeout=TIMEOUT * 1000)
         click(page, "Enable motion")
-        assert panel.real is not None
-        assert panel.wait_until(lambda: panel.real is not None and panel.real.robot.motion_enabled)
+        assert panel.wait_until(lambda: real.robot.motion_enabled, TIMEOUT)
         run(panel, lambda: panel.set_target([0.35, 0.1, 0.2]))
-        assert panel.wait_until(lambda: len(fakes.fake.servo_calls) > 10, TIMEOUT)
+        assert wait_for(lambda: emulator.status()["servo_commands"] > 10, TIMEOUT)
+        assert wait_for(lambda: emulator.status()["qpos"][0] > 0.05, TIMEOUT)  # the arm moves
         # A watching tab cannot enable motion, but it can stop the arm.
         watcher = open_tab(launch(), panel)
         expect(button(watcher, "Enable motion")).to_be_disabled(timeout=TIMEOUT * 1000)
         click(watcher, "EMERGENCY STOP")
-        assert panel.wait_until(
-            lambda: panel.real is not None and panel.real.robot.fault is not None
-        )
-        fault = panel.real.robot.fault
+        assert panel.wait_until(lambda: real.robot.fault is not None, TIMEOUT)
+        fault = real.robot.fault
         assert fault is not None and fault.kind is FaultKind.EMERGENCY_STOP
-        assert fakes.fake.state == 4
+        assert wait_for(lambda: emulator.status()["state"] == 4, TIMEOUT)
         for tab in (page, watcher):
             tab.get_by_text("STOPPED").first.wait_for(timeout=TIMEOUT * 1000)
-        sent = len(fakes.fake.servo_calls)
-        time.sleep(0.3)
-        assert len(fakes.fake.servo_calls) == sent
+        sent = emulator.status()["servo_commands"]
+        ticks = panel.tick_count
+        assert panel.wait_until(lambda: panel.tick_count > ticks + 10, TIMEOUT)
+        assert emulator.status()["servo_commands"] == sent
+        click(page, "Clear fault")
+        page.get_by_text("SHADOW").first.wait_for(timeout=TIMEOUT * 1000)
+        # A collision the controller reports: every tab shows its SDK code and text.
+        click(page, "Enable motion")
+        assert panel.wait_until(lambda: real.robot.motion_enabled, TIMEOUT)
+        emulator.call("error", code=31)
+        shown = "controller error 31: Collision Caused Abnormal Current"
+        for tab in (page, watcher):
+            tab.get_by_text(shown).first.wait_for(timeout=TIMEOUT * 1000)
+        click(page, "Clear fault")
+        page.get_by_text("SHADOW").first.wait_for(timeout=TIMEOUT * 1000)
+        assert real.robot.fault is None and emulator.status()["error"] == 0
         watcher.close()
         page.close()
     finally:
