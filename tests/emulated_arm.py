@@ -35,8 +35,9 @@ class EmulatedArm:
         self.ip = ""
         self.control = EmulatorControl("")
         self._proc: subprocess.Popen[bytes] | None = None
-        self.process: subprocess.Popen[bytes] | None = None
-        """The emulator's process (its stdout holds the summary once it exits)."""
+        self.returncode: int | None = None
+        self.output = b""
+        """What the emulator printed on stdout (its JSON summary), once stopped."""
 
     def start(self, *args: str, tries: int = 5) -> EmulatedArm:
         for _ in range(tries):
@@ -56,10 +57,9 @@ class EmulatedArm:
                     time.sleep(0.05)
                     continue
                 self.ip, self.control, self._proc = ip, control, proc
-                self.process = proc
                 return self
             proc.kill()
-            proc.wait()
+            proc.communicate()
             text = self.log_text()
             if "need root or CAP_NET_BIND_SERVICE" in text:
                 raise PermissionError(text.strip().splitlines()[-1])
@@ -92,8 +92,9 @@ class EmulatedArm:
             return
         self._proc.send_signal(signal.SIGTERM)
         try:
-            self._proc.wait(timeout=20)
+            self.output, _ = self._proc.communicate(timeout=20)
         except subprocess.TimeoutExpired:
             self._proc.kill()
-            self._proc.wait()
+            self.output, _ = self._proc.communicate()
+        self.returncode = self._proc.returncode
         self._proc = None

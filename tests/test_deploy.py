@@ -81,14 +81,15 @@ def test_confirmed_run_on_the_emulated_arm_is_recorded_as_a_policy_episode(
     answers = []
     cfg = RolloutConfig(
         policy=policy_dir, robot="xarm6", robot_ip=emulator.ip, goal=GOAL, distractor=DISTRACTOR,
-        max_seconds=0.4, dataset=tmp_path / "runs", max_joint_speed=10.0,
+        max_seconds=0.4, dataset=tmp_path / "runs", max_joint_speed=10.0, max_late=0.5,
     )  # fmt: skip  # slow: an untrained policy's random moves must not fold the wrist in
     out = run_rollout(cfg, ask=lambda q: answers.append(q) or "yes", interactive=lambda: True)
     assert answers and "Keep the emergency stop in reach" in answers[0]
     assert len(out["runs"]) == 1
     targets = np.array([q for _, q in emulator.servo_targets()])
     assert len(targets) > 20  # streamed through the real backend and the SDK
-    assert emulator.status()["mode"] == 0, (emulator.status(), emulator.commands()[-12:])
+    extremes = np.degrees([targets.min(axis=0), targets.max(axis=0)]).round(1).tolist()
+    assert emulator.status()["mode"] == 0, (emulator.status(), extremes, emulator.commands()[-12:])
     speeds = np.abs(np.diff(targets, axis=0)).max() * 100
     assert speeds <= np.radians(10.0) + 1e-5
     assert emulator.status()["error"] == 0
@@ -121,7 +122,7 @@ def test_the_command_rolls_a_trained_policy_out_to_its_goal_on_the_emulated_arm(
         [sys.executable, "-m", "legible_il.cli", "rollout", "--robot", "xarm6",
          "--robot-ip", emulator.ip, "--policy", str(run_dir / "policy"), "--viewpoint", "top",
          "--goal", *xyz(scene.goal), "--distractor", *xyz(scene.distractor),
-         "--max-joint-speed", "60", "--max-seconds", "12", "--yes"],
+         "--max-joint-speed", "60", "--max-seconds", "12", "--max-late", "0.5", "--yes"],
         stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=300,
         env={**os.environ, "MUJOCO_GL": "egl"},
     )  # fmt: skip

@@ -166,11 +166,9 @@ def test_the_command_serves_until_sigterm_and_exits_cleanly(tmp_path):
     api.connect()
     assert api.connected and api.get_state() == (0, 4)
     api.disconnect()
-    proc = arm.process
-    assert proc is not None and proc.stdout is not None
     arm.stop()
-    assert proc.returncode == 0
-    summary = json.loads(proc.stdout.read())
+    assert arm.returncode == 0  # SIGTERM is a clean stop
+    summary = json.loads(arm.output)
     assert summary["host"] == arm.ip and summary["connections"] >= 2
     command = ["emulate-xarm", "--host", arm.ip, "--firmware", "2"]
     out = subprocess.run(

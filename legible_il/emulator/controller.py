@@ -252,12 +252,15 @@ class Controller:
         """Power-cycle: at ``qpos`` (home by default), stopped, motors off, no faults; the
         identity is the configured one unless ``sn`` or ``arm_type`` say otherwise."""
         assert self.sim is not None
+        q = np.zeros(6) if qpos is None else np.asarray(qpos, dtype=float)
+        if q.shape != (6,) or not np.isfinite(q).all():
+            raise ValueError(f"qpos {qpos!r}: give 6 finite joint angles in rad")
+        sn = sn or self.cfg.sn
+        if len(sn) < 6 or not sn[2:6].isdigit():
+            raise ValueError(f"sn {sn!r}: its characters 3 to 6 are the hardware revision")
         with self.lock:
-            self._configure(sn or self.cfg.sn, self.cfg.arm_type if arm_type is None else arm_type)
+            self._configure(sn, self.cfg.arm_type if arm_type is None else arm_type)
             self._reset_state()
-            q = np.zeros(6) if qpos is None else np.asarray(qpos, dtype=float)
-            if q.shape != (6,) or not np.isfinite(q).all():
-                raise ValueError(f"qpos {qpos!r}: give 6 finite joint angles in rad")
             self.sim.reset(np.clip(q, self._model_lo, self._model_hi))
             self._q_cmd = self.sim.qpos
             self._target = self._q_cmd.copy()
@@ -285,7 +288,9 @@ class Controller:
             pause = next_t - time.perf_counter()
             if pause > 0:
                 time.sleep(pause)
-            elif pause < -period:
+                continue
+            time.sleep(0.0002)  # never spin: at real-time priority it would starve its core
+            if pause < -period:
                 self.late_cycles += 1
                 next_t = time.perf_counter()  # held up: go on from now, do not race
 

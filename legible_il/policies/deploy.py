@@ -56,6 +56,8 @@ class RolloutConfig:
     """Real arm: servo command rate, Hz (at most 250)."""
     clear_errors: bool = False
     """Real arm: clear the controller's standing errors and warnings at connect."""
+    max_late: float = 0.05
+    """Real arm: a stream cycle later than this (s) stops the arm (as record's --max-late)."""
 
 
 def policy_actuation(policy_dir: Path) -> str:
@@ -90,6 +92,8 @@ def validate(cfg: RolloutConfig) -> None:
         raise UserError("give both --goal and --distractor, or neither")
     if cfg.robot == "xarm6":
         validate_real_arm(cfg.robot_ip, cfg.max_joint_speed, cfg.stream_hz)
+        if not cfg.max_late > 0:
+            raise UserError(f"--max-late {cfg.max_late}: give a positive number of seconds")
         if cfg.goal is None:
             raise UserError(
                 "--robot xarm6 needs --goal X Y Z and --distractor X Y Z: where the physical "
@@ -219,6 +223,7 @@ def _make_robot(cfg: RolloutConfig, make_api: Callable[[str], Any] | None) -> An
         ip=cfg.robot_ip or "",
         stream_hz=cfg.stream_hz,
         clear_errors=cfg.clear_errors,
+        max_late=cfg.max_late,
         safety=SafetyConfig(max_joint_speed=math.radians(cfg.max_joint_speed)),
         shadow=True,  # motion is enabled once connected, after the checks of connect()
     )

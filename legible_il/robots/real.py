@@ -214,6 +214,7 @@ class XArm6Real(Robot):
         """Called (on the stream thread) when a fault stops the arm."""
         self._last_report = 0.0
         self._held_up = 0.0
+        self._report_thread_promoted = False
 
     # -- features ----------------------------------------------------------------------
 
@@ -314,6 +315,7 @@ class XArm6Real(Robot):
         self.safety = SafetyFilter(cfg.safety, joint_limits=limits)
         self._obs_filter = SafetyFilter(cfg.safety, model=self.safety.model)  # FK for obs
         self._last_report = time.monotonic()
+        self._report_thread_promoted = False  # each connect starts a report thread of its own
         api.register_report_callback(
             self._on_report, report_cartesian=False, report_joints=False, report_state=False,
             report_error_code=False, report_warn_code=False, report_mtable=False,
@@ -365,6 +367,12 @@ class XArm6Real(Robot):
     def _on_report(self, _: dict[str, Any]) -> None:
         """Called on the SDK's report thread, once a report: the watchdog's heartbeat."""
         self._last_report = time.monotonic()
+        if self.config.realtime and not self._report_thread_promoted:
+            # It carries the controller's errors and warnings: left at normal priority, a
+            # loaded machine starved it for seconds while the stream ran on time. It sleeps
+            # 1 ms a poll, so at real-time priority it cannot starve anything itself.
+            self._report_thread_promoted = True
+            promote_current_thread(CONTROL_PRIORITY)
 
     def disconnect(self) -> None:
         if self._api is None:
