@@ -9,7 +9,13 @@ from pathlib import Path
 
 from legible_il.errors import UserError
 
-__all__ = ["POLICY_ACTUATION", "POLICY_CLASSES", "POLICY_SUBFOLDERS", "policy_folder", "saved_actuation"]
+__all__ = [
+    "POLICY_ACTUATION",
+    "POLICY_CLASSES",
+    "POLICY_SUBFOLDERS",
+    "policy_folder",
+    "saved_actuation",
+]
 
 POLICY_CLASSES = {
     "legible_mlp": ("legible_il.policies.mlp", "LegibleMLPPolicy"),
