@@ -6,13 +6,17 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from legible_il.errors import UserError
+from legible_il.task.viewregion import DEFAULT_REGION
 
-__all__ = ["GenerateConfig", "episode_plan", "generate"]
+if TYPE_CHECKING:
+    from legible_il.task.viewregion import ViewRegion
+
+__all__ = ["GenerateConfig", "episode_plan", "generate", "view_region"]
 
 
 @dataclass(frozen=True)
@@ -24,9 +28,22 @@ class GenerateConfig:
     episodes: int = 60
     """Episodes to add, spread evenly over the viewpoints."""
     viewpoints: tuple[str, ...] = ("top", "side")
-    """Observer viewpoints: each 'top', 'side' or 'AZ,EL' in degrees."""
+    """Observer viewpoints, taken in turn: each 'top', 'side', 'AZ,EL' in degrees, 'random'
+    (a fresh view per episode from --view-region, uniform over its area on the sphere), or a
+    set of two observers watching together, VIEW+VIEW (e.g. top+side: the demonstrator plans
+    for both; the dataset then records the observer-set features for every episode)."""
+    view_region: str = DEFAULT_REGION
+    """Where 'random' views come from: AZMIN:AZMAX,ELMIN:ELMAX in degrees (default: every
+    observer above the table)."""
+    hold_out_grid: tuple[float, float] | None = None
+    """AZ_STEP EL_STEP: keep 'random' views at least --hold-out-radius from every view of this
+    grid over --view-region, so that `eval --viewpoint-grid AZ_STEP EL_STEP` measures views no
+    episode used. Named and AZ,EL views are recorded as given."""
+    hold_out_radius: float = 10.0
+    """Least angle between a random view and every held-out grid view, degrees."""
     seed: int = 0
-    """Seed of the scenes: episode k's scene comes from (seed, k); a resumed run continues."""
+    """Seed of the scenes and random views: episode k's come from (seed, k); a resumed run
+    continues the same sequence."""
     video: bool = True
     """Record the observer's view as the video ``observation.images.observer``."""
     width: int = 320
@@ -46,14 +63,43 @@ class GenerateConfig:
     """Show a progress bar."""
 
 
-def episode_plan(seed: int, index: int, viewpoints: list[Any]) -> tuple[Any, int]:
-    """Viewpoint and scene seed of episode ``index`` (round robin over the viewpoints)."""
+def episode_plan(
+    seed: int, index: int, viewpoints: list[Any], region: ViewRegion | None = None
+) -> tuple[Any, int]:
+    """Viewpoint and scene seed of episode ``index`` (round robin over the viewpoints).
+
+    A ``random`` entry draws the view from ``region`` with a generator of (seed, index) alone,
+    so a resumed run, which starts at the next index, continues the same sequence.
+    """
+    from legible_il.task.viewregion import ViewRegion, is_random
+
     scene_seed = int(np.random.SeedSequence([seed, index]).generate_state(1, dtype=np.uint32)[0])
-    return viewpoints[index % len(viewpoints)], scene_seed
+    view = viewpoints[index % len(viewpoints)]
+    if isinstance(view, str) and is_random(view):
+        rng = np.random.default_rng(np.random.SeedSequence([seed, index, _VIEW_STREAM]))
+        view = (region or ViewRegion()).sample(rng)
+    return view, scene_seed
 
 
-def _validate(cfg: GenerateConfig) -> list[Any]:
-    from legible_il.task.viewpoint import Viewpoint, ViewpointError
+_MAX_TASKS_SHOWN = 8
+_VIEW_STREAM = 21
+"""Third word of a random view's seed: its own stream, apart from the scene's (seed, index)."""
+
+
+def view_region(cfg: GenerateConfig) -> ViewRegion:
+    """The region 'random' views come from, with the held-out grid views taken out."""
+    from legible_il.task.viewregion import ViewRegion
+
+    region = ViewRegion.parse(cfg.view_region)
+    if cfg.hold_out_grid is not None:
+        region = region.holding_out(region.grid(*cfg.hold_out_grid), cfg.hold_out_radius)
+    return region
+
+
+def _validate(cfg: GenerateConfig) -> tuple[list[Any], ViewRegion]:
+    from legible_il.task.observers import parse_observer_set
+    from legible_il.task.viewpoint import ViewpointError
+    from legible_il.task.viewregion import parse_viewpoints
 
     if cfg.episodes < 1:
         raise UserError(f"--episodes {cfg.episodes}: record at least 1 episode")
@@ -67,14 +113,23 @@ def _validate(cfg: GenerateConfig) -> list[Any]:
         if not 16 <= value <= 1920:
             raise UserError(f"--{name} {value}: it must lie in [16, 1920] pixels")
     try:
-        return [Viewpoint.parse(v) for v in cfg.viewpoints]
+        views: list[Any] = [
+            parse_observer_set(v) if "+" in v else parse_viewpoints([v])[0] for v in cfg.viewpoints
+        ]
     except ViewpointError as err:
         raise UserError(f"--viewpoints: {err}") from None
+    try:
+        region = view_region(cfg)
+        if cfg.hold_out_grid is not None and views.count("random"):
+            region.sample(np.random.default_rng(0))  # a region left empty fails here, not later
+    except ViewpointError as err:
+        raise UserError(f"--view-region / --hold-out-grid: {err}") from None
+    return views, region
 
 
 def generate(cfg: GenerateConfig) -> dict[str, Any]:
     """Record ``cfg.episodes`` demonstrations; returns a summary (path, counts, timings)."""
-    viewpoints = _validate(cfg)
+    viewpoints, region = _validate(cfg)
     from tqdm import tqdm
 
     from legible_il.datasets.recorder import Recorder, RecorderConfig
@@ -82,11 +137,14 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
     from legible_il.robots.sim import SimCameraConfig, XArm6Sim, XArm6SimConfig
     from legible_il.robots.xarm6 import JOINT_LIMITS
     from legible_il.task.reward import success as reached
-    from legible_il.task.sampling import TaskConfig, sample_scene
+    from legible_il.task.sampling import TaskConfig, sample_scene_for_all
     from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
 
     image_size = (cfg.height, cfg.width) if cfg.video else None
-    recorder = Recorder(RecorderConfig(root=cfg.dataset, fps=cfg.fps, image_size=image_size))
+    with_sets = any(isinstance(v, tuple) for v in viewpoints)
+    recorder = Recorder(
+        RecorderConfig(root=cfg.dataset, fps=cfg.fps, image_size=image_size, observers=with_sets)
+    )
     robot = XArm6Sim(XArm6SimConfig(control_hz=cfg.fps))
     teleop = ScriptedDemonstrator(ScriptedDemonstratorConfig(control_hz=cfg.fps))
     task = TaskConfig()
@@ -103,13 +161,16 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
         )
         try:
             for index in bar:
-                viewpoint, scene_seed = episode_plan(cfg.seed, index, viewpoints)
-                scene = sample_scene(task, viewpoint, scene_seed)
+                planned, scene_seed = episode_plan(cfg.seed, index, viewpoints, region)
+                observers = planned if isinstance(planned, tuple) else (planned,)
+                viewpoint = observers[0]
+                scene = sample_scene_for_all(task, observers, scene_seed)
                 noise = np.random.default_rng([scene_seed, 1])
                 robot.reset()
                 robot.set_scene(scene.goal, scene.distractor)
                 obs = robot.get_observation()
-                teleop.start(scene, [obs[f"joint{i}.pos"] for i in range(1, 7)])
+                joints = [obs[f"joint{i}.pos"] for i in range(1, 7)]
+                teleop.start(scene, joints, observers if len(observers) > 1 else None)
                 recorder.start_episode(
                     EpisodeInfo(
                         viewpoint=viewpoint,
@@ -117,6 +178,7 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
                         distractor=as_point(scene.distractor),
                         source=Source.SCRIPTED,
                         scene_seed=scene_seed,
+                        observers=observers if with_sets else (),
                     )
                 )
                 for _ in range(max_steps):
@@ -149,6 +211,9 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
         recorder.wait()
         total = recorder.num_episodes
         per_task = recorder.episodes_per_task
+        if len(per_task) > _MAX_TASKS_SHOWN:  # random views: a task per episode
+            shown = sorted(per_task.items(), key=lambda kv: -kv[1])[:_MAX_TASKS_SHOWN]
+            per_task = {**dict(shown), f"... {len(per_task) - len(shown)} more tasks": 0}
     seconds = time.perf_counter() - t0
     return {
         "dataset": str(cfg.dataset),

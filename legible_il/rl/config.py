@@ -9,9 +9,12 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Literal
 
 import tyro
+
+if TYPE_CHECKING:
+    from legible_il.task.viewregion import ViewRegion
 
 __all__ = [
     "REWARD_PRESETS",
@@ -105,7 +108,15 @@ class RLTrainConfig:
     steps: int = 200_000
     """Environment steps in total (summed over the vectorised environments)."""
     viewpoints: tuple[str, ...] = ("top", "side")
-    """Viewpoints sampled per episode: each 'top', 'side' or 'AZ,EL'."""
+    """Viewpoints sampled per episode: each 'top', 'side', 'AZ,EL' or 'random' (a fresh view
+    from --view-region, uniform over its area on the sphere)."""
+    view_region: str = "-180:180,0:90"
+    """Where 'random' views come from: AZMIN:AZMAX,ELMIN:ELMAX in degrees."""
+    hold_out_grid: tuple[float, float] | None = None
+    """AZ_STEP EL_STEP: keep 'random' views at least --hold-out-radius from every view of this
+    grid (as generate does), so `eval --viewpoint-grid` measures views the run never drew."""
+    hold_out_radius: float = 10.0
+    """Least angle between a random view and every held-out grid view, degrees."""
     seed: int = 0
     """Seed of the networks, the exploration and the scenes."""
     n_envs: int = 4
@@ -148,6 +159,15 @@ class RLTrainConfig:
     """Continue from the newest checkpoint in the output folder, if there is one."""
     progress: bool = True
     """Show a progress bar with the success rate and the mean episode reward."""
+
+    def region(self) -> ViewRegion:
+        """The region 'random' views come from, with the held-out grid views taken out."""
+        from legible_il.task.viewregion import ViewRegion
+
+        region = ViewRegion.parse(self.view_region)
+        if self.hold_out_grid is not None:
+            region = region.holding_out(region.grid(*self.hold_out_grid), self.hold_out_radius)
+        return region
 
     def reward_terms(self) -> ShapingConfig:
         """The shaping the run trains with: the preset, overridden by the flags set."""

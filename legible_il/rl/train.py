@@ -29,7 +29,10 @@ __all__ = [
 
 
 def _validate(cfg: RLTrainConfig) -> None:
+    import numpy as np
+
     from legible_il.task.viewpoint import Viewpoint, ViewpointError
+    from legible_il.task.viewregion import is_random
 
     for name in ("steps", "n_envs", "batch_size", "buffer_size"):
         if getattr(cfg, name) < 1:
@@ -53,9 +56,16 @@ def _validate(cfg: RLTrainConfig) -> None:
         raise UserError("--viewpoints: give at least one viewpoint")
     try:
         for v in cfg.viewpoints:
-            Viewpoint.parse(v)
+            if not is_random(v):
+                Viewpoint.parse(v)
     except ViewpointError as err:
         raise UserError(f"--viewpoints: {err}") from None
+    try:
+        region = cfg.region()
+        if any(is_random(v) for v in cfg.viewpoints):
+            region.sample(np.random.default_rng(0))  # a region left empty fails here
+    except ViewpointError as err:
+        raise UserError(f"--view-region / --hold-out-grid: {err}") from None
     if cfg.output.exists() and not cfg.output.is_dir():
         raise UserError(f"--output {cfg.output} is a file; give a folder for the run")
 
@@ -66,7 +76,10 @@ def make_env(cfg: RLTrainConfig) -> Any:
     from legible_il.task.env import LegibleReachEnv
 
     env = LegibleReachEnv(
-        actuation="torque", viewpoints=cfg.viewpoints, episode_seconds=cfg.episode_seconds
+        actuation="torque",
+        viewpoints=cfg.viewpoints,
+        view_region=cfg.region(),
+        episode_seconds=cfg.episode_seconds,
     )
     if cfg.torque_scale != 1.0:
         env = ScaledTorque(env, cfg.torque_scale)

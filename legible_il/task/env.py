@@ -22,6 +22,7 @@ from legible_il.robots.xarm6 import EFFORT_LIMITS, HOME_QPOS, JOINT_LIMITS, Actu
 from legible_il.task.reward import RewardConfig, legibility_reward, success
 from legible_il.task.sampling import Scene, TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.viewregion import RANDOM, ViewRegion, is_random
 
 __all__ = ["ENV_ID", "OBS_SIZE", "LegibleReachEnv", "register_envs"]
 
@@ -38,6 +39,7 @@ class LegibleReachEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self,
         actuation: str = "torque",
         viewpoints: Sequence[str | Viewpoint] = ("top", "side"),
+        view_region: ViewRegion | str | None = None,
         task: TaskConfig | None = None,
         reward: RewardConfig | None = None,
         control_hz: float = 30.0,
@@ -53,9 +55,13 @@ class LegibleReachEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if not viewpoints:
             raise ValueError("viewpoints must name at least one viewpoint")
         self.actuation = Actuation(actuation)
-        self.viewpoints = [
-            v if isinstance(v, Viewpoint) else Viewpoint.parse(v) for v in viewpoints
+        self.viewpoints: list[Viewpoint | str] = [
+            v if isinstance(v, Viewpoint) else RANDOM if is_random(v) else Viewpoint.parse(v)
+            for v in viewpoints
         ]
+        self.view_region = (
+            ViewRegion.parse(view_region) if isinstance(view_region, str) else view_region
+        ) or ViewRegion()
         self.task = task or TaskConfig()
         self.reward_cfg = reward or RewardConfig()
         self.render_mode = render_mode
@@ -111,7 +117,9 @@ class LegibleReachEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             vp = options.get("viewpoint")
             if vp is None:
                 vp = self.viewpoints[int(self.np_random.integers(len(self.viewpoints)))]
-            elif not isinstance(vp, Viewpoint):
+            if isinstance(vp, str) and is_random(vp):
+                vp = self.view_region.sample(self.np_random)
+            elif isinstance(vp, str):
                 vp = Viewpoint.parse(vp)
             self.scene = sample_scene(self.task, vp, self.np_random)
         assert self.scene is not None
