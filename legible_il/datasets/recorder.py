@@ -36,6 +36,7 @@ import numpy as np
 from legible_il.datasets.schema import (
     DEFAULT_FPS,
     OBSERVER_IMAGE,
+    OBSERVERS,
     EpisodeInfo,
     dataset_features,
     episode_columns,
@@ -71,6 +72,8 @@ class RecorderConfig:
     """Robot type written to the dataset's metadata."""
     repo_id: str | None = None
     """LeRobot repo id; ``local/<folder name>`` by default."""
+    observers: bool = False
+    """Record the observer-set features (every episode's info must name its observers)."""
 
 
 @dataclass
@@ -120,7 +123,7 @@ class Recorder:
         self.cfg = cfg
         self.root = Path(cfg.root)
         self.repo_id = cfg.repo_id or f"local/{self.root.name}"
-        self.features = dataset_features(cfg.image_size)
+        self.features = dataset_features(cfg.image_size, cfg.observers)
         self._hidden = self.root.parent / f".{self.root.name}.legible-il"
         self._work = self._hidden / "work"
         self._snapshot = self._hidden / "snapshot"
@@ -166,6 +169,8 @@ class Recorder:
         if problems:
             video = OBSERVER_IMAGE in info.get("features", {})
             hint = " (recorded with video: pass --video)" if video else ""
+            if OBSERVERS in info.get("features", {}) and not self.cfg.observers:
+                hint += " (recorded for observer sets: give one in --viewpoints, e.g. top+side)"
             raise UserError(
                 f"{root} is a dataset of another schema; nothing was written. It "
                 + "; ".join(problems[:6])
@@ -248,6 +253,12 @@ class Recorder:
         """Begin an episode (in memory); a previous unsaved one is discarded."""
         if self._ds is None:
             raise RuntimeError("open() the recorder before recording")
+        if bool(info.observers) != self.cfg.observers:
+            raise ValueError(
+                "this dataset records observer sets: name the episode's observers"
+                if self.cfg.observers
+                else "this dataset records one observer: leave the episode's observers empty"
+            )
         self._episode = _Episode(info=info, frames=[])
 
     def add_frame(
@@ -317,7 +328,7 @@ class Recorder:
 
         ds = self._ds
         assert ds is not None and ds.writer is not None
-        task = task_string(episode.info.viewpoint)
+        task = task_string(episode.info.viewpoint, episode.info.observers)
         columns = episode_columns(episode.info, success)
         for frame in episode.frames:
             ds.add_frame({**frame, **columns, "task": task})

@@ -22,6 +22,8 @@ from legible_il.task.viewpoint import Viewpoint
 
 __all__ = [
     "DEFAULT_FPS",
+    "EPISODE_OBSERVERS",
+    "OBSERVERS",
     "OBSERVER_IMAGE",
     "EpisodeInfo",
     "Source",
@@ -48,8 +50,20 @@ class Source(IntEnum):
 _XYZ = ["x", "y", "z"]
 
 
-def dataset_features(image_size: tuple[int, int] | None = None) -> dict[str, dict[str, Any]]:
-    """LeRobot feature specs; ``image_size`` = (height, width) adds the observer video."""
+OBSERVERS = "observation.observers"
+"""The optional per-frame feature of a dataset recorded for observer sets: the set encoding
+(:func:`legible_il.task.observers.set_encoding`, 9 numbers)."""
+EPISODE_OBSERVERS = "episode.observers"
+"""Its per-episode companion: azimuth, elevation of each of the two observers, degrees (the
+second repeats the first for an episode recorded for one observer)."""
+
+
+def dataset_features(
+    image_size: tuple[int, int] | None = None, observers: bool = False
+) -> dict[str, dict[str, Any]]:
+    """LeRobot feature specs; ``image_size`` = (height, width) adds the observer video;
+    ``observers`` adds the observer-set features (:data:`OBSERVERS`, :data:`EPISODE_OBSERVERS`)
+    of a dataset recorded for several observers watching together."""
     feats: dict[str, dict[str, Any]] = {
         "observation.state": {
             "dtype": "float32",
@@ -78,6 +92,27 @@ def dataset_features(image_size: tuple[int, int] | None = None) -> dict[str, dic
             "names": [",".join(f"{s.value}={s.name.lower()}" for s in Source)],
         },
     }
+    if observers:
+        feats[OBSERVERS] = {
+            "dtype": "float32",
+            "shape": (9,),
+            "names": [
+                "mean.x",
+                "mean.y",
+                "mean.z",
+                "second.xx",
+                "second.xy",
+                "second.xz",
+                "second.yy",
+                "second.yz",
+                "second.zz",
+            ],
+        }
+        feats[EPISODE_OBSERVERS] = {
+            "dtype": "float32",
+            "shape": (4,),
+            "names": ["azimuth_1_deg", "elevation_1_deg", "azimuth_2_deg", "elevation_2_deg"],
+        }
     if image_size is not None:
         h, w = image_size
         feats[OBSERVER_IMAGE] = {
@@ -112,8 +147,13 @@ def features_mismatch(existing: dict[str, Any], expected: dict[str, Any]) -> lis
     return problems
 
 
-def task_string(viewpoint: Viewpoint) -> str:
-    """The LeRobot task of an episode: it names the viewpoint."""
+def task_string(viewpoint: Viewpoint, observers: tuple[Viewpoint, ...] = ()) -> str:
+    """The LeRobot task of an episode: it names the viewpoint (or the observers watching)."""
+    if len(observers) > 1:
+        named = " and ".join(
+            f"{v} (azimuth {v.azimuth:g} deg, elevation {v.elevation:g} deg)" for v in observers
+        )
+        return f"Reach the goal legibly for observers watching together from {named}"
     return (
         f"Reach the goal legibly for an observer at the {viewpoint} view "
         f"(azimuth {viewpoint.azimuth:g} deg, elevation {viewpoint.elevation:g} deg)"
@@ -130,20 +170,29 @@ class EpisodeInfo:
     source: Source
     scene_seed: int = -1
     """Seed the scene was sampled from; -1 for a scene placed by hand."""
+    observers: tuple[Viewpoint, ...] = ()
+    """The observers watching together (``viewpoint`` first), for a dataset or policy that
+    records or reads :data:`OBSERVERS`; empty otherwise."""
 
 
 def observation_values(obs: dict[str, Any], info: EpisodeInfo) -> dict[str, np.ndarray]:
     """The observation features of one frame, from a robot observation and the scene: what
-    the recorder writes and what a policy reads."""
+    the recorder writes and what a policy reads (:data:`OBSERVERS` too when ``info`` names
+    its observers)."""
     q = [obs[f"{j}.pos"] for j in JOINT_NAMES]
     dq = [obs.get(f"{j}.vel", 0.0) for j in JOINT_NAMES]
-    return {
+    values = {
         "observation.state": np.asarray(q + dq, dtype=np.float32),
         "observation.ee_pos": np.asarray([obs["ee.x"], obs["ee.y"], obs["ee.z"]], np.float32),
         "observation.goal": np.asarray(info.goal, dtype=np.float32),
         "observation.distractor": np.asarray(info.distractor, dtype=np.float32),
         "observation.viewpoint": info.viewpoint.encoding(),
     }
+    if info.observers:
+        from legible_il.task.observers import set_encoding
+
+        values[OBSERVERS] = set_encoding(info.observers)
+    return values
 
 
 def frame_values(
@@ -158,12 +207,18 @@ def frame_values(
 def episode_columns(info: EpisodeInfo, success: bool) -> dict[str, np.ndarray]:
     """The per-episode features, repeated on every frame."""
     vp = info.viewpoint
-    return {
+    columns = {
         "episode.viewpoint": np.asarray([vp.azimuth, vp.elevation], dtype=np.float32),
         "episode.scene_seed": np.asarray([info.scene_seed], dtype=np.int64),
         "episode.success": np.asarray([success], dtype=bool),
         "episode.source": np.asarray([int(info.source)], dtype=np.int64),
     }
+    if info.observers:
+        pair = (*info.observers, info.observers[0])[:2]
+        columns[EPISODE_OBSERVERS] = np.asarray(
+            [a for v in pair for a in (v.azimuth, v.elevation)], dtype=np.float32
+        )
+    return columns
 
 
 def as_point(values: ArrayLike) -> tuple[float, float, float]:

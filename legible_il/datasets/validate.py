@@ -92,7 +92,12 @@ def _video_frames(path: Path) -> int:
 
 
 def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
-    from legible_il.datasets.schema import OBSERVER_IMAGE, dataset_features, features_mismatch
+    from legible_il.datasets.schema import (
+        OBSERVER_IMAGE,
+        OBSERVERS,
+        dataset_features,
+        features_mismatch,
+    )
 
     path = root / "meta" / "info.json"
     try:
@@ -120,7 +125,9 @@ def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
     feats = info["features"]
     image = feats.get(OBSERVER_IMAGE)
     size = tuple(image["shape"][:2]) if image else None
-    for problem in features_mismatch(feats, dataset_features(size)):  # type: ignore[arg-type]
+    # A dataset recorded for observer sets has their two features besides the usual ones.
+    expected = dataset_features(size, observers=OBSERVERS in feats)  # type: ignore[arg-type]
+    for problem in features_mismatch(feats, expected):
         faults.append(Fault("schema", "meta/info.json", problem))
     return info
 

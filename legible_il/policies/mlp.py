@@ -25,6 +25,7 @@ from torch import Tensor, nn
 
 __all__ = [
     "INPUT_KEYS",
+    "OPTIONAL_INPUT_KEYS",
     "POLICY_TYPE",
     "FramePolicyPresets",
     "LegibleMLPConfig",
@@ -42,6 +43,9 @@ INPUT_KEYS = (
     "observation.viewpoint",
 )
 """Dataset features the policy reads, in this order."""
+OPTIONAL_INPUT_KEYS = ("observation.observers",)
+"""Read after :data:`INPUT_KEYS` when the config's input features hold them: the observer-set
+encoding of a policy trained on observer sets (legible_il.task.observers)."""
 ACTION_KEY = "action"
 JOINTS = 6
 RELATIVE_SIZE = 6
@@ -113,9 +117,15 @@ class LegibleMLPConfig(FramePolicyPresets, PreTrainedConfig):
     push_to_hub: bool = False  # a local training run; the Hub is opt-in
 
     @property
+    def input_keys(self) -> tuple[str, ...]:
+        """The features read, in order: :data:`INPUT_KEYS`, then the optional ones it has."""
+        feats = self.input_features or {}
+        return (*INPUT_KEYS, *(k for k in OPTIONAL_INPUT_KEYS if k in feats))
+
+    @property
     def raw_input_size(self) -> int:
         feats = self.input_features or {}
-        return sum(int(feats[k].shape[0]) for k in INPUT_KEYS)
+        return sum(int(feats[k].shape[0]) for k in self.input_keys)
 
     @property
     def input_size(self) -> int:
@@ -168,11 +178,17 @@ class LegibleMLPPolicy(PreTrainedPolicy):
     def reset(self) -> None:
         """Nothing to reset: the policy keeps no state between steps."""
 
-    @staticmethod
-    def features(batch: dict[str, Tensor]) -> Tensor:
+    def features(self, batch: dict[str, Tensor]) -> Tensor:
         """The unnormalised input vector: the dataset features, then goal - ee, distractor - ee."""
         ee = batch["observation.ee_pos"].float()
-        parts = [batch[k].float().reshape(batch[k].shape[0], -1) for k in INPUT_KEYS]
+        keys = self.config.input_keys
+        missing = [k for k in keys if k not in batch]
+        if missing:
+            raise KeyError(
+                f"{POLICY_TYPE} reads {missing}, which the batch lacks: a policy trained on "
+                "observer sets must be told its observers (EpisodeInfo.observers)"
+            )
+        parts = [batch[k].float().reshape(batch[k].shape[0], -1) for k in keys]
         parts += [
             batch["observation.goal"].float() - ee,
             batch["observation.distractor"].float() - ee,

@@ -30,6 +30,7 @@ __all__ = [
     "load_policy",
     "policy_actuation",
     "policy_type",
+    "reads_observers",
     "robot_actuation",
     "rollout",
 ]
@@ -68,6 +69,13 @@ def load_policy(path: str, device: str = "cpu") -> Any:
 def policy_actuation(policy: Any) -> Actuation:
     """What the policy's action is: joint position targets (BC) or torques (SAC)."""
     return Actuation(getattr(policy.config, "actuation", Actuation.POSITION))
+
+
+def reads_observers(policy: Any) -> bool:
+    """Whether the policy was trained on observer sets (it reads ``observation.observers``)."""
+    from legible_il.datasets.schema import OBSERVERS
+
+    return OBSERVERS in (getattr(policy.config, "input_features", None) or {})
 
 
 def robot_actuation(robot: Any) -> Actuation:
@@ -111,7 +119,11 @@ def rollout(
     robot.set_scene(scene.goal, scene.distractor)  # pyright: ignore[reportAttributeAccessIssue]
     policy.reset()
     info = EpisodeInfo(
-        scene.viewpoint, as_point(scene.goal), as_point(scene.distractor), Source.POLICY
+        scene.viewpoint,
+        as_point(scene.goal),
+        as_point(scene.distractor),
+        Source.POLICY,
+        observers=(scene.viewpoint,) if reads_observers(policy) else (),
     )
     radius = TaskConfig().success_radius
     device = next(policy.parameters()).device

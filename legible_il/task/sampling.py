@@ -9,6 +9,7 @@ distractor. Those are the scenes where legible motion matters, and the default.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -17,7 +18,14 @@ from numpy.typing import ArrayLike, NDArray
 from legible_il.errors import UserError
 from legible_il.task.viewpoint import Viewpoint
 
-__all__ = ["Region", "Scene", "TaskConfig", "is_ambiguous", "sample_scene"]
+__all__ = [
+    "Region",
+    "Scene",
+    "TaskConfig",
+    "is_ambiguous",
+    "sample_scene",
+    "sample_scene_for_all",
+]
 
 
 @dataclass(frozen=True)
@@ -155,4 +163,35 @@ def sample_scene(
         f"at least min_separation={cfg.min_separation} m apart (also in the image plane) and "
         f"within max_reach={cfg.max_reach} m in {cfg.max_tries} tries; widen the regions"
         + (" or set ambiguous_only=False" if cfg.ambiguous_only else "")
+    )
+
+
+def sample_scene_for_all(
+    cfg: TaskConfig, viewpoints: Sequence[Viewpoint], rng: np.random.Generator | int | None = None
+) -> Scene:
+    """A scene for observers watching together: drawn for the first viewpoint, and also
+    ambiguous for (with the objects ``min_separation`` apart in the image of) every other.
+    Its ``viewpoint`` is the first; one viewpoint gives exactly :func:`sample_scene`."""
+    if len(viewpoints) == 1:
+        return sample_scene(cfg, viewpoints[0], rng)
+    seed = rng if isinstance(rng, int) else None
+    gen = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+    first, others = viewpoints[0], viewpoints[1:]
+    for _ in range(200):
+        scene = sample_scene(cfg, first, gen)
+        apart = all(
+            float(np.linalg.norm(v.project(scene.goal - scene.distractor))) >= cfg.min_separation
+            for v in others
+        )
+        if apart and (
+            not cfg.ambiguous_only
+            or all(
+                is_ambiguous(cfg.start, scene.goal, scene.distractor, v, cfg.ambiguity_radius)
+                for v in others
+            )
+        ):
+            return Scene(scene.goal, scene.distractor, first, seed)
+    raise UserError(
+        f"no scene in 200 draws is ambiguous for every viewpoint of "
+        f"{[str(v) for v in viewpoints]}: choose observers that can confuse the same objects"
     )

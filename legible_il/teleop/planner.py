@@ -18,11 +18,15 @@ cap, scored with the observer model of :mod:`legible_il.eval.legibility` (Dragan
 legibility from that viewpoint), and the best one that keeps the constraints (height above
 the table, clearance from the distractor in the projection, reach) wins, minus a small cost
 per metre of detour.
+
+For several observers watching together the candidates also bump along blends of their image
+normals, and the legibility maximised is their mean (or minimum) over the observers.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -62,6 +66,9 @@ class PlannerConfig:
     """Rationality of the observer model, per metre."""
     max_reach: float = 0.68
     """Farthest flange point from the shoulder (0, 0, 0.267), m."""
+    combine: str = "mean"
+    """For several observers: maximise the 'mean' of their legibilities or the 'min' (the
+    worst-served observer's)."""
 
 
 @dataclass(frozen=True)
@@ -79,9 +86,12 @@ class LegiblePath:
     normal: NDArray[np.float64]
     """World direction of the bump."""
     legibility: float
-    """Dragan legibility of the path from the viewpoint (before the hold)."""
+    """Dragan legibility of the path from the viewpoint (before the hold); for several
+    viewpoints, their mean or minimum (``PlannerConfig.combine``)."""
     clearance: float
-    """Least projected distance to the distractor, m."""
+    """Least projected distance to the distractor, m (the least over the observers)."""
+    legibility_per_view: tuple[float, ...] = ()
+    """Dragan legibility from each viewpoint planned for, in their order."""
 
 
 _SHOULDER = np.array([0.0, 0.0, 0.267])
@@ -119,26 +129,60 @@ def _resample(geo: NDArray, arc: NDArray, target: NDArray) -> NDArray[np.float64
     )
 
 
+def _normals(
+    start: NDArray, goal: NDArray, distractor: NDArray, views: Sequence[Viewpoint]
+) -> NDArray[np.float64]:
+    """Candidate bump directions, (M, 3): each observer's own and, for several observers,
+    blends of each pair (a bump up and sideways reads to the side and the top observer)."""
+    own = [_bump_normal(start, goal, distractor, v) for v in views]
+    blends = []
+    for i in range(len(own)):
+        for j in range(i + 1, len(own)):
+            for w in _BLENDS:
+                n = w * own[i] + (1.0 - w) * own[j]
+                norm = float(np.linalg.norm(n))
+                if norm > 1e-6:
+                    blends.append(n / norm)
+    return np.stack(own + blends)
+
+
+_BLENDS = (0.25, 0.5, 0.75)
+
+
 def plan_legible_path(
     start: ArrayLike,
     goal: ArrayLike,
     distractor: ArrayLike,
-    viewpoint: Viewpoint,
+    viewpoint: Viewpoint | Sequence[Viewpoint],
     control_hz: float = 30.0,
     cfg: PlannerConfig | None = None,
 ) -> LegiblePath:
-    """The most legible feasible candidate path from ``start`` to ``goal`` for ``viewpoint``."""
+    """The most legible feasible candidate path from ``start`` to ``goal`` for ``viewpoint``.
+
+    Given several viewpoints (observers watching together), the path is the one whose
+    legibility combined over them (``cfg.combine``: their mean or their minimum) is best,
+    among bumps in each observer's image plane and blends of them; it keeps clear of the
+    distractor in every observer's projection where it can.
+    """
     cfg = cfg or PlannerConfig()
+    views = [viewpoint] if isinstance(viewpoint, Viewpoint) else list(viewpoint)
+    if not views:
+        raise ValueError("plan_legible_path needs at least one viewpoint")
+    if cfg.combine not in ("mean", "min"):
+        raise ValueError(f"PlannerConfig.combine {cfg.combine!r}: use 'mean' or 'min'")
     start, goal, distractor = (np.asarray(p, dtype=float) for p in (start, goal, distractor))
-    normal = _bump_normal(start, goal, distractor, viewpoint)
+    normals = _normals(start, goal, distractor, views)
     amps = np.asarray(cfg.amplitudes, dtype=float)
     skews = np.asarray(cfg.skews, dtype=float)
     A, K = (m.reshape(-1) for m in np.meshgrid(amps, skews, indexing="ij"))
+    # Every (amplitude, skew) for each bump direction; one direction for one observer.
+    N = np.repeat(normals, len(A), axis=0)
+    A, K = np.tile(A, len(normals)), np.tile(K, len(normals))
 
     # Dense geometric samples of every candidate: (C, S, 3).
     s = np.linspace(0.0, 1.0, 241)
     bump = np.sin(np.pi * s[None, :] ** K[:, None])
-    geo = start + s[None, :, None] * (goal - start) + (A[:, None] * bump)[..., None] * normal
+    geo = start + s[None, :, None] * (goal - start) + (A[:, None] * bump)[..., None] * N[:, None]
     seg = np.linalg.norm(np.diff(geo, axis=1), axis=2)
     arc = np.concatenate([np.zeros((len(A), 1)), np.cumsum(seg, axis=1)], axis=1)
     length = arc[:, -1]
@@ -149,7 +193,8 @@ def plan_legible_path(
     timed = _resample(geo, arc, grid[None, :] * length[:, None])
 
     goals = np.stack([goal, distractor])
-    legibility = np.asarray(dragan_legibility(timed, goals, viewpoint, beta=cfg.beta))
+    each = np.stack([np.asarray(dragan_legibility(timed, goals, v, beta=cfg.beta)) for v in views])
+    legibility = each.mean(axis=0) if cfg.combine == "mean" else each.min(axis=0)
 
     # Constraints.
     z = geo[..., 2]
@@ -157,13 +202,16 @@ def plan_legible_path(
     too_low = ((z < cfg.min_height) & ~near_goal).any(axis=1)
     too_high = (z > cfg.max_height).any(axis=1)
     too_far = (np.linalg.norm(geo - _SHOULDER, axis=2) > cfg.max_reach).any(axis=1)
-    proj = viewpoint.project(geo)
-    clearance = np.linalg.norm(proj - viewpoint.project(distractor), axis=2).min(axis=1)
+    clearance = np.min(
+        [np.linalg.norm(v.project(geo) - v.project(distractor), axis=2).min(axis=1) for v in views],
+        axis=0,
+    )
     feasible = ~(too_low | too_high | too_far)
     if not feasible.any():
         raise ValueError(
             f"no feasible legible path from {start.round(3).tolist()} to {goal.round(3).tolist()}"
-            f" for viewpoint {viewpoint}: every candidate leaves the height or reach limits"
+            f" for viewpoint {', '.join(map(str, views))}: every candidate leaves the height or "
+            "reach limits"
         )
     clear = feasible & (clearance >= cfg.clearance)
     pool = clear if clear.any() else feasible  # keep clear of the distractor where reachable
@@ -180,7 +228,8 @@ def plan_legible_path(
         dt=1.0 / control_hz,
         amplitude=float(A[best]),
         skew=float(K[best]),
-        normal=normal,
+        normal=N[best],
         legibility=float(legibility[best]),
         clearance=float(clearance[best]),
+        legibility_per_view=tuple(float(v) for v in each[:, best]),
     )

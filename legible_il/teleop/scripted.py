@@ -7,6 +7,7 @@ IK as the browser panel (:mod:`legible_il.teleop.ik`), one target per control pe
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -18,6 +19,7 @@ from numpy.typing import ArrayLike
 
 from legible_il.robots.xarm6 import JOINT_NAMES
 from legible_il.task.sampling import Scene
+from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.planner import LegiblePath, PlannerConfig, plan_legible_path
 
@@ -86,8 +88,12 @@ class ScriptedDemonstrator(Teleoperator):
             raise DeviceNotConnectedError(f"{self} is not connected")
         self._ik = None
 
-    def start(self, scene: Scene, qpos: ArrayLike) -> LegiblePath:
-        """Plan the legible reach for ``scene`` from the arm's joints ``qpos``."""
+    def start(
+        self, scene: Scene, qpos: ArrayLike, observers: Sequence[Viewpoint] | None = None
+    ) -> LegiblePath:
+        """Plan the legible reach for ``scene`` from the arm's joints ``qpos``: for the scene's
+        viewpoint, or for ``observers`` watching together (their mean legibility, or their
+        minimum with ``PlannerConfig(combine="min")``)."""
         if self._ik is None:
             raise DeviceNotConnectedError(f"{self} is not connected; call connect() first")
         self._ik.reset(qpos)
@@ -95,7 +101,7 @@ class ScriptedDemonstrator(Teleoperator):
             self._ik.ee_pos,
             scene.goal,
             scene.distractor,
-            scene.viewpoint,
+            list(observers) if observers else scene.viewpoint,
             self.config.control_hz,
             self.config.planner,
         )
