@@ -16,6 +16,7 @@ arrival plus 0.5 s, :mod:`legible_il.eval.clip`) watched by the automatic observ
 from __future__ import annotations
 
 import json
+import math
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -25,6 +26,7 @@ import numpy as np
 
 from legible_il.errors import UserError
 from legible_il.eval.results import EpisodeScore, Run, summarise, write_runs
+from legible_il.task.viewregion import DEFAULT_REGION
 
 __all__ = ["EvalConfig", "evaluate"]
 
@@ -57,6 +59,25 @@ class EvalConfig:
     """Time limit of a rollout, s."""
     batch: int = 16
     """Policy rollouts run in lockstep with one batched forward pass per step."""
+    viewpoint_grid: tuple[float, float] | None = None
+    """AZ_STEP EL_STEP: evaluate on a grid of views over --view-region instead of --viewpoints,
+    each on its own held-out scenes, and write viewmap.png and one row per grid view in
+    eval.json (`grid`), a policy beside the demonstrator on the same scenes."""
+    view_region: str = DEFAULT_REGION
+    """The grid's region, AZMIN:AZMAX,ELMIN:ELMAX in degrees (default: every observer above
+    the table)."""
+    reference: Path | None = None
+    """With --viewpoint-grid and --policy: the output folder of an earlier
+    `eval --demonstrator --viewpoint-grid` with the same grid, seed and episodes, read instead
+    of running the demonstrator on the same scenes again."""
+    hold_out_radius: float = 10.0
+    """A grid view at least this many degrees from every view the policy was trained on
+    counts as held out (the generalisation summary pools those)."""
+    observer_sets: tuple[str, ...] = ()
+    """Observers watching together, each VIEW+VIEW (for example top+side): on scenes ambiguous
+    for every view of a set, the motion made for the set (the demonstrator plans for it; a
+    policy conditioned on observer sets is told it) is scored by each observer, beside the
+    motion made for each observer alone on the same scenes (eval.json `observer_sets`)."""
     observer: Path | None = None
     """JSON file of the automatic observer's parameters (beta, threshold, reaction_time),
     as ``legible-il study fit`` writes; default: the built-in observer."""
@@ -152,7 +173,9 @@ def _load_policy(path: str) -> Any:
         "observation.distractor": 3,
         "observation.viewpoint": 3,
     }
+    expected_optional = {"observation.observers": 9}
     wrong = [k for k in INPUT_KEYS if k not in feats or int(feats[k].shape[0]) != expected[k]]
+    wrong += [k for k, n in expected_optional.items() if k in feats and int(feats[k].shape[0]) != n]
     if wrong:
         raise UserError(
             f"--policy {path}: its input features {wrong} do not match the simulation's "
@@ -162,18 +185,28 @@ def _load_policy(path: str) -> Any:
 
 
 def _rollout_policy(
-    cfg: EvalConfig, policy: Any, scenes: list[Any]
+    cfg: EvalConfig, policy: Any, scenes: list[Any], observers: tuple[Any, ...] | None = None
 ) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Batched lockstep rollouts: one policy forward pass per control step for all."""
+    """Batched lockstep rollouts: one policy forward pass per control step for all.
+
+    ``observers``: the set a policy trained on observer sets is told (default: each scene's
+    viewpoint alone); a policy that reads one viewpoint cannot be told a set."""
     import torch
 
     from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
     from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
-    from legible_il.policies.rollout import clip_command, policy_actuation
+    from legible_il.policies.rollout import clip_command, policy_actuation, reads_observers
     from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 
     # Joint targets for BC, torques for SAC: the robot takes what the policy outputs.
     actuation = policy_actuation(policy)
+    with_sets = reads_observers(policy)
+    if observers is not None and len(observers) > 1 and not with_sets:
+        raise UserError(
+            f"--observer-sets: --policy {cfg.policy} reads one viewpoint; train it on a "
+            "dataset recorded for observer sets (generate --viewpoints top+side ...) to tell "
+            "it a set, or evaluate the set with --demonstrator"
+        )
     paths: list[tuple[np.ndarray, np.ndarray]] = []
     for first in range(0, len(scenes), cfg.batch):
         chunk = scenes[first : first + cfg.batch]
@@ -181,7 +214,13 @@ def _rollout_policy(
         for robot in robots:
             robot.connect()
         infos = [
-            EpisodeInfo(s.viewpoint, as_point(s.goal), as_point(s.distractor), Source.POLICY)
+            EpisodeInfo(
+                s.viewpoint,
+                as_point(s.goal),
+                as_point(s.distractor),
+                Source.POLICY,
+                observers=tuple(observers or (s.viewpoint,)) if with_sets else (),
+            )
             for s in chunk
         ]
         for robot, scene in zip(robots, chunk, strict=True):
@@ -220,10 +259,13 @@ def _rollout_policy(
     return paths
 
 
-def _rollout_demonstrator(scenes: list[Any]) -> list[tuple[np.ndarray, np.ndarray]]:
+def _rollout_demonstrator(
+    scenes: list[Any], observers: tuple[Any, ...] | None = None
+) -> list[tuple[np.ndarray, np.ndarray]]:
     # Its plan holds at the goal for HOLD_AFTER_ARRIVAL (ScriptedDemonstratorConfig.hold):
     # the clip is all recorded frames.
-    """The scripted demonstrator, noise-free, exactly as generate drives it."""
+    """The scripted demonstrator, noise-free, exactly as generate drives it (planning for
+    ``observers`` together, when given, instead of each scene's viewpoint)."""
     from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
     from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
 
@@ -236,7 +278,7 @@ def _rollout_demonstrator(scenes: list[Any]) -> list[tuple[np.ndarray, np.ndarra
         for scene in scenes:
             robot.set_scene(scene.goal, scene.distractor)
             robot.reset()
-            teleop.start(scene, robot.sim.qpos)
+            teleop.start(scene, robot.sim.qpos, observers)
             trace, joints = [robot.sim.ee_pos], [robot.sim.qpos]
             while not teleop.done:
                 robot.send_action(teleop.get_action())
@@ -310,6 +352,112 @@ def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
     return out
 
 
+def _grid_views(cfg: EvalConfig) -> list[Any]:
+    from legible_il.task.viewpoint import ViewpointError
+    from legible_il.task.viewregion import ViewRegion
+
+    if cfg.cross_view:
+        raise UserError(
+            "--viewpoint-grid with --cross-view: a grid view is watched from itself; evaluate "
+            "the cross-view ablation on a few --viewpoints instead"
+        )
+    if cfg.dataset:
+        raise UserError("--viewpoint-grid: give --policy or --demonstrator, not --dataset")
+    if cfg.reference is not None and not cfg.policy:
+        raise UserError("--reference: it is the demonstrator's map to compare a --policy with")
+    if not (cfg.hold_out_radius >= 0 and math.isfinite(cfg.hold_out_radius)):
+        raise UserError(f"--hold-out-radius {cfg.hold_out_radius}: it must be >= 0 degrees")
+    try:
+        assert cfg.viewpoint_grid is not None
+        return ViewRegion.parse(cfg.view_region).grid(*cfg.viewpoint_grid)
+    except ViewpointError as err:
+        raise UserError(f"--viewpoint-grid / --view-region: {err}") from None
+
+
+def _read_reference(cfg: EvalConfig, views: list[Any]) -> list[dict[str, Any]]:
+    """The demonstrator's conditions from an earlier grid evaluation on the same scenes."""
+    assert cfg.reference is not None
+    path = cfg.reference / "eval.json" if cfg.reference.is_dir() else cfg.reference
+    try:
+        ref = json.loads(path.read_text())
+    except (OSError, ValueError) as err:
+        raise UserError(f"--reference {cfg.reference}: cannot read {path} ({err})") from None
+    problems = []
+    if ref.get("source", {}).get("kind") != "demonstrator":
+        problems.append(f"its source is {ref.get('source')}, not the demonstrator")
+    for key, mine in (("seed", cfg.seed), ("episodes_per_condition", cfg.episodes)):
+        if ref.get(key) != mine:
+            problems.append(f"{key} {ref.get(key)} (this evaluation: {mine})")
+    if [c["query_viewpoint"] for c in ref.get("conditions", [])] != [str(v) for v in views]:
+        problems.append("its views are not this grid's")
+    if problems:
+        raise UserError(
+            f"--reference {path}: not the same scenes: {'; '.join(problems)}; run "
+            "`eval --demonstrator` with the same --viewpoint-grid, --view-region, --seed and "
+            "--episodes, or leave --reference out"
+        )
+    return ref["conditions"]
+
+
+def _conditions(scores: list[EpisodeScore], views: list[Any], cross: bool) -> list[dict]:
+    conditions = []
+    for q in views:
+        for o in views if cross else [q]:
+            group = [s for s in scores if s.query == str(q) and s.observer == str(o)]
+            if group:
+                conditions.append(summarise(group, str(q), str(o)))
+    return conditions
+
+
+def _observer_sets(cfg: EvalConfig) -> list[tuple[str, tuple[Any, ...]]]:
+    from legible_il.task.observers import parse_observer_set, set_label
+    from legible_il.task.viewpoint import ViewpointError
+
+    if cfg.observer_sets and cfg.dataset:
+        raise UserError("--observer-sets: give --policy or --demonstrator, not --dataset")
+    out = []
+    for text in cfg.observer_sets:
+        try:
+            views = parse_observer_set(text)
+        except ViewpointError as err:
+            raise UserError(f"--observer-sets: {err}") from None
+        if len(views) < 2:
+            raise UserError(f"--observer-sets {text}: a set needs two observers, e.g. top+side")
+        out.append((set_label(views), views))
+    return out
+
+
+def _evaluate_sets(
+    cfg: EvalConfig, sets: list[tuple[str, tuple[Any, ...]]], policy: Any, observer: Any
+) -> list[dict[str, Any]]:
+    """Each set's motion and each member's own motion on the same scenes, scored by all."""
+    from dataclasses import replace as with_
+
+    from legible_il.eval.multi import score_observers, set_rows
+    from legible_il.robots.sim import XArm6SimConfig
+
+    dt = 1.0 / XArm6SimConfig().control_hz
+    rows = []
+    for label, views in sets:
+        scenes = _scenes(with_(cfg, cross_view=True), views[0], list(views), cfg.episodes)
+
+        def produce(for_views: tuple[Any, ...], scenes: list[Any], views: tuple[Any, ...]) -> list:
+            told = [with_(s, viewpoint=for_views[0]) for s in scenes]
+            if policy is not None:
+                paths = _rollout_policy(cfg, policy, told, observers=for_views)
+            else:
+                paths = _rollout_demonstrator(told, for_views if len(for_views) > 1 else None)
+            return [
+                score_observers(p, s.goal, s.distractor, views, dt, observer)
+                for (p, _), s in zip(paths, scenes, strict=True)
+            ]
+
+        joint = produce(views, scenes, views)
+        alone = {str(v): produce((v,), scenes, views) for v in views}
+        rows.append(set_rows(label, views, joint, alone))
+    return rows
+
+
 def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     """Run the evaluation; write ``cfg.output``; return the eval.json content."""
     from tqdm import tqdm
@@ -327,12 +475,21 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         raise UserError(f"--viewpoints: {err}") from None
     if not views:
         raise UserError("--viewpoints: give at least one viewpoint")
+    if cfg.viewpoint_grid is not None:
+        views = _grid_views(cfg)
+    elif cfg.reference is not None:
+        raise UserError("--reference: it compares a --viewpoint-grid evaluation; add one")
     from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
     from legible_il.eval.observer import load_observer
 
+    sets = _observer_sets(cfg)
     observer = load_observer(cfg.observer)
+    grid = cfg.viewpoint_grid is not None
+    reference = _read_reference(cfg, views) if cfg.reference is not None else None
+    reference_runs: list[Run] = []
     t0 = time.perf_counter()
     scores: list[EpisodeScore] = []
+    policy = None
     if cfg.dataset:
         episodes = _dataset_episodes(cfg, views)
         if not episodes:
@@ -350,6 +507,8 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
 
         dt = 1.0 / XArm6SimConfig().control_hz
         runs = []
+        # On a grid a policy is compared with the demonstrator on the very same scenes.
+        inline_reference = policy is not None and grid and cfg.reference is None
         bar = tqdm(views, desc="rollouts", unit="viewpoint", disable=not cfg.progress)
         for query in bar:
             scenes = _scenes(cfg, query, views, cfg.episodes)
@@ -362,6 +521,11 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
                 Run(query, p, q, s.goal, s.distractor, dt=dt, origin=f"scene seed {s.seed}")
                 for (p, q), s in zip(paths, scenes, strict=True)
             ]
+            if inline_reference:
+                reference_runs += [
+                    Run(query, p, q, s.goal, s.distractor, dt=dt, origin=f"scene seed {s.seed}")
+                    for (p, q), s in zip(_rollout_demonstrator(scenes), scenes, strict=True)
+                ]
         source = (
             {"kind": "policy", "path": cfg.policy}
             if policy is not None
@@ -371,14 +535,12 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         for watched_from in views if cfg.cross_view else [run.query]:
             scores.append(_score_run(run, watched_from, observer))
 
-    conditions = []
-    for q in views:
-        for o in views if cfg.cross_view else [q]:
-            group = [s for s in scores if s.query == str(q) and s.observer == str(o)]
-            if not group:
-                continue
-            conditions.append(summarise(group, str(q), str(o)))
-    result = {
+    conditions = _conditions(scores, views, cfg.cross_view)
+    if reference_runs:
+        reference = _conditions(
+            [_score_run(r, r.query, observer) for r in reference_runs], views, False
+        )
+    result: dict[str, Any] = {
         "source": source,
         "episodes_per_condition": cfg.episodes,
         "seed": cfg.seed,
@@ -387,8 +549,31 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         "observer": observer.to_dict(),
         "clip": {"arrival_radius_m": ARRIVAL_RADIUS, "hold_after_arrival_s": HOLD_AFTER_ARRIVAL},
         "conditions": conditions,
-        "seconds": round(time.perf_counter() - t0, 2),
     }
+    training = None
+    if grid:
+        from legible_il.eval.viewmap import generalisation, grid_rows, training_views
+
+        assert cfg.viewpoint_grid is not None
+        training = training_views(cfg.policy) if cfg.policy else None
+        rows = grid_rows(views, conditions, reference, training, cfg.hold_out_radius)
+        result["grid"] = {
+            "az_step": cfg.viewpoint_grid[0],
+            "el_step": cfg.viewpoint_grid[1],
+            "view_region": cfg.view_region,
+            "hold_out_radius": cfg.hold_out_radius,
+            "training_views": training.description if training is not None else None,
+            "reference": (
+                None
+                if reference is None
+                else {"kind": "demonstrator", "from": str(cfg.reference or "the same run")}
+            ),
+            "views": rows,
+        }
+        result["generalisation"] = generalisation(rows)
+    if sets:
+        result["observer_sets"] = _evaluate_sets(cfg, sets, policy, observer)
+    result["seconds"] = round(time.perf_counter() - t0, 2)
     cfg.output.mkdir(parents=True, exist_ok=True)
     (cfg.output / "eval.json").write_text(json.dumps(result, indent=2, allow_nan=False))
     from legible_il.eval.report import write_plots, write_report
@@ -396,6 +581,10 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     write_runs(runs, scores, cfg.output / "runs.jsonl")
     write_report(result, cfg.output / "report.md")
     write_plots(scores, conditions, cfg.output, threshold=observer.threshold)
+    if grid:
+        from legible_il.eval.viewmap import write_viewmap
+
+        write_viewmap(result, cfg.output / "viewmap.png", training)
     if cfg.video:
         from legible_il.eval.report import write_videos
 

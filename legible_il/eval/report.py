@@ -99,8 +99,85 @@ def write_report(result: dict[str, Any], path: Path) -> None:
                 f"| {d['query']} | {d['observer']} | {d['success_rate']:.0%} | "
                 f"{d['matched']:.3f} | {d['mismatched']:.3f} | {drop} |"
             )
-    lines += ["", "Plots: paths.png, posterior.png, scores.png."]
+    if "grid" in result:
+        lines += _grid_lines(result)
+    plots = "paths.png, posterior.png, scores.png" + (", viewmap.png" if "grid" in result else "")
+    lines += ["", f"Plots: {plots}."]
     path.write_text("\n".join(lines) + "\n")
+
+
+def _num(value: float | None, fmt: str = ".3f") -> str:
+    return "n/a" if value is None else format(value, fmt)
+
+
+def _grid_lines(result: dict[str, Any]) -> list[str]:
+    """The legibility map as a table, and the generalisation summary over held-out views."""
+    grid = result["grid"]
+    rows = grid["views"]
+    has_ref = any("reference" in r for r in rows)
+    known = grid["training_views"] is not None
+    lines = [
+        "",
+        f"## Legibility map ({grid['az_step']:g} x {grid['el_step']:g} degree grid over "
+        f"{grid['view_region']})",
+        "",
+        "Each view told and watched from itself, on its own held-out scenes. "
+        + (
+            f"Training views: {grid['training_views']}; a view within "
+            f"{grid['hold_out_radius']:g} degrees of one is 'trained', else held out."
+            if known
+            else "The training views are unknown (no train_summary.json or "
+            "train_config.json beside the policy)."
+        ),
+        "",
+    ]
+    head = "| view | success | observer score, arrived |"
+    rule = "| --- | --- | --- |"
+    if has_ref:
+        head += " demonstrator's score | relative |"
+        rule += " --- | --- |"
+    if known:
+        head += " nearest training view (deg) | held out |"
+        rule += " --- | --- |"
+    lines += [head, rule]
+    for r in rows:
+        score = _fmt(r["observer_score_arrived"])
+        line = f"| {r['viewpoint']} | {r['success_rate']:.0%} | {score} |"
+        if has_ref:
+            ref = r.get("reference") or {}
+            line += (
+                f" {_fmt(ref['observer_score_arrived']) if ref else 'n/a'} | "
+                f"{_num(r.get('relative_score'), '.0%')} |"
+            )
+        if known:
+            line += f" {r['nearest_training_view_deg']:.1f} | {'no' if r['trained'] else 'yes'} |"
+        lines.append(line)
+    summary = result.get("generalisation") or {}
+    names = {"held_out": "held-out views", "trained": "trained views", "all": "every view"}
+    entries = [(names[k], summary[k]) for k in names if k in summary]
+    if entries:
+        t = summary["targets"]
+        lines += [
+            "",
+            f"Pooled over episodes (targets on held-out views: success >= "
+            f"{t['success_rate']:.0%}, arrived score >= {t['relative_score']:.0%} of the "
+            "demonstrator's on the same scenes):",
+            "",
+            "| views | n views | success | worst view's success | observer score, arrived | "
+            "demonstrator's | relative | worst view's relative | views missing a bar |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        ]
+        for name, e in entries:
+            ref = e.get("reference") or {}
+            lines.append(
+                f"| {name} | {e['views']} | {_num(e['success_rate'], '.1%')} | "
+                f"{e['worst_success_rate']:.0%} | {_num(e['observer_score_arrived'])} | "
+                f"{_num(ref.get('observer_score_arrived'))} | "
+                f"{_num(e.get('relative_score'), '.1%')} | "
+                f"{_num(e.get('worst_relative_score'), '.0%')} | "
+                f"{', '.join(e['missing_the_bar']) or 'none'} |"
+            )
+    return lines
 
 
 def write_plots(

@@ -92,6 +92,31 @@ def _plot(log: list[dict[str, Any]], path: Path) -> None:
     plt.close(fig)
 
 
+def _optional_features(root: Path, optional: tuple[str, ...]) -> tuple[str, ...]:
+    """The optional policy inputs the dataset at ``root`` records (from its info.json)."""
+    try:
+        feats = json.loads((root / "meta" / "info.json").read_text()).get("features", {})
+    except (OSError, ValueError):
+        return ()  # load_demonstrations names the problem
+    return tuple(k for k in optional if k in feats)
+
+
+def _training_views(demos: Any) -> list[list[float]]:
+    """Every distinct (azimuth, elevation) of the dataset's episodes, degrees: what
+    ``eval --viewpoint-grid`` marks as seen in training (validation episodes included: a
+    view counts as shown if any episode of the dataset used it)."""
+    import numpy as np
+
+    from legible_il.task.viewpoint import Viewpoint
+
+    first = np.unique(demos.episode_index, return_index=True)[1].tolist()
+    pairs = [demos.columns["episode.viewpoint"][i] for i in first]
+    if "episode.observers" in demos.columns:  # both observers of an observer-set episode
+        pairs += [demos.columns["episode.observers"][i][j : j + 2] for i in first for j in (0, 2)]
+    seen = {(v.azimuth, v.elevation) for v in (Viewpoint.recorded(*p) for p in pairs)}
+    return [list(v) for v in sorted(seen)]
+
+
 def train(cfg: TrainConfig) -> dict[str, Any]:
     """Train; write the run to ``cfg.output``; return the final losses and paths."""
     _validate(cfg)
@@ -99,16 +124,27 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
     import torch
     from accelerate import Accelerator
     from accelerate.utils import set_seed
+    from lerobot.configs.types import FeatureType, PolicyFeature
     from torch.utils.data import DataLoader, TensorDataset
     from tqdm import tqdm
 
     from legible_il.hub.resolve import resolve_dataset
     from legible_il.policies.data import load_demonstrations
-    from legible_il.policies.mlp import INPUT_KEYS, LegibleMLPConfig, LegibleMLPPolicy
+    from legible_il.policies.mlp import (
+        INPUT_KEYS,
+        OPTIONAL_INPUT_KEYS,
+        LegibleMLPConfig,
+        LegibleMLPPolicy,
+        default_input_features,
+    )
 
-    keys = (*INPUT_KEYS, "action")
     root = resolve_dataset(cfg.dataset, progress=cfg.progress)
-    demos = load_demonstrations(root, keys)
+    # A dataset recorded for observer sets trains a policy that reads their encoding too.
+    optional = _optional_features(root, OPTIONAL_INPUT_KEYS)
+    input_keys = (*INPUT_KEYS, *optional)
+    keys = (*input_keys, "action")
+    episode_views = ("episode.viewpoint", *_optional_features(root, ("episode.observers",)))
+    demos = load_demonstrations(root, (*keys, *episode_views))
     episodes = demos.episodes
     if len(episodes) <= cfg.val_episodes:
         raise UserError(
@@ -129,7 +165,12 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
         torch.set_num_threads(1)
     set_seed(cfg.seed)
 
-    policy_cfg = LegibleMLPConfig(hidden=tuple(cfg.hidden), lr=cfg.lr, device="cpu")
+    features = default_input_features()
+    for k in optional:
+        features[k] = PolicyFeature(FeatureType.ENV, (demos.columns[k].shape[1],))
+    policy_cfg = LegibleMLPConfig(
+        hidden=tuple(cfg.hidden), lr=cfg.lr, device="cpu", input_features=features
+    )
     policy = LegibleMLPPolicy(policy_cfg)
     tensors = {k: torch.from_numpy(np.array(demos.columns[k])) for k in keys}
     # The dataset features are normalised with the dataset's stats; the relative positions
@@ -140,7 +181,7 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
     mean = torch.cat(
         [
             torch.as_tensor(
-                np.concatenate([demos.stats[k]["mean"].reshape(-1) for k in INPUT_KEYS]),
+                np.concatenate([demos.stats[k]["mean"].reshape(-1) for k in input_keys]),
                 dtype=torch.float32,
             ),
             derived[:, raw:].mean(0),
@@ -149,7 +190,7 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
     std = torch.cat(
         [
             torch.as_tensor(
-                np.concatenate([demos.stats[k]["std"].reshape(-1) for k in INPUT_KEYS]),
+                np.concatenate([demos.stats[k]["std"].reshape(-1) for k in input_keys]),
                 dtype=torch.float32,
             ),
             derived[:, raw:].std(0),
@@ -249,6 +290,7 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
             "config": {**asdict(cfg), "output": str(cfg.output)},
             "dataset": str(cfg.dataset),
             "dataset_path": str(root),
+            "training_views": _training_views(demos),
         }
         (cfg.output / "train_summary.json").write_text(json.dumps(summary, indent=2))
     accelerator.wait_for_everyone()
