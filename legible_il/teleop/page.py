@@ -24,9 +24,19 @@ from legible_il.eval.observer import DEFAULT_OBSERVER
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.viewpoint import Viewpoint
 
-__all__ = ["ArmControls", "Page", "PageActions", "ViewChoice", "build_page", "view_choice"]
+__all__ = [
+    "RANDOM_CHOICE",
+    "ArmControls",
+    "Page",
+    "PageActions",
+    "ViewChoice",
+    "build_page",
+    "view_choice",
+]
 
-ViewChoice = Literal["top", "side", "custom"]
+ViewChoice = Literal["top", "side", "custom", "random per episode"]
+RANDOM_CHOICE: ViewChoice = "random per episode"
+"""The dropdown entry that draws a fresh view for every episode (the sliders show it)."""
 Callback = Callable[[Any], None]
 
 
@@ -137,13 +147,14 @@ class Page:
     def driving(self) -> bool:
         return not self.start.disabled
 
-    def show_viewpoint(self, vp: Viewpoint) -> None:
-        """Put the viewpoint controls on ``vp`` (the callbacks ignore the server's own sets)."""
-        choice = view_choice(vp)
+    def show_viewpoint(self, vp: Viewpoint, random: bool = False) -> None:
+        """Put the viewpoint controls on ``vp`` (the callbacks ignore the server's own sets);
+        ``random``: on the random-per-episode entry, its sliders showing the view drawn."""
+        choice = RANDOM_CHOICE if random else view_choice(vp)
         self.azimuth.value = vp.azimuth
         self.elevation.value = vp.elevation
         self.view.value = choice
-        self.azimuth.visible = self.elevation.visible = choice == "custom"
+        self.azimuth.visible = self.elevation.visible = choice in ("custom", RANDOM_CHOICE)
 
     def show_objects(self, goal: NDArray[np.float64], distractor: NDArray[np.float64]) -> None:
         self.goal_xy.value = (round(float(goal[0]), 4), round(float(goal[1]), 4))
@@ -187,7 +198,9 @@ def build_page(
     with gui.add_folder("Observer"):
         choice = view_choice(viewpoint)
         custom = choice == "custom"
-        view = gui.add_dropdown("Viewpoint", ("top", "side", "custom"), initial_value=choice)
+        view = gui.add_dropdown(
+            "Viewpoint", ("top", "side", "custom", RANDOM_CHOICE), initial_value=choice
+        )
         azimuth = gui.add_slider("Azimuth", -180.0, 180.0, 1.0, viewpoint.azimuth, visible=custom)
         elevation = gui.add_slider("Elevation", 0.0, 90.0, 1.0, viewpoint.elevation, visible=custom)
         look = gui.add_button("Look from the observer")

@@ -56,9 +56,10 @@ from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.viewregion import ViewRegion
 from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.mirror import SceneMirror
-from legible_il.teleop.page import Page, build_page
+from legible_il.teleop.page import RANDOM_CHOICE, Page, build_page
 from legible_il.teleop.panel import RecordConfig
 from legible_il.teleop.safety_panel import RealArm, make_robot
 
@@ -207,6 +208,8 @@ class Panel:
         self._jog_q: NDArray[np.float64] | None = None
         self._scene_index = 0
         self._started = False
+        self.random_views = False
+        """Draw a fresh observer view (and a scene for it) for every episode."""
 
     # -- life cycle ------------------------------------------------------------------------
 
@@ -588,15 +591,27 @@ class Panel:
         if self.recorder.recording:
             self._say("the viewpoint is fixed while recording: save or discard first")
         else:
+            self.random_views = False
             self.viewpoint = viewpoint
             self._say(f"observer: {viewpoint}")
+        self._show_viewpoint()
+
+    def set_random_views(self) -> None:
+        """From now on a fresh view per episode, uniform over every observer above the table
+        (drawn with each new scene: now, after each save and on New scene)."""
+        if self.recorder.recording:
+            self._say("the viewpoint is fixed while recording: save or discard first")
+        else:
+            self.random_views = True
+            self._new_scene()
+            self._say(f"a random observer per episode; this one: {self.viewpoint}")
         self._show_viewpoint()
 
     def _show_viewpoint(self) -> None:
         """Put every page's viewpoint controls on the panel's viewpoint (after a change, or
         a refused one)."""
         for page in self._each_page():
-            page.show_viewpoint(self.viewpoint)
+            page.show_viewpoint(self.viewpoint, self.random_views)
 
     def new_scene(self) -> None:
         """A new random scene, ambiguous for the current viewpoint."""
@@ -608,6 +623,10 @@ class Panel:
 
     def _new_scene(self) -> None:
         seq = np.random.SeedSequence([self.cfg.seed, self._scene_index])
+        if self.random_views:  # the view from its own stream of the same (seed, index)
+            view_seq = np.random.SeedSequence([self.cfg.seed, self._scene_index, 21])
+            self.viewpoint = ViewRegion().sample(np.random.default_rng(view_seq))
+            self._show_viewpoint()
         self._scene_index += 1
         self.scene_seed = int(seq.generate_state(1, dtype=np.uint32)[0])
         scene = sample_scene(self.task, self.viewpoint, self.scene_seed)
@@ -691,7 +710,7 @@ class Panel:
             self._pages[client.client_id] = page
             # The driver may have left meanwhile and handed over to this tab.
             page.set_driving(self.driver == client.client_id)
-        page.show_viewpoint(self.viewpoint)  # it may have changed meanwhile
+        page.show_viewpoint(self.viewpoint, self.random_views)  # it may have changed meanwhile
         if page.driving:
             client.add_notification(
                 "You drive the robot", "Other tabs can watch but not drive.", auto_close_seconds=5
@@ -837,6 +856,9 @@ class Panel:
                 self.submit(self._show_viewpoint)
                 return
             choice = page.view.value
+            if choice == RANDOM_CHOICE:  # the sliders only show the view drawn
+                self.submit(self._show_viewpoint if self.random_views else self.set_random_views)
+                return
             custom = choice == "custom"
             page.azimuth.visible = page.elevation.visible = custom
             if choice == "top":
