@@ -40,6 +40,20 @@ def test_observation_layout_and_viewpoint_sampling():
     assert seen == {"top", "side"}
 
 
+def test_random_views_come_from_the_view_region_and_follow_the_seed():
+    env = LegibleReachEnv(viewpoints=["random"], view_region="-120:-60,20:70")
+    views = []
+    for seed in range(6):
+        obs, info = env.reset(seed=seed)
+        vp = Viewpoint.parse(info["viewpoint"])
+        assert -120 <= vp.azimuth <= -60 and 20 <= vp.elevation <= 70
+        np.testing.assert_allclose(obs[21:24], vp.encoding(), atol=1e-6)
+        views.append(info["viewpoint"])
+    assert len(set(views)) == 6
+    assert env.reset(seed=2)[1]["viewpoint"] == views[2]
+    env.close()
+
+
 def test_reward_is_eq_1_in_the_episode_projection():
     env = LegibleReachEnv(actuation="torque", viewpoints=["-30,40"])
     env.reset(seed=3)

@@ -145,3 +145,53 @@ def test_generate_cli_error_has_no_traceback(tmp_path):
     )
     assert out.returncode == 2
     assert "not a LeRobot dataset" in out.stderr and "Traceback" not in out.stderr
+
+
+def _episode_views(root) -> list[tuple[float, float]]:
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(
+        sorted((root / "data").glob("*/*.parquet")), columns=["episode_index", "episode.viewpoint"]
+    )
+    first: dict[int, tuple[float, float]] = {}
+    for e, (az, el) in zip(
+        table["episode_index"].to_pylist(), table["episode.viewpoint"].to_pylist(), strict=True
+    ):
+        first.setdefault(e, (round(az, 4), round(el, 4)))
+    return [first[e] for e in sorted(first)]
+
+
+def test_random_views_resume_the_same_sequence(tmp_path):
+    from legible_il.task.viewpoint import Viewpoint
+    from legible_il.task.viewregion import ViewRegion, nearest_angle
+
+    settings = {
+        "viewpoints": ("random", "side"),
+        "view_region": "-180:180,10:80",
+        "hold_out_grid": (90.0, 35.0),
+        "seed": 4,
+        "video": False,
+        "progress": False,
+    }
+    whole = tmp_path / "whole"
+    generate(GenerateConfig(dataset=whole, episodes=5, **settings))
+    parts = tmp_path / "parts"
+    generate(GenerateConfig(dataset=parts, episodes=2, **settings))
+    out = generate(GenerateConfig(dataset=parts, episodes=3, **settings))  # resumed
+    assert out["episodes_total"] == 5 and out["success_rate"] == 1.0
+    views = _episode_views(whole)
+    assert _episode_views(parts) == views
+    # Episodes 0, 2, 4 drew a view from the region; 1 and 3 are the side view, as asked.
+    assert views[1] == views[3] == (-90.0, 0.0)
+    drawn = [Viewpoint.recorded(*views[i]) for i in (0, 2, 4)]
+    assert len(set(drawn)) == 3
+    region = ViewRegion.parse("-180:180,10:80")
+    held = region.grid(90, 35)
+    for v in drawn:
+        assert region.contains(v) and nearest_angle(v, held) >= 10.0
+    # The same draws as episode_plan gives (what a resumed run recomputes).
+    plan = [
+        episode_plan(4, i, ["random", Viewpoint.side()], region.holding_out(held, 10.0))[0]
+        for i in range(5)
+    ]
+    assert [(v.azimuth, v.elevation) for v in plan] == views

@@ -172,6 +172,44 @@ def test_joint_jog_is_rate_limited_and_the_session_ends_after_its_episodes(
     assert info["total_episodes"] == 1
 
 
+def test_random_view_per_episode_draws_a_view_and_a_scene_for_it(tmp_path: Path) -> None:
+    from legible_il.task.sampling import is_ambiguous
+    from legible_il.task.viewpoint import Viewpoint
+    from legible_il.teleop.page import RANDOM_CHOICE
+    from legible_il.teleop.panel_app import Panel
+
+    panel = Panel(
+        RecordConfig(
+            dataset=tmp_path / "demos", port=_free_port(), video=False, width=32, height=24
+        )
+    )
+    panel.start()
+    try:
+        panel.submit(panel.set_random_views).result(10)
+        first = panel.viewpoint
+        assert panel.random_views and first != Viewpoint.top()
+        task = panel.task
+        assert is_ambiguous(
+            task.start, panel.sim.goal, panel.sim.distractor, first, task.ambiguity_radius
+        )
+        for page in panel._each_page():  # every tab shows the entry and the view drawn
+            assert page.view.value == RANDOM_CHOICE and page.azimuth.value == first.azimuth
+        panel.submit(panel.start_episode).result(10)
+        assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= 3, 20)
+        panel.submit(panel.save_episode).result(10)
+        second = panel.viewpoint  # drawn with the next scene
+        assert second != first and panel.random_views
+        panel.submit(lambda: panel.set_viewpoint(Viewpoint.side())).result(10)
+        assert not panel.random_views and panel.viewpoint == Viewpoint.side()
+    finally:
+        panel.stop()
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(sorted((tmp_path / "demos" / "data").glob("*/*.parquet")))
+    az, el = table["episode.viewpoint"].to_pylist()[0]
+    assert Viewpoint.recorded(az, el) == first
+
+
 def test_the_live_verdict_is_the_online_observers() -> None:
     """The panel shows the pause and guess of the observer eval uses, as they happen."""
     from legible_il.eval.episode import score_episode

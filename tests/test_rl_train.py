@@ -75,6 +75,8 @@ def test_update_schedule():
         ({"viewpoints": ()}, "at least one viewpoint"),
         ({"hidden": ()}, "--hidden"),
         ({"gamma": 1.5}, "--gamma"),
+        ({"viewpoints": ("random",), "view_region": "0:400,0:90"}, "--view-region"),
+        ({"viewpoints": ("random",), "hold_out_grid": (0.0, 30.0)}, "--hold-out-grid"),
     ],
 )
 def test_bad_input(tmp_path, change, message):

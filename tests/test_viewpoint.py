@@ -101,3 +101,37 @@ def test_named_views_are_recognised_by_direction():
     assert Viewpoint.parse("-90,90") == Viewpoint.top()
     assert Viewpoint.parse("-90,0").name == "side"
     assert Viewpoint(-45, 30).label == "az-45_el30"
+
+
+def _lipschitz(a: Viewpoint, b: Viewpoint) -> tuple[float, float]:
+    """(encoding distance, great-circle angle in radians) of two views."""
+    gap = float(np.linalg.norm(a.encoding() - b.encoding()))
+    cos = float(np.clip(np.dot(a.direction, b.direction), -1, 1))
+    return gap, float(np.arccos(cos))
+
+
+def test_encoding_is_continuous_across_the_azimuth_seam_and_at_the_top():
+    # Azimuth +-180 is one observer: the same encoding, and a step across the seam is a
+    # small step of the encoding, not a jump of 360 degrees.
+    for el in (0.0, 30.0, 75.0):
+        np.testing.assert_allclose(
+            Viewpoint(180, el).encoding(), Viewpoint(-180, el).encoding(), atol=1e-6
+        )
+        gap, angle = _lipschitz(Viewpoint(179.5, el), Viewpoint(-179.5, el))
+        assert gap <= angle + 1e-6 and angle < np.radians(1.01)
+    # At elevation 90 the azimuth stops mattering: every azimuth encodes the same, and just
+    # below it views of any azimuth are as close as their directions.
+    tops = np.stack([Viewpoint(az, 90).encoding() for az in np.linspace(-180, 180, 13)])
+    np.testing.assert_allclose(tops, np.broadcast_to(tops[0], tops.shape), atol=1e-6)
+    for az in (-180, -90, 0, 45, 170):
+        gap, angle = _lipschitz(Viewpoint(az, 89.5), Viewpoint(az + 180, 89.5))
+        assert gap <= angle + 1e-6 and angle <= np.radians(1.0) + 1e-9
+    # Everywhere: nearby views are close (the encoding is 1-Lipschitz in the view's angle).
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        az, el = rng.uniform(-180, 180), rng.uniform(0, 90)
+        near = Viewpoint(
+            (az + rng.normal(0, 2) + 180) % 360 - 180, min(90, abs(el + rng.normal(0, 2)))
+        )
+        gap, angle = _lipschitz(Viewpoint(az, el), near)
+        assert gap <= angle + 1e-6

@@ -210,15 +210,17 @@ def _wedges(rows: list[dict[str, Any]], az_step: float, el_step: float) -> list[
 
 def write_viewmap(
     result: dict[str, Any], path: Path, training: TrainingViews | None = None
-) -> None:
+) -> dict[str, int]:
     """viewmap.png: success and arrived observer score per grid view on polar maps (the top
     view at the centre, the horizon at the rim, azimuth 0 = +x up), the reference's score and
-    the ratio beside them; views within the hold-out radius of a training view outlined."""
+    the ratio beside them; views within the hold-out radius of a training view outlined.
+    Returns the cells drawn in each panel, by its title."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib import colormaps
+    from matplotlib.colors import Normalize
 
     grid = result["grid"]
     rows = grid["views"]
@@ -265,16 +267,20 @@ def write_viewmap(
         for (theta, width, r0, height), value, row in zip(wedges, values, rows, strict=True):
             colour = "lightgrey" if value is None else cmap((value - lo) / (hi - lo))
             trained = row.get("trained") is True
+            disc = r0 == 0.0 and width > 6  # the top view: no seam drawn across it
             ax.bar(
                 theta,
                 height,
                 width=width,
                 bottom=r0,
                 color=colour,
-                edgecolor="black" if trained else "white",
+                edgecolor="none" if disc else "black" if trained else "white",
                 linewidth=1.6 if trained else 0.5,
                 align="center",
             )
+            if disc and trained:
+                ring = np.linspace(0, 2 * math.pi, 90)
+                ax.plot(ring, np.full_like(ring, height), color="black", lw=1.6)
             percent = "rate" in title
             label = "n/a" if value is None else f"{value:.0%}" if percent else f"{value:.2f}"
             rc = r0 + height / 2 if width < 6 else 0.0
@@ -290,14 +296,18 @@ def write_viewmap(
                 zorder=5,
             )
         ax.set_ylim(0, rim)
-        ax.set_yticks([0, 30, 60, 90], ["90", "60", "30", "0"], fontsize=6)
+        ax.grid(False)
+        ax.set_yticks([])
+        for el in sorted({r["elevation"] for r in rows if r["elevation"] < 90}):
+            ax.text(math.radians(-135), 90 - el, f"{el:g}°", fontsize=6, color="dimgray")
         ax.set_xticks(
             np.radians([0, 90, 180, 270]),
-            ["az 0 (+x)", "az 90 (+y)", "az 180\n(behind the arm)", "az -90 (-y, side)"],
+            ["az 0 (+x)", "90\n(+y)", "180 (behind the arm)", "-90\n(-y: side)"],
             fontsize=7,
         )
+        ax.tick_params(axis="x", pad=10)
         ax.set_title(title, fontsize=10, pad=14)
-        sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(lo, hi))
+        sm = plt.cm.ScalarMappable(cmap=cmap, norm=Normalize(lo, hi))
         fig.colorbar(sm, ax=ax, shrink=0.6, pad=0.12, orientation="horizontal")
     src = result["source"]
     name = src.get("path") or src["kind"]
@@ -313,4 +323,6 @@ def write_viewmap(
     )
     fig.tight_layout()
     fig.savefig(path)
+    cells = {title: len(ax.patches) for ax, (title, *_) in zip(axes[0], panels, strict=True)}
     plt.close(fig)
+    return cells

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
@@ -141,9 +142,19 @@ class ViewRegion:
         offset = (view.azimuth - a0) % 360.0
         return offset <= (a1 - a0) + tolerance or offset >= 360.0 - tolerance
 
+    @cached_property
+    def _held_directions(self) -> NDArray[np.float64]:
+        return np.stack([v.direction for v in self.hold_out]) if self.hold_out else np.zeros((0, 3))
+
+    def _near_held_out(self, direction: NDArray[np.float64]) -> bool:
+        if not self.hold_out:
+            return False
+        cos = float((self._held_directions @ direction).max())
+        return cos > math.cos(math.radians(self.hold_out_radius))
+
     def held_out(self, view: Viewpoint) -> bool:
         """Whether ``view`` lies within ``hold_out_radius`` of a held-out view."""
-        return nearest_angle(view, self.hold_out) < self.hold_out_radius
+        return self._near_held_out(view.direction)
 
     def _wrap(self, az: float) -> float:
         """An azimuth in [-180, 180), the convention of every drawn and grid view."""
@@ -157,7 +168,7 @@ class ViewRegion:
             az = self._wrap(float(rng.uniform(a0, a1)))
             el = math.degrees(math.asin(min(1.0, float(rng.uniform(z0, z1)))))
             view = Viewpoint(round(az, _DRAW_DECIMALS), round(el, _DRAW_DECIMALS))
-            if not self.held_out(view):
+            if not self._near_held_out(view.direction):
                 return view
         raise ViewpointError(
             f"view region {self}: every draw fell within {self.hold_out_radius:g} degrees of a "
