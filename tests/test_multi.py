@@ -81,6 +81,8 @@ def test_eval_reports_what_each_observer_gives_up(tmp_path):
         assert entry["given_up"] == pytest.approx((alone - mine) / alone)
         assert set(entry["for_another_observer_alone"]) == {"top", "side"} - {name}
     assert row["min"]["mean"] <= row["mean"]["mean"]
+    report = (tmp_path / "ev" / "report.md").read_text()
+    assert "## Observers watching together" in report and "| top+side | 2 | 100% | side |" in report
 
 
 def test_a_policy_trained_on_observer_sets_is_told_one(trained_policy, tmp_path):

@@ -11,6 +11,11 @@ viewpoint evaluated, so a condition that does not match is not easy by accident.
 Every episode is scored by :func:`legible_il.eval.episode.score_episode`: its clip (start to
 arrival plus 0.5 s, :mod:`legible_il.eval.clip`) watched by the automatic observer
 (:mod:`legible_il.eval.observer`), whose parameters eval.json records.
+
+With ``viewpoint_grid`` the viewpoints are a grid over a view region, a policy runs beside
+the demonstrator on the same scenes, and :mod:`legible_il.eval.viewmap` adds the map; with
+``observer_sets`` each set's motion is scored by each of its observers
+(:mod:`legible_il.eval.multi`).
 """
 
 from __future__ import annotations

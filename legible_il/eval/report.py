@@ -101,6 +101,8 @@ def write_report(result: dict[str, Any], path: Path) -> None:
             )
     if "grid" in result:
         lines += _grid_lines(result)
+    if result.get("observer_sets"):
+        lines += _set_lines(result["observer_sets"])
     plots = "paths.png, posterior.png, scores.png" + (", viewmap.png" if "grid" in result else "")
     lines += ["", f"Plots: {plots}."]
     path.write_text("\n".join(lines) + "\n")
@@ -108,6 +110,33 @@ def write_report(result: dict[str, Any], path: Path) -> None:
 
 def _num(value: float | None, fmt: str = ".3f") -> str:
     return "n/a" if value is None else format(value, fmt)
+
+
+def _set_lines(sets: list[dict[str, Any]]) -> list[str]:
+    """Observers watching together: what each gives up to the set's motion."""
+    lines = [
+        "",
+        "## Observers watching together",
+        "",
+        "On scenes ambiguous for every observer of a set: each observer's score (arrived) of "
+        "the motion made for the whole set, of the motion made for that observer alone, and "
+        "of the motion made for the other observer alone; 'gives up' is the relative loss "
+        "against the motion made for that observer alone. Mean and min: of the set's "
+        "observers' scores, per episode.",
+        "",
+        "| observers | n | success | watched from | for the set | for it alone | for the other "
+        "alone | gives up | set's mean | set's min |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for row in sets:
+        for name, e in row["per_observer"].items():
+            other = ", ".join(_fmt(v) for v in e["for_another_observer_alone"].values())
+            lines.append(
+                f"| {row['observers']} | {row['n']} | {row['success_rate']:.0%} | {name} | "
+                f"{_fmt(e['for_the_set'])} | {_fmt(e['for_this_observer_alone'])} | {other} | "
+                f"{_num(e['given_up'], '.1%')} | {_fmt(row['mean'])} | {_fmt(row['min'])} |"
+            )
+    return lines
 
 
 def _grid_lines(result: dict[str, Any]) -> list[str]:

@@ -231,7 +231,7 @@ def write_viewmap(
         (
             "observer score (arrived)",
             [r["observer_score_arrived"]["mean"] for r in rows],
-            (0.0, 0.6),
+            (0.0, 0.7),
             "viridis",
         ),
     ]
@@ -240,7 +240,7 @@ def write_viewmap(
             (
                 "demonstrator's observer score",
                 [r["reference"]["observer_score_arrived"]["mean"] for r in rows],
-                (0.0, 0.6),
+                (0.0, 0.7),
                 "viridis",
             ),
             (
@@ -284,15 +284,24 @@ def write_viewmap(
             percent = "rate" in title
             label = "n/a" if value is None else f"{value:.0%}" if percent else f"{value:.2f}"
             rc = r0 + height / 2 if width < 6 else 0.0
-            ax.text(theta if width < 6 else 0.0, rc, label, ha="center", va="center", fontsize=6)
+            ax.text(
+                theta if width < 6 else 0.0,
+                rc,
+                label,
+                ha="center",
+                va="center",
+                fontsize=6.5,
+                zorder=6,
+                bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7},
+            )
         if training is not None and len(training.points) <= 600:
             pts = training.points
             ax.scatter(
                 [math.radians(p.azimuth) for p in pts],
                 [90.0 - p.elevation for p in pts],
-                s=4,
+                s=2,
                 c="black",
-                alpha=0.5,
+                alpha=0.35,
                 zorder=5,
             )
         ax.set_ylim(0, rim)
