@@ -100,3 +100,24 @@ def test_output_with_checkpoints_refused_without_resume_or_with_other_settings(t
     with pytest.raises(UserError, match="trained with shaping"):
         train(tiny(out, steps=600, shaping=ShapingFlags(reach3d=1, success_bonus=10, speed_cost=1)))
     assert train(tiny(out, steps=600))["resumed_from"] == 300
+
+
+def test_learning_curve_pools_random_views_by_elevation(tmp_path):
+    import numpy as np
+
+    from legible_il.rl.callbacks import EPISODE_FIELDS
+    from legible_il.rl.curve import plot_learning_curve
+
+    rng = np.random.default_rng(0)
+    path = tmp_path / "episodes.csv"
+    with path.open("w", newline="") as f:
+        writer = csv.DictWriter(f, EPISODE_FIELDS)
+        writer.writeheader()
+        for i in range(120):
+            view = "top" if i % 3 == 0 else f"{rng.uniform(-180, 180):.2f},{rng.uniform(0, 89):.2f}"
+            writer.writerow(
+                {"step": 100 * i, "viewpoint": view, "reward": -1.0, "length": 90, "success": i % 2}
+            )
+    final = plot_learning_curve(path, tmp_path / "curve.png")["final_success_rate"]
+    assert "top" in final and len(final) <= 4  # top, and at most three elevation bands
+    assert all(k == "top" or k.startswith("random, elevation") for k in final)

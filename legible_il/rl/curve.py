@@ -18,8 +18,35 @@ def _rolling(values: np.ndarray, window: int) -> np.ndarray:
     return np.convolve(values, kernel, "valid") / len(kernel)
 
 
+_BANDS = ((0.0, 30.0), (30.0, 60.0), (60.0, 90.0))
+
+
+def _pooled(by_view: dict[str, list[tuple[int, float, int]]]) -> dict[str, list]:
+    """Views drawn at random (each seen in a few episodes) pooled into elevation bands; a view
+    that recurs (a named one) keeps its own curve."""
+    from legible_il.task.viewpoint import Viewpoint, ViewpointError
+
+    total = sum(len(rows) for rows in by_view.values())
+    if len(by_view) <= 6:
+        return by_view
+    out: dict[str, list[tuple[int, float, int]]] = defaultdict(list)
+    for view, rows in by_view.items():
+        if len(rows) >= 0.05 * total:
+            out[view] += rows
+            continue
+        try:
+            el = Viewpoint.parse(view).elevation
+        except ViewpointError:
+            out["other"] += rows
+            continue
+        lo, hi = next(b for b in _BANDS if el <= b[1])
+        out[f"random, elevation {lo:g}-{hi:g}"] += rows
+    return {k: sorted(v) for k, v in out.items()}
+
+
 def plot_learning_curve(episodes_csv: Path, png: Path, window: int = 50) -> dict[str, Any]:
-    """Write ``png``; return the final success rate per viewpoint (last ``window`` episodes)."""
+    """Write ``png``; return the final success rate per viewpoint (last ``window`` episodes);
+    random views are pooled by elevation band."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -32,6 +59,7 @@ def plot_learning_curve(episodes_csv: Path, png: Path, window: int = 50) -> dict
                 by_view[row["viewpoint"]].append(
                     (int(row["step"]), float(row["reward"]), int(row["success"]))
                 )
+    by_view = _pooled(by_view)
     fig, (ax_s, ax_r) = plt.subplots(1, 2, figsize=(10, 3.6), dpi=120)
     final: dict[str, float] = {}
     for view, rows in sorted(by_view.items()):
