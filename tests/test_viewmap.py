@@ -42,8 +42,9 @@ def test_grid_eval_writes_a_map_with_one_cell_per_view(trained_policy, tmp_path)
     for row, ref in zip(rows, demo["conditions"], strict=True):
         assert row["reference"]["observer_score_arrived"] == ref["observer_score_arrived"]
         mine, theirs = row["observer_score_arrived"]["mean"], ref["observer_score_arrived"]["mean"]
-        if mine is not None:
+        if mine is not None:  # one scene a view: the ratio on the same scene
             assert row["relative_score"] == pytest.approx(mine / theirs)
+            assert row["paired"]["episodes"] == 1
     # Trained on top and side: only the top view of this grid is within 10 degrees of one.
     assert [r["trained"] for r in rows] == [False, False, False, False, True]
     assert rows[0]["nearest_training_view_deg"] == pytest.approx(90.0)
@@ -52,6 +53,7 @@ def test_grid_eval_writes_a_map_with_one_cell_per_view(trained_policy, tmp_path)
     assert "relative_score" in summary["held_out"]
     # The map: a PNG, and in each of its four panels one cell per grid view.
     assert (tmp_path / "bc" / "viewmap.png").stat().st_size > 20_000
+    assert len((tmp_path / "bc" / "reference_runs.jsonl").read_text().splitlines()) == 5
     cells = write_viewmap(result, tmp_path / "again.png", training_views(run))
     assert len(cells) == 4 and set(cells.values()) == {len(VIEWS)}
     assert set(write_viewmap(demo, tmp_path / "demo.png").values()) == {len(VIEWS)}

@@ -404,6 +404,26 @@ def _read_reference(cfg: EvalConfig, views: list[Any]) -> list[dict[str, Any]]:
     return ref["conditions"]
 
 
+def _reference_episodes(folder: Path) -> list[tuple[str, str, bool, float]]:
+    """(view, scene origin, arrived, score) of each episode of a saved reference map."""
+    from legible_il.eval.results import read_runs
+
+    path = folder / "runs.jsonl" if folder.is_dir() else folder.parent / "runs.jsonl"
+    try:
+        rows = read_runs(path)
+    except (OSError, ValueError, KeyError) as err:
+        raise UserError(f"--reference {folder}: cannot read {path} ({err})") from None
+    return [
+        (
+            r["query"],
+            r["origin"],
+            r["scores"][r["query"]]["success"],
+            r["scores"][r["query"]]["observer_score"],
+        )
+        for r in rows
+    ]
+
+
 def _conditions(scores: list[EpisodeScore], views: list[Any], cross: bool) -> list[dict]:
     conditions = []
     for q in views:
@@ -541,10 +561,17 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
             scores.append(_score_run(run, watched_from, observer))
 
     conditions = _conditions(scores, views, cfg.cross_view)
+    reference_episodes: list[tuple[str, str, bool, float]] = []
+    reference_scores: list[EpisodeScore] = []
     if reference_runs:
-        reference = _conditions(
-            [_score_run(r, r.query, observer) for r in reference_runs], views, False
-        )
+        reference_scores = [_score_run(r, r.query, observer) for r in reference_runs]
+        reference = _conditions(reference_scores, views, False)
+        reference_episodes = [
+            (str(r.query), r.origin, s.success, s.observer_score)
+            for r, s in zip(reference_runs, reference_scores, strict=True)
+        ]
+    elif cfg.reference is not None:
+        reference_episodes = _reference_episodes(cfg.reference)
     result: dict[str, Any] = {
         "source": source,
         "episodes_per_condition": cfg.episodes,
@@ -557,11 +584,23 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     }
     training = None
     if grid:
-        from legible_il.eval.viewmap import generalisation, grid_rows, training_views
+        from legible_il.eval.viewmap import (
+            generalisation,
+            grid_rows,
+            paired_scores,
+            training_views,
+        )
 
         assert cfg.viewpoint_grid is not None
         training = training_views(cfg.policy) if cfg.policy else None
-        rows = grid_rows(views, conditions, reference, training, cfg.hold_out_radius)
+        pairs = None
+        if reference is not None:  # grid runs are scored from their own view: 1 score a run
+            mine = [
+                (str(r.query), r.origin, s.success, s.observer_score)
+                for r, s in zip(runs, scores, strict=True)
+            ]
+            pairs = paired_scores(mine, reference_episodes)
+        rows = grid_rows(views, conditions, reference, training, cfg.hold_out_radius, pairs)
         result["grid"] = {
             "az_step": cfg.viewpoint_grid[0],
             "el_step": cfg.viewpoint_grid[1],
@@ -584,6 +623,8 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     from legible_il.eval.report import write_plots, write_report
 
     write_runs(runs, scores, cfg.output / "runs.jsonl")
+    if reference_runs:  # the demonstrator's episodes on the same scenes
+        write_runs(reference_runs, reference_scores, cfg.output / "reference_runs.jsonl")
     write_report(result, cfg.output / "report.md")
     write_plots(scores, conditions, cfg.output, threshold=observer.threshold)
     if grid:

@@ -98,15 +98,36 @@ def _arrived_total(c: dict[str, Any]) -> tuple[float, int]:
     return (0.0, 0) if mean is None or k == 0 else (mean * k, k)
 
 
+Episode = tuple[str, str, bool, float]
+"""(view, scene origin, arrived, observer score) of one scored episode."""
+
+
+def paired_scores(
+    mine: list[Episode], reference: list[Episode]
+) -> dict[str, list[tuple[float, float]]]:
+    """Per view, (source's score, reference's score) on each scene where both arrived: the
+    comparison on the same scenes (matched by view and scene seed)."""
+    ref = {(v, origin): score for v, origin, arrived, score in reference if arrived}
+    pairs: dict[str, list[tuple[float, float]]] = {}
+    for v, origin, arrived, score in mine:
+        pairs.setdefault(v, [])
+        if arrived and (v, origin) in ref:
+            pairs[v].append((score, ref[(v, origin)]))
+    return pairs
+
+
 def grid_rows(
     views: list[Viewpoint],
     conditions: list[dict[str, Any]],
     reference: list[dict[str, Any]] | None,
     trained: TrainingViews | None,
     hold_out_radius: float,
+    pairs: dict[str, list[tuple[float, float]]] | None = None,
 ) -> list[dict[str, Any]]:
-    """One row per grid view: the source's success and arrived score, the reference's on the
-    same scenes, their ratio, and how far the view is from the nearest training view."""
+    """One row per grid view: the source's success and arrived score, the reference's, their
+    ratio on the same scenes (``pairs``: the scenes where the source arrived; without them,
+    the ratio of the two arrived means), and how far the view is from the nearest training
+    view."""
     by = {c["query_viewpoint"]: c for c in conditions}
     ref = {c["query_viewpoint"]: c for c in reference or []}
     rows = []
@@ -134,6 +155,11 @@ def grid_rows(
                 if score["mean"] is not None and ref_score not in (None, 0)
                 else None
             )
+            if pairs is not None:
+                got = pairs.get(str(v), [])
+                mine, theirs = sum(p[0] for p in got), sum(p[1] for p in got)
+                row["paired"] = {"episodes": len(got), "score": mine, "reference_score": theirs}
+                row["relative_score"] = mine / theirs if theirs > 0 else None
         if trained is not None:
             nearest = trained.nearest(v)
             row["nearest_training_view_deg"] = round(nearest, 2)
@@ -174,6 +200,13 @@ def generalisation(rows: list[dict[str, Any]]) -> dict[str, Any]:
             entry["reference"] = ref
             a, b = mine["observer_score_arrived"], ref["observer_score_arrived"]
             entry["relative_score"] = a / b if a is not None and b else None
+            if all("paired" in r for r in group):  # on the scenes where the source arrived
+                k = sum(r["paired"]["episodes"] for r in group)
+                theirs = sum(r["paired"]["reference_score"] for r in group)
+                ref["observer_score_same_scenes"] = theirs / k if k else None
+                entry["relative_score"] = (
+                    sum(r["paired"]["score"] for r in group) / theirs if theirs > 0 else None
+                )
             ratios = [r["relative_score"] for r in group if r.get("relative_score") is not None]
             entry["worst_relative_score"] = min(ratios) if ratios else None
         entry["worst_success_rate"] = min(r["success_rate"] for r in group)
