@@ -115,13 +115,17 @@ def button(page: Page, label: str) -> Locator:
     return page.get_by_role("button", name=label, exact=True)
 
 
-def click(page: Page, label: str) -> None:
-    """A real mouse click on the button, once Playwright sees it visible, enabled, stable and
-    the element the mouse would hit. Never forced: for a second or so after a tab's controls
-    appear, viser's panel settles and moves them (a folder's top went from y=393 to y=74 px,
-    measured under load), and a forced click aimed before the move lands on a neighbour: the
-    CI flake of test_emergency_stop_from_the_browser, whose "Enable motion" click was lost."""
-    button(page, label).click(timeout=TIMEOUT * 1000)
+def click(page: Page, label: str, timeout: float = TIMEOUT) -> None:
+    """Click the button once it is enabled: a click event sent to the element itself, as
+    React receives a user's. Not a mouse click at coordinates: for a second or so after a
+    tab's controls appear viser's panel settles and moves them (a folder's top went from
+    y=393 to y=74 px under load), so a click aimed before the move landed on a neighbour (the
+    CI flake of the emergency-stop test); and Playwright's wait for a stable box needs two
+    animation frames alike, which a tab drawing WebGL in software on a loaded machine did not
+    give within 20 s (the gizmo-drag test's Start)."""
+    target = button(page, label)
+    expect(target).to_be_enabled(timeout=timeout * 1000)
+    target.dispatch_event("click")
 
 
 def drag_target(panel: Panel, position: Any, client_id: int | None, phase: str = "end") -> None:
@@ -438,8 +442,7 @@ def test_record_stopped_by_sigterm_finalises_and_exits_cleanly(
         page = launch().new_page(viewport={"width": 800, "height": 600})
         page.add_init_script(HIDE_CANVAS)
         page.goto(url, wait_until="commit")
-        click_when_ready = PAGE_TIMEOUT * 1000
-        button(page, "Start").click(timeout=click_when_ready)
+        click(page, "Start", timeout=PAGE_TIMEOUT)
         page.get_by_text("frames)").first.wait_for(timeout=TIMEOUT * 1000)  # recording
         click(page, "Save")
         page.get_by_text("episode 0 saved").first.wait_for(timeout=TIMEOUT * 1000)

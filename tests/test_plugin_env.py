@@ -1,5 +1,7 @@
 """The legible-reach task as LeRobot's evaluator makes and reads it."""
 
+from typing import Any, cast
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -83,7 +85,9 @@ def test_torque_actions_are_in_newton_metres():
     env = _config(actuation="torque").make_one()
     env.reset(seed=0)
     env.step(np.array([25.0, -50.0, 0.0, 0.0, 0.0, 20.0], dtype=np.float32))
-    np.testing.assert_allclose(env.unwrapped.sim.data.ctrl, [25.0, -50.0, 0, 0, 0, 20.0], rtol=1e-5)
+    np.testing.assert_allclose(
+        cast(Any, env.unwrapped).sim.data.ctrl, [25.0, -50.0, 0, 0, 0, 20.0], rtol=1e-5
+    )
     env.close()
     with pytest.raises(ValueError, match="actuation"):
         _config(actuation="velocity")

@@ -44,6 +44,7 @@ from legible_il import durable
 from legible_il.datasets.schema import (
     DEFAULT_FPS,
     OBSERVER_IMAGE,
+    OBSERVERS,
     EpisodeInfo,
     dataset_features,
     episode_columns,
@@ -84,6 +85,8 @@ class RecorderConfig:
     """Robot type written to the dataset's metadata."""
     repo_id: str | None = None
     """LeRobot repo id; ``local/<folder name>`` by default."""
+    observers: bool = False
+    """Record the observer-set features (every episode's info must name its observers)."""
 
 
 @dataclass
@@ -147,7 +150,7 @@ class Recorder:
         self.cfg = cfg
         self.root = Path(cfg.root)
         self.repo_id = cfg.repo_id or f"local/{self.root.name}"
-        self.features = dataset_features(cfg.image_size)
+        self.features = dataset_features(cfg.image_size, cfg.observers)
         self._hidden = self.root.parent / f".{self.root.name}.legible-il"
         self._work = self._hidden / "work"
         self._snapshot = self._hidden / "snapshot"
@@ -218,6 +221,8 @@ class Recorder:
                 if video
                 else ""
             )
+            if OBSERVERS in info.get("features", {}) and not self.cfg.observers:
+                hint += " (recorded for observer sets: give one in --viewpoints, e.g. top+side)"
             raise UserError(
                 f"{root} is a dataset of another schema; nothing was written. It "
                 + "; ".join(problems[:6])
@@ -390,6 +395,12 @@ class Recorder:
         """Begin an episode (in memory); a previous unsaved one is discarded."""
         if not self._opened:
             raise RuntimeError("open() the recorder before recording")
+        if bool(info.observers) != self.cfg.observers:
+            raise ValueError(
+                "this dataset records observer sets: name the episode's observers"
+                if self.cfg.observers
+                else "this dataset records one observer: leave the episode's observers empty"
+            )
         self._episode = _Episode(info=info, frames=[])
 
     def add_frame(
@@ -460,7 +471,7 @@ class Recorder:
         from lerobot.utils.utils import SuppressProgressBars
 
         index = self._published
-        task = task_string(episode.info.viewpoint)
+        task = task_string(episode.info.viewpoint, episode.info.observers)
         try:
             if self._broken is not None:  # an earlier save failed: start from the folder
                 self._rebuild()

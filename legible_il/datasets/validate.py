@@ -199,6 +199,7 @@ def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
     from legible_il.datasets.schema import (
         ENVIRONMENT_STATE,
         OBSERVER_IMAGE,
+        OBSERVERS,
         dataset_features,
         features_mismatch,
     )
@@ -233,7 +234,8 @@ def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
     if layout == LAYOUT_LEROBOT_RECORD:
         _check_lerobot_record_features(feats, faults)
         return info
-    expected = dataset_features(size)
+    # A dataset recorded for observer sets has their two features besides the usual ones.
+    expected = dataset_features(size, observers=OBSERVERS in feats)  # type: ignore[arg-type]
     if layout == LAYOUT_OLDER:
         faults.append(
             Fault(

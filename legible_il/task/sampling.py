@@ -9,7 +9,9 @@ distractor. Those are the scenes where legible motion matters, and the default.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -17,7 +19,18 @@ from numpy.typing import ArrayLike, NDArray
 from legible_il.errors import UserError
 from legible_il.task.viewpoint import Viewpoint
 
-__all__ = ["Region", "Scene", "TaskConfig", "episode_plan", "is_ambiguous", "sample_scene"]
+if TYPE_CHECKING:
+    from legible_il.task.viewregion import ViewRegion
+
+__all__ = [
+    "Region",
+    "Scene",
+    "TaskConfig",
+    "episode_plan",
+    "is_ambiguous",
+    "sample_scene",
+    "sample_scene_for_all",
+]
 
 
 @dataclass(frozen=True)
@@ -121,12 +134,28 @@ def is_ambiguous(
 _SHOULDER = np.array([0.0, 0.0, 0.267])
 
 
-def episode_plan(seed: int, index: int, viewpoints: list[Viewpoint]) -> tuple[Viewpoint, int]:
+def episode_plan(
+    seed: int, index: int, viewpoints: list[Any], region: ViewRegion | None = None
+) -> tuple[Any, int]:
     """Viewpoint and scene seed of episode ``index`` of a recording seeded ``seed`` (round
     robin over the viewpoints): ``legible-il generate`` and the simulated arm's automatic
-    scenes under ``lerobot-record`` draw the same scenes."""
+    scenes under ``lerobot-record`` draw the same scenes.
+
+    A ``random`` entry draws the view from ``region`` with a generator of (seed, index) alone,
+    so a resumed run, which starts at the next index, continues the same sequence.
+    """
+    from legible_il.task.viewregion import ViewRegion, is_random
+
     scene_seed = int(np.random.SeedSequence([seed, index]).generate_state(1, dtype=np.uint32)[0])
-    return viewpoints[index % len(viewpoints)], scene_seed
+    view = viewpoints[index % len(viewpoints)]
+    if isinstance(view, str) and is_random(view):
+        rng = np.random.default_rng(np.random.SeedSequence([seed, index, _VIEW_STREAM]))
+        view = (region or ViewRegion()).sample(rng)
+    return view, scene_seed
+
+
+_VIEW_STREAM = 21
+"""Third word of a random view's seed: its own stream, apart from the scene's (seed, index)."""
 
 
 def sample_scene(
@@ -163,4 +192,35 @@ def sample_scene(
         f"at least min_separation={cfg.min_separation} m apart (also in the image plane) and "
         f"within max_reach={cfg.max_reach} m in {cfg.max_tries} tries; widen the regions"
         + (" or set ambiguous_only=False" if cfg.ambiguous_only else "")
+    )
+
+
+def sample_scene_for_all(
+    cfg: TaskConfig, viewpoints: Sequence[Viewpoint], rng: np.random.Generator | int | None = None
+) -> Scene:
+    """A scene for observers watching together: drawn for the first viewpoint, and also
+    ambiguous for (with the objects ``min_separation`` apart in the image of) every other.
+    Its ``viewpoint`` is the first; one viewpoint gives exactly :func:`sample_scene`."""
+    if len(viewpoints) == 1:
+        return sample_scene(cfg, viewpoints[0], rng)
+    seed = rng if isinstance(rng, int) else None
+    gen = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+    first, others = viewpoints[0], viewpoints[1:]
+    for _ in range(200):
+        scene = sample_scene(cfg, first, gen)
+        apart = all(
+            float(np.linalg.norm(v.project(scene.goal - scene.distractor))) >= cfg.min_separation
+            for v in others
+        )
+        if apart and (
+            not cfg.ambiguous_only
+            or all(
+                is_ambiguous(cfg.start, scene.goal, scene.distractor, v, cfg.ambiguity_radius)
+                for v in others
+            )
+        ):
+            return Scene(scene.goal, scene.distractor, first, seed)
+    raise UserError(
+        f"no scene in 200 draws is ambiguous for every viewpoint of "
+        f"{[str(v) for v in viewpoints]}: choose observers that can confuse the same objects"
     )

@@ -1,4 +1,5 @@
-"""LeRobot plugin: the simulated and the real xArm6 (robot types legible_il_xarm6_sim, legible_il_xarm6_real).
+"""LeRobot plugin: the simulated and the real xArm6 (robot types legible_il_xarm6_sim,
+legible_il_xarm6_real).
 
 LeRobot's commands (`lerobot-record`, `lerobot-train`, `lerobot-eval`, ...) import every installed
 distribution whose name starts with `lerobot_robot_` (`register_third_party_plugins()`); importing
