@@ -36,22 +36,27 @@ def motion(t: np.ndarray, duration: float = 2.0) -> np.ndarray:
 
 def write_dataset(root: Path, fps: int, episodes: list[tuple[np.ndarray, Viewpoint]]) -> Path:
     from legible_il.datasets.recorder import Recorder, RecorderConfig
-    from legible_il.datasets.schema import EpisodeInfo, Source, as_point
+    from legible_il.datasets.schema import (
+        ENVIRONMENT_STATE,
+        EpisodeInfo,
+        Source,
+        as_point,
+        environment_state,
+    )
 
     with Recorder(RecorderConfig(root=root, fps=fps)) as rec:
         for path, vp in episodes:
             rec.start_episode(EpisodeInfo(vp, as_point(GOAL), as_point(DISTRACTOR), Source.HUMAN))
             for p in path:
-                rec.add_frame_values(
-                    {
-                        "observation.state": np.zeros(12, np.float32),
-                        "observation.ee_pos": p.astype(np.float32),
-                        "observation.goal": GOAL.astype(np.float32),
-                        "observation.distractor": DISTRACTOR.astype(np.float32),
-                        "observation.viewpoint": vp.encoding(),
-                        "action": np.zeros(6, np.float32),
-                    }
-                )
+                values = {
+                    "observation.state": np.zeros(12, np.float32),
+                    "observation.ee_pos": p.astype(np.float32),
+                    "observation.goal": GOAL.astype(np.float32),
+                    "observation.distractor": DISTRACTOR.astype(np.float32),
+                    "observation.viewpoint": np.asarray(vp.encoding(), np.float32),
+                    "action": np.zeros(6, np.float32),
+                }
+                rec.add_frame_values({**values, ENVIRONMENT_STATE: environment_state(values)})
             rec.save_episode(success=True)
     return root
 

@@ -79,7 +79,7 @@ def test_push_then_pull_and_evaluate_by_repo_id(hub, run, tmp_path):
             progress=False,
         )
     )
-    assert result["source"] == {"kind": "policy", "path": "alice/bc"}
+    assert result["source"] == {"kind": "policy", "path": "alice/bc", "type": "legible_mlp"}
     assert result["conditions"][0]["success_rate"] == 1.0
     cached = Path(os.environ["HF_LEROBOT_HOME"]) / "policies" / "alice" / "bc"
     assert (cached / "model.safetensors").read_bytes() == stored["model.safetensors"]
@@ -175,7 +175,7 @@ def test_a_sac_run_pushes_with_its_own_card_and_pulls_into_eval(hub, tmp_path):
             progress=False,
         )
     )
-    assert result["source"] == {"kind": "policy", "path": "alice/sac"}
+    assert result["source"] == {"kind": "policy", "path": "alice/sac", "type": "legible_sac"}
     assert result["conditions"][0]["n"] == 1
 
 

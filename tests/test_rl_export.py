@@ -43,7 +43,13 @@ def _batch(obs: np.ndarray) -> dict[str, torch.Tensor]:
 
 def test_exported_actor_matches_sb3_deterministic_action(model, tmp_path):
     folder = export_policy(model, tmp_path / "policy")
-    assert sorted(p.name for p in folder.iterdir()) == ["config.json", "model.safetensors"]
+    # The policy, and LeRobot's processor files beside it (lerobot-eval loads them): no pickle.
+    assert sorted(p.name for p in folder.iterdir()) == [
+        "config.json",
+        "model.safetensors",
+        "policy_postprocessor.json",
+        "policy_preprocessor.json",
+    ]
     config = json.loads((folder / "config.json").read_text())
     assert config["type"] == "legible_sac" and config["hidden"] == [16, 8]
     policy = load_policy(str(folder))

@@ -6,7 +6,9 @@ Diffusion's action chunks). legible-il's evaluator and rollouts step policies th
 
 from __future__ import annotations
 
+import contextlib
 import json
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -89,7 +91,10 @@ def load_runner(folder: Path, device: str = "cpu") -> PolicyRunner:
     config.device = device
     cls: Any = get_policy_class(str(kind))
     # strict: a checkpoint missing a weight must fail, not run with a fresh initialisation.
-    policy = cls.from_pretrained(folder, config=config, strict=True)
+    # LeRobot prints "Loading weights from local directory" on stdout, where the commands
+    # print their JSON result: send it to stderr.
+    with contextlib.redirect_stdout(sys.stderr):
+        policy = cls.from_pretrained(folder, config=config, strict=True)
     policy.to(device).eval()
     overrides = {"device_processor": {"device": device}}
     if (folder / PREPROCESSOR_FILE).is_file():

@@ -779,16 +779,17 @@ class Panel:
             self._pages.pop(client.client_id, None)
             lost = self.driver == client.client_id
             if lost:
+                if self.real is not None:
+                    # A change of driver disables motion before the new driver is named (the
+                    # stream stops sending before the control thread hears of it): whoever
+                    # drives next, and anyone watching the driver change, finds it disabled.
+                    self.real.robot.disable_motion()
                 # The tab connected longest takes over; the arm holds until it moves it.
                 self.driver = self._clients[0] if self._clients else None
                 heir = self._pages.get(self.driver) if self.driver is not None else None
                 if heir is not None:
                     heir.set_driving(True)
         if lost:
-            if self.real is not None:
-                # A change of driver disables motion, at once (the stream stops sending before
-                # the control thread hears of it): the next driver must press Enable motion.
-                self.real.robot.disable_motion()
             self.submit(self.driver_lost)
         if heir is not None:
             heir_client = self.server.get_clients().get(heir.client_id)

@@ -90,8 +90,12 @@ def test_fit_recovers_the_simulated_observer(piloted, tmp_path):
     assert abs(est["reaction_time"]["value"] - recorded_reaction) <= TOLERANCE["reaction_time"]
     assert abs(est["beta"]["value"] / TRUE["beta"] - 1) <= TOLERANCE["beta"]
     for name in ("beta", "threshold", "reaction_time"):
+        # A percentile interval from a few resamples need not hold the estimate itself (a
+        # skewed bootstrap distribution): it must be a real interval, and near it.
         lo, hi = est[name]["ci95"]
-        assert lo <= est[name]["value"] <= hi and est[name]["se"] > 0
+        se = est[name]["se"]
+        assert lo < hi and se > 0
+        assert lo - 2 * se <= est[name]["value"] <= hi + 2 * se
     # The file is the observer config every --observer reads.
     observer = load_observer(out)
     assert observer.to_dict() == pytest.approx(
