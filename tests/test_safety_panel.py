@@ -216,8 +216,11 @@ def test_the_real_arm_flow_in_the_browser(launch: Callable[[], Browser], tmp_pat
         for tab in (page, watcher):
             tab.get_by_text(shown).first.wait_for(timeout=TIMEOUT * 1000)
         click(page, "Clear fault")
+        # Cleared through the SDK on the control thread: wait for it, not for a word on the page
+        # (the folder's SHADOW badge may still be on screen from before the fault).
+        assert panel.wait_until(lambda: real.robot.fault is None, TIMEOUT)
+        assert wait_for(lambda: emulator.status()["error"] == 0, TIMEOUT)
         page.get_by_text("SHADOW").first.wait_for(timeout=TIMEOUT * 1000)
-        assert real.robot.fault is None and emulator.status()["error"] == 0
         watcher.close()
         page.close()
     finally:
