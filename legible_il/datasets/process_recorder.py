@@ -116,9 +116,6 @@ def _serve(
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)  # a service manager's stop, as Ctrl-C
     os.environ.setdefault("SVT_LOG", "2")  # SVT-AV1 prints its whole config per episode at info
-    # Below the control loop: on two cores the video encoder's threads would otherwise take
-    # the CPU the 30 Hz loop needs while an episode is written.
-    os.nice(_NICE)
     recorder = Recorder(cfg)
     try:
         recorder.open()
@@ -128,6 +125,11 @@ def _serve(
     except BaseException:
         outbox.put(("error", traceback.format_exc()))
         return
+    # Below the control loop from now on: on two cores the video encoder's threads would
+    # otherwise take the CPU the 30 Hz loop needs while an episode is written. Not before:
+    # the caller waits for the open, and at nice 10 beside busy processes the start-up
+    # (importing LeRobot, opening the dataset) took over 120 s.
+    os.nice(_NICE)
     outbox.put(("opened", recorder.num_episodes, recorder.episodes_per_task))
     renderer = None
     if render is not None and cfg.image_size is not None:
