@@ -188,7 +188,13 @@ def test_the_real_arm_flow_in_the_browser(launch: Callable[[], Browser], tmp_pat
         assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
         page.get_by_text("SHADOW").first.wait_for(timeout=TIMEOUT * 1000)
         click(page, "Enable motion")
-        assert panel.wait_until(lambda: real.robot.motion_enabled, TIMEOUT)
+        # On failure, say why: the panel's last message, a standing fault, who drives.
+        assert panel.wait_until(lambda: real.robot.motion_enabled, TIMEOUT), (
+            panel.message,
+            real.robot.fault,
+            panel.driver,
+            list(panel.server.get_clients()),
+        )
         run(panel, lambda: panel.set_target([0.35, 0.1, 0.2]))
         assert wait_for(lambda: emulator.status()["servo_commands"] > 10, TIMEOUT)
         assert wait_for(lambda: emulator.status()["qpos"][0] > 0.05, TIMEOUT)  # the arm moves
