@@ -37,7 +37,7 @@ from urllib.parse import parse_qs, urlsplit
 
 import viser
 
-__all__ = ["COOKIE_PREFIX", "AccessGuard", "new_token", "serve_panel"]
+__all__ = ["COOKIE_PREFIX", "AccessGuard", "new_token", "panel_url", "serve_panel"]
 
 COOKIE_PREFIX = "legible_il_panel_"
 """The token cookie's name, followed by the panel's port (cookies ignore ports)."""
@@ -164,6 +164,16 @@ class AccessGuard:
             return finish(response, request.headers, from_query)
 
         return process_request
+
+
+def panel_url(host: str, port: int, token: str) -> str:
+    """The panel's address, with its access token (a tab without it is refused)."""
+    try:  # a wildcard bind is reached as localhost from this machine
+        wildcard = ipaddress.ip_address(host).is_unspecified
+    except ValueError:  # a host name
+        wildcard = False
+    shown = "localhost" if wildcard else f"[{host}]" if ":" in host else host
+    return f"http://{shown}:{port}/?token={token}"
 
 
 def serve_panel(host: str, port: int, guard: AccessGuard) -> viser.ViserServer:

@@ -21,7 +21,7 @@ import math
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import mujoco
 import numpy as np
@@ -33,21 +33,40 @@ from PIL import Image
 from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.teleop.config import RecordConfig
 from legible_il.teleop.ik import IKConfig
 from legible_il.teleop.mirror import SceneMirror
-from legible_il.teleop.page import ArmControls
-from legible_il.teleop.panel import RecordConfig
+from legible_il.teleop.motion import Motion
+from legible_il.teleop.page import ArmControls, Page
 
 if TYPE_CHECKING:
     from legible_il.robots.real import XArm6Real
     from legible_il.robots.safety import Fault
-    from legible_il.teleop.panel_app import Panel
 
-__all__ = ["RealArm", "make_robot", "real_arm_config"]
+__all__ = ["PanelHost", "RealArm", "make_robot", "real_arm_config"]
 
 _GHOST_RGB = (255, 140, 30)
 _ARM_BODIES = ("link1", "link2", "link3", "link4", "link5", "link6")
 OBSERVER_CAMERA = "observer"
+
+
+class PanelHost(Protocol):
+    """What the real arm's additions need of the panel (:class:`~legible_il.teleop.panel_app.
+    Panel`), so that this module, below the panel, never imports it."""
+
+    @property
+    def cfg(self) -> RecordConfig: ...
+    @property
+    def server(self) -> viser.ViserServer: ...
+    @property
+    def robot(self) -> Robot: ...
+    @property
+    def motion(self) -> Motion: ...
+
+    def driven(self, op: Callable[[], Any]) -> Callable[[Any], None]: ...
+    def say(self, text: str) -> None: ...
+    def discard_episode(self, why: str = ...) -> bool: ...
+    def pages(self) -> list[Page]: ...
 
 
 def real_arm_config(cfg: RecordConfig, *, pace_actions: bool = False) -> Any:
@@ -79,7 +98,7 @@ def real_arm_config(cfg: RecordConfig, *, pace_actions: bool = False) -> Any:
 
 
 def make_robot(
-    cfg: RecordConfig, panel: Panel, make_api: Callable[[str], Any] | None = None
+    cfg: RecordConfig, panel: PanelHost, make_api: Callable[[str], Any] | None = None
 ) -> tuple[Robot, RealArm | None]:
     """The robot ``cfg.robot`` names (not connected), and the real-arm additions if it is
     the real arm. ``make_api`` replaces UFACTORY's ``XArmAPI`` (tests and benchmarks)."""
@@ -94,7 +113,7 @@ def make_robot(
 class RealArm:
     """What the panel does differently with the real arm; the constructor only stores."""
 
-    def __init__(self, panel: Panel, robot: XArm6Real) -> None:
+    def __init__(self, panel: PanelHost, robot: XArm6Real) -> None:
         self.panel = panel
         self.robot = robot
         self.twin: Simulation | None = None
@@ -162,20 +181,20 @@ class RealArm:
     def enable_motion(self) -> None:
         self.robot.enable_motion()
         self.follow_measured()
-        self.panel._say(
+        self.panel.say(
             "motion enabled: the arm follows the target (at most "
             f"{self.panel.cfg.max_joint_speed:g} deg/s per joint)"
         )
 
     def shadow(self) -> None:
         self.robot.disable_motion()
-        self.panel._say("shadow mode: the ghost follows the target, the arm holds still")
+        self.panel.say("shadow mode: the ghost follows the target, the arm holds still")
 
     def driver_changed(self) -> None:
         """The driving tab left: shadow mode (the panel already stopped the stream, on viser's
         thread); whoever drives next must press Enable motion."""
         self.robot.disable_motion()
-        self.panel._say(
+        self.panel.say(
             "the driving tab disconnected: shadow mode, nothing is sent and the unsaved "
             "episode was discarded; the tab that drives now must press Enable motion"
         )
@@ -184,25 +203,19 @@ class RealArm:
         self.robot.clear_fault()
         self.reported = None
         self.follow_measured()
-        self.panel._say("fault cleared: shadow mode (press Enable motion to move)")
+        self.panel.say("fault cleared: shadow mode (press Enable motion to move)")
 
     def follow_measured(self) -> None:
         """Restart the IK and the target at the measured pose: nothing jumps."""
-        panel = self.panel
-        q = self.measured_q()
-        panel.ik.reset(q)
-        panel._hold_q = panel._jog_q = None
-        panel._target = panel.ik.ee_pos
-        panel._desired = panel._target.copy()
-        panel.target_gizmo.position = panel._target
+        self.panel.motion.restart(self.measured_q())
 
     def may_record(self) -> bool:
         """Whether an episode may start (the arm must move for a demonstration)."""
         if self.robot.fault is not None:
-            self.panel._say(f"the arm is stopped ({self.robot.fault}): clear the fault first")
+            self.panel.say(f"the arm is stopped ({self.robot.fault}): clear the fault first")
             return False
         if not self.robot.motion_enabled:
-            self.panel._say("shadow mode: press Enable motion before recording")
+            self.panel.say("shadow mode: press Enable motion before recording")
             return False
         return True
 
@@ -281,7 +294,7 @@ class RealArm:
                 f"**ARM STOPPED**: {fault}. The unsaved episode was discarded; "
                 "press Clear fault once the cause is fixed"
             )
-            panel._say("**ARM STOPPED**; fix the cause, then press Clear fault")
+            panel.say("**ARM STOPPED**; fix the cause, then press Clear fault")
             for client in panel.server.get_clients().values():
                 client.add_notification(
                     "Arm stopped", str(fault), color="red", with_close_button=True
@@ -302,7 +315,7 @@ class RealArm:
 
     def _show_state(self) -> None:
         text = self.state_text()
-        for page in self.panel._each_page():
+        for page in self.panel.pages():
             if page.arm is not None and page.arm.state.content != text:
                 page.arm.state.content = text
 
