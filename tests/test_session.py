@@ -128,6 +128,19 @@ def test_the_first_tab_drives_and_the_oldest_takes_over() -> None:
     assert tabs.connect(4) is True
 
 
+def test_what_must_happen_before_a_handover_happens_before_the_next_driver_is_named() -> None:
+    tabs: Tabs[FakePage] = Tabs()
+    seen: list[int | None] = []
+    for cid in (1, 2):
+        tabs.connect(cid)
+        tabs.attach(cid, FakePage())
+    tabs.disconnect(2, before_handover=lambda: seen.append(tabs.driver))  # a watcher: no call
+    assert seen == []
+    tabs.connect(3)
+    tabs.disconnect(1, before_handover=lambda: seen.append(tabs.driver))
+    assert seen == [1] and tabs.driver == 3  # it ran while the old driver was still named
+
+
 def test_a_page_built_after_a_handover_or_a_leave_is_told_the_truth() -> None:
     tabs: Tabs[FakePage] = Tabs()
     first, second = FakePage(), FakePage()

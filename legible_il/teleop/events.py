@@ -141,13 +141,13 @@ class PanelEvents(PageActions):
 
     def on_disconnect(self, client: viser.ClientHandle) -> None:
         host = self.host
+        # A change of driver disables motion before the new driver is named (the stream stops
+        # sending before the control thread hears of it): whoever drives next, and anyone
+        # watching the driver change, finds it disabled.
+        disable = host.real.robot.disable_motion if host.real is not None else None
         # The tab connected longest takes over; the arm holds until it moves it.
-        lost, heir = host.tabs.disconnect(client.client_id)
+        lost, heir = host.tabs.disconnect(client.client_id, before_handover=disable)
         if lost:
-            if host.real is not None:
-                # A change of driver disables motion, at once (the stream stops sending before
-                # the control thread hears of it): the next driver must press Enable motion.
-                host.real.robot.disable_motion()
             host.submit(host.driver_lost)
         if heir is not None:
             heir_client = host.server.get_clients().get(heir.client_id)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import enum
 import threading
 from collections import deque
+from collections.abc import Callable
 from typing import Protocol
 
 __all__ = ["EpisodeSession", "Phase", "Tabs"]
@@ -182,14 +183,20 @@ class Tabs[P: _Page]:
             page.set_driving(self.driver == client_id)
             return True
 
-    def disconnect(self, client_id: int) -> tuple[bool, P | None]:
-        """A tab went away: (whether it drove, the page of the tab that drives now)."""
+    def disconnect(
+        self, client_id: int, before_handover: Callable[[], None] | None = None
+    ) -> tuple[bool, P | None]:
+        """A tab went away: (whether it drove, the page of the tab that drives now). If it
+        drove, ``before_handover`` runs before the next driver is named (under the lock, so
+        no tab ever drives before it has run)."""
         with self._lock:
             if client_id in self._clients:
                 self._clients.remove(client_id)
             self._pages.pop(client_id, None)
             if self.driver != client_id:
                 return False, None
+            if before_handover is not None:
+                before_handover()
             # The tab connected longest takes over.
             self.driver = self._clients[0] if self._clients else None
             heir = self._pages.get(self.driver) if self.driver is not None else None
