@@ -53,6 +53,3 @@ def test_a_runner_answers_for_its_policy_and_a_stock_policy_drives_joint_positio
     act.config.actuation = "torque"  # type: ignore[attr-defined]
     with pytest.raises(ValueError, match="config says actuation 'torque'"):
         policy_actuation(runner)
-    # Something that is no LeRobot policy and declares nothing is not guessed at.
-    with pytest.raises(ValueError, match="does not declare its actuation"):
-        policy_actuation(object())

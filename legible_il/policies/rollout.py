@@ -76,28 +76,22 @@ def load_policy(path: str, device: str = "cpu") -> Any:
 
 def policy_actuation(policy: Any) -> Actuation:
     """What the policy's action is, as its class declares it: joint position targets (BC) or
-    torques (SAC). A :class:`~legible_il.policies.runner.PolicyRunner` answers for the policy
-    it runs. A LeRobot ``PreTrainedPolicy`` class that declares none (ACT, Diffusion, ...)
-    outputs what ``lerobot-train`` taught it, a legible-il dataset's ``action``: joint
-    position targets, since no legible-il dataset records torques. Raises ValueError for
-    anything else that declares none, or a config that says otherwise (a config field never
-    decides how the arm is driven)."""
+    torques (SAC). A policy between its processors (a ``PolicyRunner``) is judged by the policy
+    inside. A class that declares nothing (LeRobot's ACT, Diffusion, ...) trained on
+    legible-il datasets, whose ``action`` is joint position targets, outputs positions. Raises
+    ValueError for a config that says otherwise (a config field never decides how the arm is
+    driven)."""
     from legible_il.policies.runner import PolicyRunner
 
-    if isinstance(policy, PolicyRunner):
-        policy = policy.policy
-    actuation = getattr(type(policy), "actuation", None)
-    if actuation is None and isinstance(policy, PreTrainedPolicy):
-        actuation = Actuation.POSITION
-    if not isinstance(actuation, Actuation):
-        raise ValueError(
-            f"{type(policy).__name__} does not declare its actuation; legible-il runs "
-            f"{sorted(POLICY_CLASSES)} and LeRobot policies trained on its datasets"
-        )
-    declared = getattr(policy.config, "actuation", actuation)
+    inner = policy.policy if isinstance(policy, PolicyRunner) else policy
+    declared_by_class = getattr(type(inner), "actuation", None)
+    actuation = (
+        declared_by_class if isinstance(declared_by_class, Actuation) else Actuation.POSITION
+    )
+    declared = getattr(inner.config, "actuation", actuation)
     if declared != actuation:
         raise ValueError(
-            f"the policy's config says actuation {declared!r}, but {type(policy).__name__} "
+            f"the policy's config says actuation {declared!r}, but {type(inner).__name__} "
             f"outputs {actuation} commands; refusing it"
         )
     return actuation
