@@ -1,4 +1,4 @@
-"""The data-scaling curve of docs/viewpoints.md: held-out success and relative observer score
+"""The data-scaling curve of docs/views.md: held-out success and relative observer score
 of BC policies trained on N random-view demonstrations, from their `eval --viewpoint-grid`
 folders.
 
