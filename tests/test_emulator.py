@@ -101,10 +101,14 @@ def test_driving_into_the_table_raises_error_31_and_stops_the_arm(emulator, sdk)
     ready(sdk, 1)
     target = np.array([0, 0.9, -0.2, 0, 0, 0])  # flange 3 cm below the table top
     code = 0
-    for k in range(1, 301):  # a 3 s ramp at 100 Hz, well under the speed limit
+    # A 1.5 s ramp at 100 Hz, well under the speed limit, then the target held until the
+    # controller reports the collision: a loaded machine runs the emulator's physics late,
+    # so the wait is for the report (up to 30 s), not for a fixed count of commands.
+    deadline = time.monotonic() + 30.0
+    k = 0
+    while code == 0 and time.monotonic() < deadline:
+        k += 1
         code = sdk.set_servo_angle_j((target * min(1.0, k / 150)).tolist())
-        if code != 0:
-            break
         time.sleep(0.01)
     assert code == APIState.HAS_ERROR
     assert wait_for(lambda: sdk.error_code == 31 and sdk.state == 4)
@@ -112,6 +116,9 @@ def test_driving_into_the_table_raises_error_31_and_stops_the_arm(emulator, sdk)
     tcp = emulator.status()["tcp"]
     assert tcp[2] > -5.0  # stopped at the table top (mm), not through it
     assert sdk.clean_error() == 0
+    # The SDK refuses motion while its cached error (from the reports, 5 a second) stands:
+    # a report taken before the clean still says 31, as with the real controller.
+    assert wait_for(lambda: sdk.error_code == 0)
     ready(sdk, 1)
     assert sdk.set_servo_angle_j([0, 0, 0, 0, 0, 0]) == 0  # back up and home, off the table
     assert wait_for(lambda: emulator.status()["tcp"][2] > 100.0)
