@@ -20,10 +20,6 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
-import random
-import signal
-import subprocess
-import sys
 import tempfile
 import time
 from collections.abc import Iterator
@@ -35,6 +31,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import numpy as np
 
 from legible_il.emulator.control import EmulatorControl
+from legible_il.emulator.process import EmulatedArm
 from legible_il.robots.fake_xarm import FakeXArmAPI
 from legible_il.robots.real import XArm6Real, XArm6RealConfig
 from legible_il.robots.xarm6 import JOINT_NAMES
@@ -43,28 +40,11 @@ from legible_il.robots.xarm6 import JOINT_NAMES
 @contextlib.contextmanager
 def emulator(log: Path) -> Iterator[EmulatorControl]:
     """``legible-il emulate-xarm`` on a free loopback address, stopped by SIGTERM after."""
-    for _ in range(5):
-        ip = f"127.{random.randint(1, 254)}.{random.randint(1, 254)}.{random.randint(2, 254)}"
-        with log.open("ab") as err:
-            proc = subprocess.Popen(
-                [sys.executable, "-m", "legible_il.cli", "emulate-xarm", "--host", ip],
-                stdout=subprocess.DEVNULL, stderr=err,
-            )  # fmt: skip
-        control = EmulatorControl(ip)
-        try:
-            deadline = time.monotonic() + 120
-            while proc.poll() is None and time.monotonic() < deadline:
-                try:
-                    control.status()
-                except OSError:
-                    time.sleep(0.05)
-                    continue
-                yield control
-                return
-        finally:
-            proc.send_signal(signal.SIGTERM)
-            proc.wait(timeout=30)
-    raise SystemExit(f"the emulator did not start; see {log}:\n{log.read_text()[-2000:]}")
+    arm = EmulatedArm(log).start()
+    try:
+        yield arm.control
+    finally:
+        arm.stop()
 
 
 def stream(robot: XArm6Real, seconds: float) -> float:
