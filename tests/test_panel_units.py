@@ -65,34 +65,31 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def test_record_command_serves_until_ctrl_c(tmp_path: Path) -> None:
-    dataset = tmp_path / "demos"
+def _serving_record(dataset: Path, host: str) -> subprocess.Popen[str]:
+    """``legible-il record`` on a free port, once it has printed its URL (the panel is up)."""
     proc = subprocess.Popen(
         [
-            sys.executable,
-            "-m",
-            "legible_il.cli",
-            "record",
-            "--dataset",
-            str(dataset),
-            "--port",
-            str(_free_port()),
-            "--no-video",
-            "--host",
-            "127.0.0.2",  # not named local, so warned about; still only on this machine
+            *(sys.executable, "-m", "legible_il.cli", "record", "--dataset", str(dataset)),
+            *("--port", str(_free_port()), "--no-video", "--host", host),
         ],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
         env={**os.environ, "MUJOCO_GL": "egl"},
     )
+    assert proc.stdout is not None
+    for line in proc.stdout:  # the URL line says the panel is up
+        if "open http://" in line:
+            return proc
+    proc.kill()
+    pytest.fail(f"no URL printed; stderr: {proc.stderr.read() if proc.stderr else ''}")
+
+
+def test_record_command_serves_until_ctrl_c(tmp_path: Path) -> None:
+    dataset = tmp_path / "demos"
+    # 127.0.0.2: not named local, so warned about; still only on this machine.
+    proc = _serving_record(dataset, "127.0.0.2")
     try:
-        assert proc.stdout is not None
-        for line in proc.stdout:  # the URL line says the panel is up
-            if "open http://" in line:
-                break
-        else:
-            pytest.fail(f"no URL printed; stderr: {proc.stderr.read() if proc.stderr else ''}")
         proc.send_signal(signal.SIGINT)
         _, err = proc.communicate(timeout=60)
     finally:
@@ -297,23 +294,8 @@ def test_the_panel_says_saved_only_once_durable_and_stops_when_the_recorder_dies
 
 
 def test_record_exits_non_zero_when_its_recorder_process_dies(tmp_path: Path) -> None:
-    proc = subprocess.Popen(
-        [
-            *(sys.executable, "-m", "legible_il.cli", "record", "--dataset", str(tmp_path / "d")),
-            *("--port", str(_free_port()), "--no-video", "--host", "127.0.0.1"),
-        ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        env={**os.environ, "MUJOCO_GL": "egl"},
-    )
+    proc = _serving_record(tmp_path / "d", "127.0.0.1")
     try:
-        assert proc.stdout is not None
-        for line in proc.stdout:  # the URL line says the panel is up
-            if "open http://" in line:
-                break
-        else:
-            pytest.fail(f"no URL printed; stderr: {proc.stderr.read() if proc.stderr else ''}")
         os.kill(_recorder_child(proc.pid), signal.SIGKILL)
         _, err = proc.communicate(timeout=60)  # it ends by itself
     finally:
