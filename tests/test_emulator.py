@@ -97,9 +97,10 @@ def test_a_target_beyond_the_joint_range_raises_error_23(emulator, sdk):
     assert sdk.set_servo_angle_j([0.1, 0, 0, 0, 0, 0]) == 0
 
 
-def test_driving_into_the_table_raises_error_31_and_stops_the_arm(emulator, sdk):
-    ready(sdk, 1)
-    target = np.array([0, 0.9, -0.2, 0, 0, 0])  # flange 3 cm below the table top
+def drive_into_the_table(sdk: XArmAPI) -> int:
+    """Stream a servo target 3 cm below the table top until the controller refuses; the
+    SDK's code of the last command."""
+    target = np.array([0, 0.9, -0.2, 0, 0, 0])
     code = 0
     # A 1.5 s ramp at 100 Hz, well under the speed limit, then the target held until the
     # controller reports the collision: a loaded machine runs the emulator's physics late,
@@ -110,7 +111,12 @@ def test_driving_into_the_table_raises_error_31_and_stops_the_arm(emulator, sdk)
         k += 1
         code = sdk.set_servo_angle_j((target * min(1.0, k / 150)).tolist())
         time.sleep(0.01)
-    assert code == APIState.HAS_ERROR
+    return code
+
+
+def test_driving_into_the_table_raises_error_31_and_stops_the_arm(emulator, sdk):
+    ready(sdk, 1)
+    assert drive_into_the_table(sdk) == APIState.HAS_ERROR
     assert wait_for(lambda: sdk.error_code == 31 and sdk.state == 4)
     assert "Collision Caused Abnormal Current" in error_meaning(sdk.error_code)
     tcp = emulator.status()["tcp"]
@@ -123,6 +129,19 @@ def test_driving_into_the_table_raises_error_31_and_stops_the_arm(emulator, sdk)
     assert sdk.set_servo_angle_j([0, 0, 0, 0, 0, 0]) == 0  # back up and home, off the table
     assert wait_for(lambda: emulator.status()["tcp"][2] > 100.0)
     assert sdk.get_err_warn_code() == (0, [0, 0])
+
+
+def test_an_arm_stopped_on_the_table_raises_no_new_error_once_cleared(emulator, sdk):
+    # Cleared at once, while it still presses on the table: the stop ended the driving, so
+    # the held contact is no collision, before or after the motors are enabled again.
+    ready(sdk, 1)
+    assert drive_into_the_table(sdk) == APIState.HAS_ERROR
+    assert sdk.clean_error() == 0
+    ready(sdk, 1)
+    time.sleep(0.5)
+    status = emulator.status()
+    assert status["error"] == 0 and status["state"] in (1, 2)
+    assert wait_for(lambda: sdk.error_code == 0)
 
 
 def test_the_emergency_stop_button_holds_error_1_until_released(emulator, sdk):

@@ -348,7 +348,7 @@ class Controller:
                 links += abs(self._force[0])
         # Like the real one (motor currents against its model), it sees a collision while it
         # drives the arm: an arm stopped against the table and held there is not one.
-        if self._error or not self._commanding:
+        if not self._commanding or not self._may_move():
             return
         limit = self.cfg.collision_force
         if self._collision_sens > 0 and table > limit:
@@ -410,6 +410,10 @@ class Controller:
         self._target = self._q_cmd.copy()
         self._queue.clear()
         self._state = 4
+        # A stop ends the driving: an arm held where it stopped (pressed on the table, say)
+        # raises no new collision until it is driven again.
+        self._driven_at = -(10**9)
+        self._commanding = False
 
     def _raise(self, code: int, why: str) -> None:
         if self._error == 0:
