@@ -1,19 +1,23 @@
 """The study server under 30 participants at once, on SQLite and on PostgreSQL.
 
     uv run python benchmarks/bench_study.py [--study STUDY] [--participants 30] [--browsers 3]
+        [--pace 1]
 
 For each database: ``legible-il study serve`` runs as its own process; 30 participants take
 the whole study at once, each a thread with a lightweight HTTP client (httpx) making the
 page's requests (consent, then per clip: start, answer), answering each clip after a
-person's pace (a pause between 30% and 100% of the clip's length, compressed 4x so a run
-takes seconds); the answer-write latency is timed at the client. Beside them, a few headless
-Chromium pages (Debian's chromium) open the participant page and time it to the first clip
-ready to play (consent and Begin clicked at once). The baseline is the same writes without
-the app: ``Store.answer`` straight into a fresh database of the same kind, from 30 threads at
-the same pace. A last row, "flat out", sends the answers with no pause at all (a stress
-test, not a study). PostgreSQL is a throw-away cluster of Debian's postgresql 15 (fsync on)
-unless ``--postgres URL`` is given. Without ``--study`` a small study is made first (the
-demonstrator, 3 episodes per view, 4 conditions x 2 clips, 160x120).
+person's pace (a pause between 30% and 100% of the clip's length; ``--pace 4`` compresses
+it 4x, the load of four times as many people); the answer-write latency is timed at the
+client. Then, with the server still up, a few headless Chromium pages (Debian's chromium)
+open the participant page and time it to the first clip ready to play (consent and Begin
+clicked at once). They run after the crowd, not during it: a participant's browser runs on
+the participant's machine, and on this one it would take the server's CPU. The baseline is
+the same writes without the app: ``Store.answer`` straight into a fresh database of the same
+kind, from 30 threads at the same pace. A last row, "flat out", sends the answers with no
+pause at all (a stress test, not a study). PostgreSQL is a throw-away cluster of Debian's
+postgresql 15 (fsync on) unless ``--postgres URL`` is given. Without ``--study`` a small
+study is made first (the demonstrator, 3 episodes per view, 4 conditions x 2 clips,
+160x120).
 """
 
 from __future__ import annotations
@@ -37,7 +41,6 @@ import numpy as np
 import legible_il  # noqa: F401  (sets MUJOCO_GL before MuJoCo loads)
 
 ROOT = Path(__file__).resolve().parents[1]
-PACE = 4.0  # people's pace, compressed this many times
 BUSY: list[int] = []  # answers the server refused with 503 (database busy) before a retry
 
 
@@ -116,8 +119,11 @@ def served(study: Path, database: str | None) -> Iterator[str]:
         proc.wait(timeout=30)
 
 
+PACE = [1.0]  # people's pace, compressed this many times (--pace)
+
+
 def pace(duration: float, rng: random.Random, flat_out: bool) -> float:
-    return 0.0 if flat_out else rng.uniform(0.3, 1.0) * duration / PACE
+    return 0.0 if flat_out else rng.uniform(0.3, 1.0) * duration / PACE[0]
 
 
 def http_participant(url: str, seed: int, latencies: list[float], flat_out: bool) -> None:
@@ -230,9 +236,13 @@ def main() -> None:
     parser.add_argument("--participants", type=int, default=30)
     parser.add_argument("--browsers", type=int, default=3)
     parser.add_argument(
+        "--pace", type=float, default=1.0, help="answer this many times faster than people"
+    )
+    parser.add_argument(
         "--postgres", default=None, help="a PostgreSQL URL (default: a throw-away cluster)"
     )
     args = parser.parse_args()
+    PACE[0] = args.pace
 
     from legible_il.study.folder import load_study
     from legible_il.study.store import DATABASE_FILE, Store
@@ -251,20 +261,11 @@ def main() -> None:
                     stale.unlink()
                 database = fresh_database(kind, pg_url, f"bench_app_{int(flat_out)}")
                 with served(study_dir, database) as url:
-                    ttfc: list[float] = []
-
-                    def time_first_clips(u: str = url, out: list[float] = ttfc) -> None:
-                        out.extend(first_clip_times(u, args.browsers))
-
-                    browsers = threading.Thread(target=time_first_clips)
-                    timed = not flat_out and args.browsers > 0
-                    if timed:
-                        browsers.start()
                     app, seconds = crowd(
                         n, lambda i, lat, u=url, f=flat_out: http_participant(u, i, lat, f)
                     )
-                    if timed:
-                        browsers.join()
+                    timed = not flat_out and args.browsers > 0
+                    ttfc = first_clip_times(url, args.browsers) if timed else []
                 for stale in study_dir.glob(DATABASE_FILE + "*"):
                     stale.unlink()
                 database = fresh_database(kind, pg_url, f"bench_base_{int(flat_out)}")
@@ -274,7 +275,8 @@ def main() -> None:
                     )
                 rows.append((label, app, base, seconds, ttfc))
         print(f"load average after: {os.getloadavg()}; 503 retries: {len(BUSY)}")
-        print(f"\n{n} participants at once, {len(load_study(study_dir).clips)} clips each\n")
+        clips = len(load_study(study_dir).clips)
+        print(f"\n{n} participants at once, {clips} clips each, {args.pace:g}x people's pace\n")
         print(
             "| database | answers | app p50 (ms) | app p99 (ms) | straight into the database "
             "p50 / p99 (ms) | p99 ratio | time to first clip (s) |"
