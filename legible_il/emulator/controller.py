@@ -18,7 +18,8 @@ Behaviour (xarm-python-sdk 1.18.4's source and UFACTORY's protocol and servo-mod
   error 31 (*Collision Caused Abnormal Current*; off at collision sensitivity 0), between
   two links (the base included) error 22 (*Self-Collision Error*); either stops the arm. An
   arm held still against something raises nothing (the real one compares motor currents
-  with its model as it moves);
+  with its model as it moves), nor does one cleared where it stopped, until it is driven
+  again;
 - **emergency stop button** (through the control channel): error 1, motors off, not
   clearable while pressed. ``emergency_stop()`` in the SDK is ``set_state(4)``: state 4, no
   error;
