@@ -250,7 +250,13 @@ def test_a_change_of_driver_disables_motion_and_the_new_driver_must_enable_it(
         first = open_tab(launch(), panel)
         assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
         click(first, "Enable motion")
-        assert panel.wait_until(lambda: robot.motion_enabled, TIMEOUT)
+        # On failure, say why: the panel's last message, a standing fault, who drives.
+        assert panel.wait_until(lambda: robot.motion_enabled, TIMEOUT), (
+            panel.message,
+            robot.fault,
+            panel.driver,
+            list(panel.server.get_clients()),
+        )
         run(panel, lambda: panel.set_target([0.35, 0.1, 0.2]))
         assert panel.wait_until(lambda: emulator.status()["servo_commands"] > 10, TIMEOUT)
         second = open_tab(launch(), panel)
