@@ -17,7 +17,13 @@ from lerobot.robots.config import RobotConfig
 from xarm.x3.code import APIState
 
 from legible_il.robots.check import check_robot
-from legible_il.robots.real import ROBOT_TYPE, ArmStoppedError, XArm6Real, XArm6RealConfig
+from legible_il.robots.real import (
+    ROBOT_TYPE,
+    ArmNotReadyError,
+    ArmStoppedError,
+    XArm6Real,
+    XArm6RealConfig,
+)
 from legible_il.robots.safety import FaultKind, SafetyConfig, SafetyFilter, error_meaning
 from legible_il.robots.xarm6 import JOINT_LIMITS, JOINT_NAMES
 
@@ -164,6 +170,33 @@ FAULTS: list[tuple[str, Inject, FaultKind, set[int | None], str]] = [
     ),
     ("command-stall", lambda e: e.call("stall", seconds=1.0), FaultKind.DEADLINE, {None}, "late"),
 ]
+
+
+def test_late_reports_in_shadow_mode_hold_motion_off_without_a_fault(emulator, tmp_path):
+    # Nothing is sent in shadow mode: late reports there (a loaded machine held them 3 s)
+    # must not latch a fault that the operator has to clear; they only keep motion off.
+    robot = XArm6Real(config(emulator.ip, shadow=True, calibration_dir=tmp_path))
+    robot.connect()
+    try:
+        emulator.call("reports", drop=True)
+        assert wait_for(lambda: robot.reports_late is not None)
+        cycles = len(robot.periods)
+        assert wait_for(lambda: len(robot.periods) > cycles + 20)  # the stream watched on
+        assert robot.fault is None
+        with pytest.raises(ArmNotReadyError, match="no report from the controller"):
+            robot.enable_motion()
+        assert not robot.motion_enabled and emulator.status()["servo_commands"] == 0
+        emulator.call("reports", drop=False)
+        assert wait_for(lambda: robot.reports_late is None)
+        robot.enable_motion()
+        robot.send_action(action([0.3, 0, 0, 0, 0, 0]))
+        assert wait_for(lambda: emulator.status()["qpos"][0] > 0.02)  # it moves
+        emulator.call("reports", drop=True)  # streaming, the same gap is a fault
+        assert wait_for(lambda: robot.fault is not None)
+        fault = robot.fault
+        assert fault is not None and fault.kind is FaultKind.REPORTS
+    finally:
+        robot.disconnect()
 
 
 @pytest.mark.parametrize(

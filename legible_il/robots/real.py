@@ -50,7 +50,13 @@ from legible_il.robots.safety import (
 from legible_il.robots.simulation import check_joint_targets
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES, Actuation
 
-__all__ = ["ArmConnectionError", "ArmStoppedError", "XArm6Real", "XArm6RealConfig"]
+__all__ = [
+    "ArmConnectionError",
+    "ArmNotReadyError",
+    "ArmStoppedError",
+    "XArm6Real",
+    "XArm6RealConfig",
+]
 
 ROBOT_TYPE = "legible_il_xarm6_real"
 MAX_STREAM_HZ = 250.0
@@ -66,6 +72,10 @@ class ArmConnectionError(ConnectionError, UserError):
     """The arm cannot be driven: unreachable, a standing controller error, not an xArm6 of
     this model, or a refused SDK call. A UserError too: the command line says it in one line
     and exits non-zero."""
+
+
+class ArmNotReadyError(RuntimeError):
+    """Motion cannot start now (no fault stands): the controller's reports are late."""
 
 
 class ArmStoppedError(RuntimeError):
@@ -424,6 +434,14 @@ class XArm6Real(Robot):
         return self._motion
 
     @property
+    def reports_late(self) -> float | None:
+        """How long (s) the controller's reports have been missing, once past
+        ``max_report_gap``; None while they arrive. Streaming, that is a fault; in shadow
+        mode it only holds motion off."""
+        gap = time.monotonic() - max(self._last_report, self._held_up)
+        return gap if gap > self.config.max_report_gap else None
+
+    @property
     def commanded(self) -> NDArray[np.float64]:
         """The latest accepted ``send_action`` target, rad (what the panel's ghost shows)."""
         with self._lock:
@@ -448,6 +466,12 @@ class XArm6Real(Robot):
         target); refused while a fault stands."""
         if self._fault is not None:
             raise ArmStoppedError(self._fault)
+        late = self.reports_late
+        if late is not None:
+            raise ArmNotReadyError(
+                f"no report from the controller for {late:.1f} s (its errors and warnings "
+                "cannot be seen): motion stays off; press Enable motion again once they arrive"
+            )
         q = self._measured()
         with self._lock:
             self._prev = self._goal = self._sent = q
@@ -569,8 +593,15 @@ class XArm6Real(Robot):
         if warn:
             self._trip(Fault(FaultKind.WARNING, warn, warning_meaning(warn)))
             return
-        gap = time.monotonic() - max(self._last_report, self._held_up)
-        if gap > self.config.max_report_gap:
+        gap = self.reports_late
+        if gap is not None:
+            # In shadow mode nothing is sent and the controller holds the arm, so late reports
+            # stop nothing there (a loaded machine delayed them by 3 s at times): motion
+            # stays off until they come (enable_motion refuses), and any error they then
+            # carry trips as usual. Streaming, the arm cannot be left unwatched.
+            with self._lock:
+                if not self._motion:
+                    return
             self._trip(
                 Fault(
                     FaultKind.REPORTS,
