@@ -26,7 +26,7 @@ from legible_il.hub.policy import PolicyPullConfig, PolicyPushConfig
 from legible_il.policies.deploy import RolloutConfig
 from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
-from legible_il.rl.config import RLCommand, RLTrainConfig
+from legible_il.rl.config import RLCommand, RLSweepConfig, RLTrainConfig
 from legible_il.study.config import (
     CreateConfig,
     ExportConfig,
@@ -213,6 +213,10 @@ def _rl(cfg: RLCommand) -> dict[str, Any]:
         from legible_il.rl.train import train as rl_train
 
         return rl_train(cfg.command)
+    if isinstance(cfg.command, RLSweepConfig):
+        from legible_il.sweep.runner import sweep
+
+        return {"summary": str(sweep(cfg.command) / "summary.md")}
     from legible_il.rl.export import export_run
 
     return {"policy": str(export_run(cfg.command))}

@@ -20,6 +20,7 @@ __all__ = [
     "REWARD_PRESETS",
     "RLCommand",
     "RLExportConfig",
+    "RLSweepConfig",
     "RLTrainConfig",
     "RewardPreset",
     "ShapingConfig",
@@ -194,6 +195,24 @@ class RLExportConfig:
 
 
 @dataclass(frozen=True)
+class RLSweepConfig:
+    """Run a sweep of rl train + eval trials (variants x seeds from a YAML spec) on Ray."""
+
+    spec: tyro.conf.Positional[Path]
+    """The sweep spec, YAML: base:, grid: and/or variants:, seeds:, eval: (docs/sweeps.md)."""
+    output: Path
+    """Sweep folder: sweep.json, trials/<variant>__seed<k>/ (run folders), summary.md,
+    summary.json, curves.png. Run the same command again to resume."""
+    address: str | None = None
+    """Ray cluster to run on: 'auto' (the one started on this machine with `ray start`),
+    HOST:PORT or ray://HOST:PORT; default: a local Ray started for the sweep."""
+    max_concurrent: int | None = None
+    """Trials in flight at most; default: as many as the CPUs allow (one CPU a trial)."""
+    progress: bool = True
+    """Show a progress bar of the trials done."""
+
+
+@dataclass(frozen=True)
 class RLCommand:
     """Reinforcement learning of legible reaching (SAC on joint torques)."""
 
@@ -207,5 +226,9 @@ class RLCommand:
             RLExportConfig,
             tyro.conf.subcommand("export", prefix_name=False, description=RLExportConfig.__doc__),
         ]
+        | Annotated[
+            RLSweepConfig,
+            tyro.conf.subcommand("sweep", prefix_name=False, description=RLSweepConfig.__doc__),
+        ]
     ]
-    """train or export."""
+    """train, export or sweep."""

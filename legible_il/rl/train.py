@@ -21,11 +21,18 @@ from legible_il.rl.config import RLTrainConfig, ShapingConfig
 
 __all__ = [
     "build_model",
+    "check_config",
     "make_env",
     "make_vec_env",
     "train",
     "update_schedule",
 ]
+
+
+def check_config(cfg: RLTrainConfig) -> None:
+    """Raise :class:`UserError` for settings ``train`` would refuse (a sweep checks every
+    trial before starting any)."""
+    _validate(cfg)
 
 
 def _validate(cfg: RLTrainConfig) -> None:
