@@ -72,7 +72,8 @@ fi
 
 # The locked environment; bytecode is compiled (see pyproject's [tool.uv]), since this
 # environment may set PYTHONDONTWRITEBYTECODE and imports are 3x slower without it. uv
-# checks what is there, so a second run installs nothing.
-step "Python environment (uv sync --locked into .venv; about 40 s on a fresh machine)" \
-  uv sync --locked
+# checks what is there, so a second run installs nothing. The `cluster` extra is Ray, which
+# `legible-il rl sweep` runs on (and its tests need).
+step "Python environment (uv sync --locked --extra cluster into .venv; about 40 s on a fresh machine)" \
+  uv sync --locked --extra cluster
 say "done (details in .setup.log)"
