@@ -74,6 +74,6 @@ fi
 # environment may set PYTHONDONTWRITEBYTECODE and imports are 3x slower without it. uv
 # checks what is there, so a second run installs nothing. The `cluster` extra is Ray, which
 # `legible-il rl sweep` runs on (and its tests need).
-step "Python environment (uv sync --locked --extra cluster into .venv; about 40 s on a fresh machine)" \
+step "Python environment (uv sync --locked --extra cluster into .venv; about 40 s on a fresh machine, 30 s more for Ray)" \
   uv sync --locked --extra cluster
 say "done (details in .setup.log)"

@@ -253,3 +253,18 @@ def test_example_spec_is_valid():
     best = next(t for t in trials if t.name == "potential10_bonus30__seed0")
     assert best.config.reward_terms() == RLTrainConfig(output=Path("x")).reward_terms()
     assert best.config.updates_per_step == 1.0
+
+
+def test_without_ray_installed_says_how_to_install_it(tmp_path):
+    spec = write_spec(tmp_path / "spec.yaml")
+    out = tmp_path / "out"
+    # As if the cluster extra were not installed: `import ray` raises ImportError.
+    code = (
+        "import sys; sys.modules['ray'] = None\n"
+        "from legible_il.cli import main\n"
+        f"sys.exit(main(['rl', 'sweep', {str(spec)!r}, '--output', {str(out)!r}]))"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2
+    assert "uv sync --extra cluster" in res.stderr and "Traceback" not in res.stderr, res.stderr
+    assert not out.exists()

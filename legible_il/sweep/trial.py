@@ -57,6 +57,7 @@ def run_trial(
         "run": str(run),
         "training": {
             "steps": trained["steps"],
+            "resumed_from": trained["resumed_from"],
             "wall_s": trained["wall_s"],
             "success": trained["final_success_rate"],
         },
