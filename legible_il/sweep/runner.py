@@ -93,7 +93,10 @@ def _run(
                     "settings": t.settings,
                 }
                 flying[task.remote(t.config, spec.eval, meta)] = t
-            ready, _ = ray.wait(list(flying), num_returns=1)
+            # A timeout, so that Ctrl-C reaches Python between waits (it would not inside one).
+            ready, _ = ray.wait(list(flying), num_returns=1, timeout=1.0)
+            if not ready:
+                continue
             t = flying.pop(ready[0])
             try:
                 record = ray.get(ready[0])
