@@ -20,6 +20,7 @@ from pathlib import Path
 __all__ = [
     "exchange",
     "fsync_dir",
+    "fsync_file",
     "fsync_tree",
     "make_dirs",
     "recover_swap",
@@ -39,6 +40,11 @@ def _fsync(path: str | Path, flags: int = os.O_RDONLY) -> None:
         os.fsync(fd)
     finally:
         os.close(fd)
+
+
+def fsync_file(path: str | Path) -> None:
+    """Make a file's contents durable."""
+    _fsync(path)
 
 
 def fsync_dir(path: str | Path) -> None:

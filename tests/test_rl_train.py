@@ -2,6 +2,7 @@
 
 import csv
 import json
+from pathlib import Path
 
 import pytest
 from rl_helpers import tiny
@@ -45,6 +46,36 @@ def test_short_run_writes_its_outputs_and_resumes_from_its_checkpoint(tmp_path):
     # Only the two newest checkpoints (and their replay buffers) are kept.
     assert len(list((out / "checkpoints").glob("*.zip"))) == 2
     assert len(list((out / "checkpoints").glob("*.buffer.pkl"))) == 2
+
+
+class Killed(Exception):
+    """Stands for a kill -9 in the middle of a checkpoint's save."""
+
+
+def test_a_kill_mid_save_leaves_the_previous_checkpoint_the_one_resumed(tmp_path, monkeypatch):
+    from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
+
+    out = tmp_path / "run"
+    train(tiny(out))  # checkpoints at 300 and 600
+    saved = OffPolicyAlgorithm.save_replay_buffer
+
+    def dies_halfway(self, path):
+        Path(path).write_bytes(b"\x80\x04\x95")  # what a killed pickle write leaves
+        raise Killed
+
+    monkeypatch.setattr(OffPolicyAlgorithm, "save_replay_buffer", dies_halfway)
+    with pytest.raises(Killed):
+        train(tiny(out, steps=1000))  # dies saving the checkpoint at 900
+    assert latest_checkpoint(out).name == "sac_000000600.zip"  # type: ignore[union-attr]
+    monkeypatch.setattr(OffPolicyAlgorithm, "save_replay_buffer", saved)
+    again = train(tiny(out, steps=1000))
+    assert again["resumed_from"] == 600 and again["steps"] == 1000
+    assert sorted(p.name for p in (out / "checkpoints").iterdir()) == [
+        "sac_000000900.buffer.pkl",
+        "sac_000000900.zip",
+        "sac_000001000.buffer.pkl",
+        "sac_000001000.zip",
+    ]  # the half-written files of the kill are gone
 
 
 def test_same_seed_same_weights_on_cpu(tmp_path):

@@ -6,6 +6,7 @@ The CSV files are appended (a resumed run continues them); the SB3 logger feeds 
 from __future__ import annotations
 
 import csv
+import os
 import sys
 import time
 from collections import deque
@@ -147,11 +148,26 @@ class TrainingLog(BaseCallback):
 
     def save_checkpoint(self) -> Path:
         """The model and its replay buffer (SB3's zip and pickle files, for resuming here only)."""
+        from legible_il.durable import fsync_dir, fsync_file
+
         folder = self.output / "checkpoints"
         folder.mkdir(exist_ok=True)
         path = checkpoint_path(folder, self.num_timesteps)
-        self.model.save(path)
-        self.model.save_replay_buffer(path.with_suffix(".buffer.pkl"))  # type: ignore[attr-defined]
+        buffer = path.with_suffix(".buffer.pkl")
+        # Written under names resume does not read, made durable, then renamed, the zip
+        # last: a kill or power cut mid-save leaves the previous checkpoint the newest
+        # (a half-written replay buffer beside a new zip would be taken and fail to load).
+        for stale in folder.glob(".partial-*"):
+            stale.unlink()
+        part_zip = folder / f".partial-{path.name}"
+        part_buffer = folder / f".partial-{buffer.name}"
+        self.model.save(part_zip)
+        self.model.save_replay_buffer(part_buffer)  # type: ignore[attr-defined]
+        for part in (part_zip, part_buffer):
+            fsync_file(part)
+        os.replace(part_buffer, buffer)
+        os.replace(part_zip, path)
+        fsync_dir(folder)
         for handle in (self._ep_file, self._pr_file):
             if not handle.closed:
                 handle.flush()
