@@ -199,6 +199,40 @@ def test_late_reports_in_shadow_mode_hold_motion_off_without_a_fault(emulator, t
         robot.disconnect()
 
 
+def test_reports_read_late_by_this_process_are_not_a_silent_controller(arm):
+    # Under load the SDK's reader waited for the interpreter lock while the controller's
+    # reports sat in our own socket (measured: 1 to 4 of them, up to a second): the
+    # controller was reporting. Here the reader wakes 2.5 gaps late once, while streaming.
+    robot, emulator = arm
+    robot.send_action(action([0.3, 0, 0, 0, 0, 0]))
+    assert wait_for(lambda: emulator.status()["qpos"][0] > 0.02)  # streaming
+    port = robot.api._arm._stream_report
+    recv = port.com_read
+    hold = 2.5 * robot.config.max_report_gap
+    held = []
+
+    def late_recv(size: int) -> bytes:
+        if not held:
+            held.append(time.monotonic())
+            time.sleep(hold)
+        return recv(size)
+
+    port.com_read = late_recv
+    assert wait_for(lambda: held)
+    sent = emulator.status()["servo_commands"]
+    while time.monotonic() < held[0] + hold:
+        assert robot.fault is None, robot.fault
+        assert robot.reports_late is None
+        time.sleep(0.05)
+    assert emulator.status()["servo_commands"] > sent  # the stream went on
+    assert wait_for(lambda: time.monotonic() - robot._last_report < 0.5)  # read once awake
+    assert robot.fault is None
+    emulator.call("reports", drop=True)  # a controller that stops reporting is still a fault
+    assert wait_for(lambda: robot.fault is not None)
+    fault = robot.fault
+    assert fault is not None and fault.kind is FaultKind.REPORTS
+
+
 @pytest.mark.parametrize(
     ("inject", "kind", "codes", "words"), [f[1:] for f in FAULTS], ids=[f[0] for f in FAULTS]
 )

@@ -183,6 +183,32 @@ def _promote_sdk_readers(priority: int) -> str | None:
     return None
 
 
+def _reports_waiting(api: Any) -> bool:
+    """True when a report the controller sent still waits in this process, in the report
+    socket or the SDK's queue, and the SDK's reader and report threads are alive: the
+    controller is reporting and this process is behind. Under load the SDK's reader, though
+    real-time, waits for the interpreter lock that normal-priority threads hold (reports were
+    measured sitting unread in the socket for up to a second); that is not a silent controller.
+    """
+    import array
+    import fcntl
+    import termios
+
+    arm = getattr(api, "_arm", None)  # XArmAPI wraps the SDK's XArm
+    port = getattr(arm, "_stream_report", None)
+    handler = getattr(arm, "_report_thread", None)
+    if port is None or handler is None or not (port.is_alive() and handler.is_alive()):
+        return False
+    try:
+        if port.rx_que.qsize() > 0:
+            return True
+        waiting = array.array("i", [0])
+        fcntl.ioctl(port.com.fileno(), termios.FIONREAD, waiting)
+    except (AttributeError, OSError, ValueError):
+        return False
+    return waiting[0] > 0
+
+
 def _sdk_api(ip: str) -> Any:
     import contextlib
 
@@ -436,10 +462,12 @@ class XArm6Real(Robot):
     @property
     def reports_late(self) -> float | None:
         """How long (s) the controller's reports have been missing, once past
-        ``max_report_gap``; None while they arrive. Streaming, that is a fault; in shadow
-        mode it only holds motion off."""
+        ``max_report_gap``; None while they arrive, or while one it sent waits unread here.
+        Streaming, that is a fault; in shadow mode it only holds motion off."""
         gap = time.monotonic() - max(self._last_report, self._held_up)
-        return gap if gap > self.config.max_report_gap else None
+        if gap <= self.config.max_report_gap or _reports_waiting(self._api):
+            return None
+        return gap
 
     @property
     def commanded(self) -> NDArray[np.float64]:
