@@ -256,7 +256,7 @@ def test_a_real_arm_that_cannot_be_driven_is_one_line_and_exit_2(
     from legible_il.cli import main
     from legible_il.robots import real
 
-    monkeypatch.setattr(real, "_sdk_api", _api_that(fault))
+    monkeypatch.setattr(real, "sdk_api", _api_that(fault))
     rc = main(["rollout", *ARGS, "--policy", str(policy_dir), *OBJECTS, "--yes"])
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 2 and err[-1].startswith(f"legible-il: error: {message}"), err
@@ -266,7 +266,7 @@ def test_the_record_command_reports_a_refused_arm_in_one_line(monkeypatch, capsy
     from legible_il.cli import main
     from legible_il.robots import real
 
-    monkeypatch.setattr(real, "_sdk_api", _api_that("x8"))
+    monkeypatch.setattr(real, "sdk_api", _api_that("x8"))
     port = ["--port", "0", "--no-video", "--no-realtime"]
     assert main(["record", *ARGS, "--dataset", str(tmp_path / "d"), *port]) == 2
     err = capsys.readouterr().err.strip().splitlines()

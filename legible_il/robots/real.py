@@ -19,7 +19,6 @@ until :meth:`XArm6Real.enable_motion`.
 
 from __future__ import annotations
 
-import logging
 import sys
 import threading
 import time
@@ -49,6 +48,7 @@ from legible_il.robots.safety import (
 )
 from legible_il.robots.simulation import check_joint_targets
 from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES, Actuation
+from legible_il.robots.xarm_sdk import promote_sdk_readers, reports_waiting, sdk_api
 
 __all__ = [
     "ArmConnectionError",
@@ -131,94 +131,6 @@ class XArm6RealConfig(RobotConfig):
             raise ValueError(f"max_report_gap = {self.max_report_gap}: it must be positive (s)")
 
 
-class _Stderr:
-    """sys.stderr as it is at each write (test runners and redirections swap it)."""
-
-    def write(self, text: str) -> int:
-        return sys.stderr.write(text)
-
-    def flush(self) -> None:
-        sys.stderr.flush()
-
-
-def _stderr_print(*args: Any, **kwargs: Any) -> None:
-    kwargs.setdefault("file", sys.stderr)
-    print(*args, **kwargs)
-
-
-def _sdk_output_to_stderr() -> None:
-    """The SDK logs and prints its status lines ("ROBOT_IP: ...", "change protocol identifier",
-    "xArm is ready to move") to stdout, some from its report thread, where legible-il's
-    commands print their JSON results: send them to stderr."""
-    import importlib
-
-    from xarm.core.utils import log as sdk_log
-
-    for logger in (sdk_log.logger, sdk_log.origin_logger):
-        for handler in logger.handlers:
-            if isinstance(handler, logging.StreamHandler) and not isinstance(
-                handler.stream, _Stderr
-            ):
-                handler.setStream(_Stderr())  # type: ignore[arg-type]
-    for name in ("xarm.x3.base", "xarm.x3.xarm", "xarm.core.wrapper.uxbus_cmd_tcp"):
-        module: Any = importlib.import_module(name)
-        module.print = _stderr_print  # shadows the builtin print there
-
-
-def _promote_sdk_readers(priority: int) -> str | None:
-    """Run the SDK's socket readers at real-time ``priority``: every servo command waits for
-    its reply on the command socket's reader, so a reader left at normal priority would make
-    a real-time stream wait behind every other process. None, or why not."""
-    import os
-
-    from xarm.core.comm import SocketPort
-
-    for thread in threading.enumerate():
-        if isinstance(thread, SocketPort) and thread.native_id is not None:
-            try:
-                policy = os.SCHED_FIFO | os.SCHED_RESET_ON_FORK
-                os.sched_setscheduler(thread.native_id, policy, os.sched_param(priority))
-            except (OSError, AttributeError) as err:
-                return f"the SDK's socket readers run at normal priority ({err})"
-    return None
-
-
-def _reports_waiting(api: Any) -> bool:
-    """True when a report the controller sent still waits in this process, in the report
-    socket or the SDK's queue, and the SDK's reader and report threads are alive: the
-    controller is reporting and this process is behind. Under load the SDK's reader, though
-    real-time, waits for the interpreter lock that normal-priority threads hold (reports were
-    measured sitting unread in the socket for up to a second); that is not a silent controller.
-    """
-    import array
-    import fcntl
-    import termios
-
-    arm = getattr(api, "_arm", None)  # XArmAPI wraps the SDK's XArm
-    port = getattr(arm, "_stream_report", None)
-    handler = getattr(arm, "_report_thread", None)
-    if port is None or handler is None or not (port.is_alive() and handler.is_alive()):
-        return False
-    try:
-        if port.rx_que.qsize() > 0:
-            return True
-        waiting = array.array("i", [0])
-        fcntl.ioctl(port.com.fileno(), termios.FIONREAD, waiting)
-    except (AttributeError, OSError, ValueError):
-        return False
-    return waiting[0] > 0
-
-
-def _sdk_api(ip: str) -> Any:
-    import contextlib
-
-    with contextlib.redirect_stdout(sys.stderr):  # it prints its version on import
-        from xarm.wrapper import XArmAPI
-    _sdk_output_to_stderr()
-    # is_radian: every angle in and out is in radians, like the rest of legible-il.
-    return XArmAPI(ip, is_radian=True, do_not_open=True)
-
-
 class XArm6Real(Robot):
     """A real xArm6; ``connect()`` opens the SDK and starts streaming, ``disconnect()`` stops
     the arm and leaves it in position mode, holding still."""
@@ -234,7 +146,7 @@ class XArm6Real(Robot):
         super().__init__(config)
         self.config = config
         self.actuation = Actuation.POSITION
-        self._make_api = make_api or _sdk_api
+        self._make_api = make_api or sdk_api
         self._api: Any = None
         self._cameras: dict[str, Any] = {}
         self._lock = threading.Lock()
@@ -365,7 +277,7 @@ class XArm6Real(Robot):
             report_mtbrake=False, report_cmd_num=False,
         )  # fmt: skip
         if cfg.realtime and sys.platform.startswith("linux"):
-            self.priority_note = _promote_sdk_readers(CONTROL_PRIORITY + 1)
+            self.priority_note = promote_sdk_readers(CONTROL_PRIORITY + 1)
         code, q = api.get_servo_angle(is_radian=True)
         self._check(code, "get_servo_angle")
         q0 = np.asarray(q[:6], dtype=float)
@@ -465,7 +377,7 @@ class XArm6Real(Robot):
         ``max_report_gap``; None while they arrive, or while one it sent waits unread here.
         Streaming, that is a fault; in shadow mode it only holds motion off."""
         gap = time.monotonic() - max(self._last_report, self._held_up)
-        if gap <= self.config.max_report_gap or _reports_waiting(self._api):
+        if gap <= self.config.max_report_gap or reports_waiting(self._api):
             return None
         return gap
 
