@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import math
 import os
 import random
 import shutil
@@ -119,14 +120,12 @@ def served(study: Path, database: str | None) -> Iterator[str]:
         proc.wait(timeout=30)
 
 
-PACE = [1.0]  # people's pace, compressed this many times (--pace)
+def pace(duration: float, rng: random.Random, speedup: float) -> float:
+    """A person's pause on a clip, ``speedup`` times shorter (infinite: flat out)."""
+    return rng.uniform(0.3, 1.0) * duration / speedup
 
 
-def pace(duration: float, rng: random.Random, flat_out: bool) -> float:
-    return 0.0 if flat_out else rng.uniform(0.3, 1.0) * duration / PACE[0]
-
-
-def http_participant(url: str, seed: int, latencies: list[float], flat_out: bool) -> None:
+def http_participant(url: str, seed: int, latencies: list[float], speedup: float) -> None:
     import httpx
 
     rng = random.Random(seed)
@@ -139,7 +138,7 @@ def http_participant(url: str, seed: int, latencies: list[float], flat_out: bool
             http.post(
                 f"{api}/participants/{pid}/start", json={"clip": clip["id"]}
             ).raise_for_status()
-            time.sleep(pace(clip["duration"], rng, flat_out))
+            time.sleep(pace(clip["duration"], rng, speedup))
             body = {
                 "clip": clip["id"],
                 "t_pause": rng.uniform(0.2, clip["duration"] - 0.2),
@@ -157,14 +156,14 @@ def http_participant(url: str, seed: int, latencies: list[float], flat_out: bool
             state = r.raise_for_status().json()
 
 
-def store_participant(store: Any, seed: int, latencies: list[float], flat_out: bool) -> None:
+def store_participant(store: Any, seed: int, latencies: list[float], speedup: float) -> None:
     rng = random.Random(seed)
     state = store.create_participant()
     pid = state["participant"]
     while not state["done"]:
         clip = state["clip"]
         store.start(pid, clip["id"])
-        time.sleep(pace(clip["duration"], rng, flat_out))
+        time.sleep(pace(clip["duration"], rng, speedup))
         t0 = time.perf_counter()
         state = store.answer(
             pid,
@@ -242,7 +241,6 @@ def main() -> None:
         "--postgres", default=None, help="a PostgreSQL URL (default: a throw-away cluster)"
     )
     args = parser.parse_args()
-    PACE[0] = args.pace
 
     from legible_il.study.folder import load_study
     from legible_il.study.store import DATABASE_FILE, Store
@@ -256,13 +254,14 @@ def main() -> None:
         rows = []
         for kind in ("sqlite", "postgresql"):
             for flat_out in (False, True):
+                speedup = math.inf if flat_out else args.pace
                 label = f"{kind}{', flat out' if flat_out else ''}"
                 for stale in study_dir.glob(DATABASE_FILE + "*"):
                     stale.unlink()
                 database = fresh_database(kind, pg_url, f"bench_app_{int(flat_out)}")
                 with served(study_dir, database) as url:
                     app, seconds = crowd(
-                        n, lambda i, lat, u=url, f=flat_out: http_participant(u, i, lat, f)
+                        n, lambda i, lat, u=url, f=speedup: http_participant(u, i, lat, f)
                     )
                     timed = not flat_out and args.browsers > 0
                     ttfc = first_clip_times(url, args.browsers) if timed else []
@@ -271,7 +270,7 @@ def main() -> None:
                 database = fresh_database(kind, pg_url, f"bench_base_{int(flat_out)}")
                 with Store(load_study(study_dir), database) as store:
                     base, _ = crowd(
-                        n, lambda i, lat, s=store, f=flat_out: store_participant(s, i, lat, f)
+                        n, lambda i, lat, s=store, f=speedup: store_participant(s, i, lat, f)
                     )
                 rows.append((label, app, base, seconds, ttfc))
         print(f"load average after: {os.getloadavg()}; 503 retries: {len(BUSY)}")
