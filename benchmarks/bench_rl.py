@@ -4,9 +4,10 @@
 
 For each environment count: environment steps per second of sampling alone (random torques
 through the vectorised env) and of training (SAC with the settings of ``legible-il rl train``,
-timed after ``learning_starts``), then the K/1 ratios and the projected wall time of a 200K
-step run. The machine's load average is printed with the figures: on a shared machine they
-are noisy.
+timed after ``learning_starts``), where that training time goes (the gradient updates, the
+environment steps, the rest: acting, the replay buffer, callbacks), then the K/1 ratios and the
+projected wall time of a 200K step run. The machine's load average is printed with the
+figures: on a shared machine they are noisy.
 """
 
 from __future__ import annotations
@@ -17,6 +18,33 @@ import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
+
+
+def timed_learn(model: Any, steps: int) -> tuple[float, dict[str, float], int]:
+    """``model.learn(steps)`` continued: its wall time, the seconds spent in the gradient
+    updates and in the environment steps, and the number of updates."""
+    spent = {"updates": 0.0, "env": 0.0}
+    updates = 0
+    train, step = model.train, model.env.step
+
+    def timed_train(gradient_steps: int, batch_size: int = 64) -> None:
+        nonlocal updates
+        t0 = time.perf_counter()
+        train(gradient_steps, batch_size)
+        spent["updates"] += time.perf_counter() - t0
+        updates += gradient_steps
+
+    def timed_step(actions: Any) -> Any:
+        t0 = time.perf_counter()
+        out = step(actions)
+        spent["env"] += time.perf_counter() - t0
+        return out
+
+    model.train, model.env.step = timed_train, timed_step
+    t = time.perf_counter()
+    model.learn(steps, reset_num_timesteps=False)
+    return time.perf_counter() - t, spent, updates
 
 
 def main() -> None:
@@ -57,15 +85,18 @@ def main() -> None:
         sample = 500 * n / (time.perf_counter() - t)
         model = build_model(cfg, env)
         model.learn(cfg.learning_starts)  # fill the buffer (uniform actions, no updates)
-        t = time.perf_counter()
-        model.learn(args.steps, reset_num_timesteps=False)
-        trained = args.steps / (time.perf_counter() - t)
+        wall, spent, updates = timed_learn(model, args.steps)
+        trained = args.steps / wall
         results[n] = (sample, trained)
         env.close()
+        rest = wall - spent["updates"] - spent["env"]
         print(
             f"{n} env(s): sampling {sample:8.0f} env steps/s, "
             f"training {trained:6.1f} env steps/s "
-            f"(200K steps in {200_000 / trained / 60:5.1f} min)",
+            f"(200K steps in {200_000 / trained / 60:5.1f} min); of the training time "
+            f"updates {100 * spent['updates'] / wall:.0f}% "
+            f"({1000 * spent['updates'] / max(updates, 1):.1f} ms each, {updates}), "
+            f"env steps {100 * spent['env'] / wall:.0f}%, the rest {100 * rest / wall:.0f}%",
             flush=True,
         )
     (s1, t1), (sk, tk) = results[1], results[args.n_envs]
