@@ -276,7 +276,12 @@ def test_a_change_of_driver_disables_motion_and_the_new_driver_must_enable_it(
         run(panel, lambda: panel.set_target([0.4, -0.1, 0.2]))
         assert_sends_nothing(panel, emulator)
         click(second, "Enable motion")
-        assert panel.wait_until(lambda: robot.motion_enabled, TIMEOUT)
+        assert panel.wait_until(lambda: robot.motion_enabled, TIMEOUT), (
+            panel.message,
+            robot.fault,
+            robot.reports_late,
+            panel.driver,
+        )
         sent = emulator.status()["servo_commands"]
         run(panel, lambda: panel.set_target([0.4, -0.1, 0.2]))
         assert panel.wait_until(lambda: emulator.status()["servo_commands"] > sent + 10, TIMEOUT)
