@@ -3,7 +3,9 @@ beside the same stream against FakeXArmAPI (the SDK's surface simulated in-proce
 code, no network), in one run.
 
 XArm6Real streams ``set_servo_angle_j`` at 100 Hz and at 250 Hz (the controller's most),
-interpolating 30 Hz targets (a slow sine on joint 1). For each backend it measures, where the
+interpolating 30 Hz targets (a slow sine on joint 1); through the SDK, with the stream in
+this process and in its own (the default), each with this process idle and with a thread of
+it spinning (as the panel's pages do). For each backend it measures, where the
 commands arrive (the fake's call log; the emulator's own arrival log, on the same monotonic
 clock): the achieved rate, the period's median and 99th percentile, and the jitter (99th
 percentile of |period - 1/rate|); for the SDK also the round trip of one
@@ -21,8 +23,10 @@ import argparse
 import contextlib
 import os
 import tempfile
+import threading
 import time
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +36,7 @@ import numpy as np
 
 from legible_il.emulator.control import EmulatorControl
 from legible_il.emulator.process import EmulatedArm
+from legible_il.robots.arm_stream import ArmStoppedError, ArmStream
 from legible_il.robots.fake_xarm import FakeXArmAPI
 from legible_il.robots.real import XArm6Real, XArm6RealConfig
 from legible_il.robots.xarm6 import JOINT_NAMES
@@ -47,20 +52,26 @@ def emulator(log: Path) -> Iterator[EmulatorControl]:
         arm.stop()
 
 
-def stream(robot: XArm6Real, seconds: float) -> float:
-    """Send 30 Hz targets for ``seconds``; when the steady part began (perf_counter)."""
+def stream(robot: XArm6Real, seconds: float) -> tuple[float, str]:
+    """Send 30 Hz targets for ``seconds``: when the steady part began (perf_counter), and
+    the fault that stopped the arm ("" if none: a stall here is a result, not a crash)."""
     robot.connect()
     try:
         t0 = time.perf_counter()
         k = 0
         while time.perf_counter() - t0 < seconds:  # a slow sine on joint 1, paced at 30 Hz
             q = [0.2 * np.sin(2 * np.pi * 0.3 * k / 30.0), 0, 0, 0, 0, 0]
-            robot.send_action({f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q, strict=True)})
+            try:
+                robot.send_action(
+                    {f"{j}.pos": float(v) for j, v in zip(JOINT_NAMES, q, strict=True)}
+                )
+            except ArmStoppedError:
+                break
             k += 1
-        assert robot.fault is None, robot.fault
+        fault = robot.fault
     finally:
         robot.disconnect()
-    return t0 + 0.2
+    return t0 + 0.2, "" if fault is None else f"stopped: {fault.meaning}"
 
 
 def config(ip: str, hz: float) -> XArm6RealConfig:
@@ -75,20 +86,28 @@ def fake_run(hz: float, seconds: float) -> dict[str, Any]:
         fakes.append(FakeXArmAPI(ip, is_radian=True, do_not_open=True))
         return fakes[-1]
 
-    start = stream(XArm6Real(config("fake", hz), make_api=make), seconds)
+    start, fault = stream(XArm6Real(config("fake", hz), make_api=make), seconds)
     arrivals = np.array([t for t, _ in fakes[-1].servo_calls])
-    return {"arrivals": arrivals[arrivals > start], "rtt": np.array([])}
+    return {"arrivals": arrivals[arrivals > start], "rtt": np.array([]), "fault": fault}
 
 
-def emulator_run(control: EmulatorControl, hz: float, seconds: float) -> dict[str, Any]:
+def emulator_run(
+    control: EmulatorControl, hz: float, seconds: float, isolate: bool, busy: bool
+) -> dict[str, Any]:
+    """The stream through the SDK; in this process (``isolate`` off: the SDK's round trip
+    is timed too) or in its own; ``busy``: a thread of this process spins meanwhile, as the
+    panel's pages and a policy do."""
     control.call("reset")
-    robot = XArm6Real(config(control.host, hz))
+    robot = XArm6Real(replace(config(control.host, hz), isolate=isolate))
     rtt: list[float] = []
     connect = robot.connect
 
     def timed_connect(calibrate: bool = True) -> None:
         connect(calibrate)
-        api = robot.api
+        stream = robot.stream
+        if not isinstance(stream, ArmStream):
+            return  # in its own process: no round trip to time here
+        api = stream.api
         send = api.set_servo_angle_j
 
         def timed(*args: Any, **kwargs: Any) -> int:
@@ -100,11 +119,29 @@ def emulator_run(control: EmulatorControl, hz: float, seconds: float) -> dict[st
         api.set_servo_angle_j = timed
 
     robot.connect = timed_connect  # type: ignore[method-assign]
-    start = stream(robot, seconds)
+    stop = threading.Event()
+    spinner = threading.Thread(target=_spin, args=(stop,), daemon=True)
+    if busy:
+        spinner.start()
+    try:
+        start, fault = stream(robot, seconds)
+    finally:
+        stop.set()
+        if busy:
+            spinner.join()
     arrivals = np.array(control.call("servo_log")["times"])
     status = control.status()
     assert status["error"] == 0, status
-    return {"arrivals": arrivals[arrivals > start], "rtt": np.array(rtt[20:])}
+    arrivals = arrivals[arrivals > start]
+    return {"arrivals": arrivals, "rtt": np.array(rtt[20:]), "fault": fault}
+
+
+def _spin(stop: threading.Event) -> None:
+    """Pure Python work that keeps the interpreter lock whenever it may."""
+    x = 0
+    while not stop.is_set():
+        for i in range(10_000):
+            x ^= i
 
 
 def figures(arrivals: np.ndarray, hz: float) -> dict[str, float]:
@@ -129,21 +166,31 @@ def main() -> None:
         print(head + f"{'jitter ms':>11}{'SDK round trip p50/p99 ms':>28}")
         for hz in (100.0, 250.0):
             fake = figures(fake_run(hz, args.seconds)["arrivals"], hz)
-            run = emulator_run(control, hz, args.seconds)
-            emu = figures(run["arrivals"], hz)
-            rtt = np.percentile(run["rtt"], [50, 99]) * 1000
-            for name, f, extra in (
-                ("FakeXArmAPI", fake, ""),
-                ("SDK -> emulator", emu, f"{rtt[0]:.3f} / {rtt[1]:.3f}"),
+            rows = [("FakeXArmAPI", fake, "")]
+            for name, isolate, busy in (
+                ("SDK -> emulator", False, False),
+                ("  in its own process", True, False),
+                ("  this one busy", False, True),
+                ("  own process, busy", True, True),
             ):
+                run = emulator_run(control, hz, args.seconds, isolate, busy)
+                rtt = np.percentile(run["rtt"], [50, 99]) * 1000 if len(run["rtt"]) else None
+                extra = "" if rtt is None else f"{rtt[0]:.3f} / {rtt[1]:.3f}"
+                rows.append((name, figures(run["arrivals"], hz), extra or run["fault"]))
+            for name, f, extra in rows:
                 print(
                     f"{hz:5.0f} Hz  {name:<22}{f['rate']:9.2f}{f['p50']:9.3f}{f['p99']:9.3f}"
-                    f"{f['jitter']:11.3f}{extra:>28}"
+                    f"{f['jitter']:11.3f}  {extra:>26}"
                 )
+            emu, own, busy, own_busy = (r[1] for r in rows[1:])
             print(
                 f"{'':9}ratio emulator / fake: rate {emu['rate'] / fake['rate']:.3f}, "
                 f"p99 period {emu['p99'] / fake['p99']:.2f}, "
-                f"jitter {emu['jitter'] / fake['jitter']:.2f}\n"
+                f"jitter {emu['jitter'] / fake['jitter']:.2f}"
+            )
+            print(
+                f"{'':9}own process / this one: jitter {own['jitter'] / emu['jitter']:.2f} idle, "
+                f"{own_busy['jitter'] / busy['jitter']:.2f} with this process busy\n"
             )
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 

@@ -222,53 +222,45 @@ def test_simulated_run_needs_no_confirmation(policy_dir):
     assert len(out["runs"]) == 1 and out["robot"] == "sim"
 
 
-def _api_that(fault: str):
-    """An SDK maker whose arm has ``fault``: unreachable, a standing error, or an X8 arm."""
-    from legible_il.robots.fake_xarm import FakeXArmAPI
-
-    def make(ip: str) -> FakeXArmAPI:
-        api = FakeXArmAPI(
-            ip, is_radian=True, do_not_open=True, device_type=8 if fault == "x8" else 1
-        )
-        api.refuse_connect = fault == "unreachable"
-        if fault == "error":
-            api.inject_error(22)
-        return api
-
-    return make
+def _arm_that(fault: str, emulator: EmulatedArm) -> str:
+    """The address of an arm with ``fault``: unreachable, a standing error, or an X8 arm."""
+    if fault == "unreachable":
+        return "127.0.0.254"  # nothing listens there
+    if fault == "error":
+        emulator.call("error", code=22)
+    else:
+        emulator.reset(arm_type=8)
+    return emulator.ip
 
 
-ARGS = ["--robot", "xarm6", "--robot-ip", "192.0.2.1"]
 OBJECTS = ["--goal", "0.45", "0.1", "0.05", "--distractor", "0.45", "-0.1", "0.05"]
 
 
 @pytest.mark.parametrize(
     ("fault", "message"),
     [
-        ("unreachable", "cannot reach the xArm at '192.0.2.1'"),
+        ("unreachable", "cannot reach the xArm at '127.0.0.254'"),
         ("error", "the xArm reports error 22 (Self-Collision"),
         ("x8", "xArm type 8: joint 3 runs the other way"),
     ],
 )
 def test_a_real_arm_that_cannot_be_driven_is_one_line_and_exit_2(
-    fault, message, policy_dir, monkeypatch, capsys
+    fault, message, policy_dir, emulator, capsys
 ):
     from legible_il.cli import main
-    from legible_il.robots import real
 
-    monkeypatch.setattr(real, "sdk_api", _api_that(fault))
-    rc = main(["rollout", *ARGS, "--policy", str(policy_dir), *OBJECTS, "--yes"])
+    arm = ["--robot", "xarm6", "--robot-ip", _arm_that(fault, emulator)]
+    rc = main(["rollout", *arm, "--policy", str(policy_dir), *OBJECTS, "--yes"])
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 2 and err[-1].startswith(f"legible-il: error: {message}"), err
 
 
-def test_the_record_command_reports_a_refused_arm_in_one_line(monkeypatch, capsys, tmp_path):
+def test_the_record_command_reports_a_refused_arm_in_one_line(emulator, capsys, tmp_path):
     from legible_il.cli import main
-    from legible_il.robots import real
 
-    monkeypatch.setattr(real, "sdk_api", _api_that("x8"))
+    arm = ["--robot", "xarm6", "--robot-ip", _arm_that("x8", emulator)]
     port = ["--port", "0", "--no-video", "--no-realtime"]
-    assert main(["record", *ARGS, "--dataset", str(tmp_path / "d"), *port]) == 2
+    assert main(["record", *arm, "--dataset", str(tmp_path / "d"), *port]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].startswith("legible-il: error: xArm type 8: joint 3 runs the other way"), err
     assert not (tmp_path / "d").exists()  # nothing was recorded, nothing was left

@@ -6,6 +6,11 @@ simulated. The ``hardware`` test runs against a physical arm when LEGIBLE_IL_XAR
 from __future__ import annotations
 
 import math
+import os
+import signal
+import subprocess
+import sys
+import threading
 import time
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -16,6 +21,8 @@ from emulated_arm import EmulatedArm, wait_for
 from lerobot.robots.config import RobotConfig
 from xarm.x3.code import APIState
 
+from legible_il.robots.arm_process import ArmProcess
+from legible_il.robots.arm_stream import ArmStream
 from legible_il.robots.check import check_robot
 from legible_il.robots.real import (
     ROBOT_TYPE,
@@ -199,14 +206,25 @@ def test_late_reports_in_shadow_mode_hold_motion_off_without_a_fault(emulator, t
         robot.disconnect()
 
 
-def test_reports_read_late_by_this_process_are_not_a_silent_controller(arm):
+def test_reports_read_late_by_this_process_are_not_a_silent_controller(emulator, tmp_path):
     # Under load the SDK's reader waited for the interpreter lock while the controller's
     # reports sat in our own socket (measured: 1 to 4 of them, up to a second): the
     # controller was reporting. Here the reader wakes 2.5 gaps late once, while streaming.
-    robot, emulator = arm
+    # In this process, so that the test can reach the SDK's reader.
+    robot = XArm6Real(config(emulator.ip, isolate=False, calibration_dir=tmp_path))
+    robot.connect()
+    try:
+        _read_late(robot, emulator)
+    finally:
+        robot.disconnect()
+
+
+def _read_late(robot: XArm6Real, emulator: EmulatedArm) -> None:
     robot.send_action(action([0.3, 0, 0, 0, 0, 0]))
     assert wait_for(lambda: emulator.status()["qpos"][0] > 0.02)  # streaming
-    port = robot.api._arm._stream_report
+    stream = robot.stream
+    assert isinstance(stream, ArmStream)
+    port = stream.api._arm._stream_report
     recv = port.com_read
     hold = 2.5 * robot.config.max_report_gap
     held = []
@@ -225,12 +243,107 @@ def test_reports_read_late_by_this_process_are_not_a_silent_controller(arm):
         assert robot.reports_late is None
         time.sleep(0.05)
     assert emulator.status()["servo_commands"] > sent  # the stream went on
-    assert wait_for(lambda: time.monotonic() - robot._last_report < 0.5)  # read once awake
+    assert wait_for(lambda: time.monotonic() - stream._last_report < 0.5)  # read once awake
     assert robot.fault is None
     emulator.call("reports", drop=True)  # a controller that stops reporting is still a fault
     assert wait_for(lambda: robot.fault is not None)
     fault = robot.fault
     assert fault is not None and fault.kind is FaultKind.REPORTS
+
+
+@pytest.mark.parametrize("isolate", [True, False], ids=["own-process", "this-process"])
+def test_a_thread_that_holds_the_interpreter_here_does_not_hold_the_stream_up(
+    isolate, emulator, tmp_path
+):
+    # In the panel's process a second browser tab connecting held the stream's real-time
+    # thread up for 1.5 s (the interpreter lock), and the arm stopped. Here a busy thread
+    # keeps the lock for up to a second at a time, as a long call into C does: in this
+    # process that stops the arm (which shows the fault is real); in its own, the stream
+    # runs on untouched.
+    robot = XArm6Real(config(emulator.ip, isolate=isolate, calibration_dir=tmp_path))
+    robot.connect()
+    try:
+        robot.send_action(action([0.3, 0, 0, 0, 0, 0]))
+        assert wait_for(lambda: emulator.status()["qpos"][0] > 0.02)  # streaming
+        sent = emulator.status()["servo_commands"]
+        switch = sys.getswitchinterval()
+        sys.setswitchinterval(1.0)  # a thread gives the lock up only after 1 s of asking
+        try:
+            busy = threading.Thread(target=_spin, args=(3.0,))
+            busy.start()
+            busy.join()
+        finally:
+            sys.setswitchinterval(switch)
+        if not isolate:
+            # The stream thread may still be taking the lock back when the busy one ends.
+            assert wait_for(lambda: robot.fault is not None)
+            fault = robot.fault
+            assert fault is not None and fault.kind in (FaultKind.DEADLINE, FaultKind.REPORTS)
+            return
+        fault = robot.fault
+        assert fault is None, fault
+        assert robot.motion_enabled
+        # 100 Hz for 3 s: the stream did not stop (a generous floor for a loaded machine).
+        assert emulator.status()["servo_commands"] - sent > 150
+    finally:
+        robot.disconnect()
+
+
+def test_the_arms_process_dying_is_a_fault_told_once(arm):
+    robot, emulator = arm
+    seen = []
+    robot.on_fault = seen.append
+    robot.send_action(action([0.3, 0, 0, 0, 0, 0]))
+    assert wait_for(lambda: emulator.status()["qpos"][0] > 0.02)  # streaming
+    stream = robot.stream
+    assert isinstance(stream, ArmProcess) and stream._process is not None
+    os.kill(stream._process.pid, signal.SIGKILL)
+    assert wait_for(lambda: robot.fault is not None)
+    fault = robot.fault
+    assert fault is not None and fault.kind is FaultKind.DISCONNECTED, fault
+    assert "died" in fault.meaning
+    assert wait_for(lambda: seen) and seen == [fault]
+    with pytest.raises(ArmStoppedError, match="died"):
+        robot.send_action(action([0.3, 0, 0, 0, 0, 0]))
+    assert not robot.motion_enabled
+    assert wait_for(lambda: emulator.status()["command_clients"] == 0)  # its socket went too
+    robot.disconnect()  # reaps it, does not hang
+    assert not robot.is_connected
+
+
+_PARENT = """
+import sys, time
+from legible_il.robots.real import XArm6Real, XArm6RealConfig
+robot = XArm6Real(XArm6RealConfig(ip=sys.argv[1], shadow=False, max_late=0.5))
+robot.connect()
+robot.send_action({f"joint{i}.pos": 0.3 if i == 1 else 0.0 for i in range(1, 7)})
+print("streaming", flush=True)
+time.sleep(600)
+"""
+
+
+def test_a_killed_parent_leaves_the_arm_stopped_in_position_mode(emulator):
+    parent = subprocess.Popen(
+        [sys.executable, "-c", _PARENT, emulator.ip], stdout=subprocess.PIPE, text=True
+    )
+    try:
+        assert parent.stdout is not None and parent.stdout.readline().strip() == "streaming"
+        assert wait_for(lambda: emulator.status()["servo_commands"] > 10)
+    finally:
+        parent.kill()  # SIGKILL: nothing of the parent runs
+        parent.wait()
+    # The child saw its pipe end: it stopped the arm and left position mode, holding still.
+    assert wait_for(lambda: emulator.status()["command_clients"] == 0, 20)
+    assert settings(emulator.commands())[-3:] == ["SET_STATE(4)", "SET_MODE(0)", "SET_STATE(0)"]
+    sent = emulator.status()["servo_commands"]
+    time.sleep(0.3)
+    assert emulator.status()["servo_commands"] == sent
+
+
+def _spin(seconds: float) -> None:
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        pass
 
 
 @pytest.mark.parametrize(
@@ -338,7 +451,9 @@ def test_real_arm_contract_in_shadow_mode(xarm_ip, tmp_path):
     check_robot(XArm6Real(XArm6RealConfig(ip=xarm_ip, shadow=True, calibration_dir=tmp_path)))
 
 
-def test_a_camera_that_fails_to_open_leaves_the_arm_stopped_in_position_mode(emulator, tmp_path):
+def test_a_camera_that_fails_to_open_stops_the_connect_before_the_arm_is_touched(
+    emulator, tmp_path
+):
     from lerobot.cameras.opencv import OpenCVCameraConfig
 
     missing = OpenCVCameraConfig(index_or_path=tmp_path / "none.mp4", fps=30, width=64, height=48)
@@ -347,7 +462,7 @@ def test_a_camera_that_fails_to_open_leaves_the_arm_stopped_in_position_mode(emu
     with pytest.raises(Exception, match=r"none\.mp4"):
         robot.connect()
     assert not robot.is_connected
-    assert settings(emulator.commands())[-3:] == ["SET_STATE(4)", "SET_MODE(0)", "SET_STATE(0)"]
+    assert settings(emulator.commands()) == []  # never enabled, never in servo mode
     assert emulator.status()["servo_commands"] == 0 and emulator.status()["mode"] == 0
 
 
@@ -374,7 +489,8 @@ def test_the_1305_revision_gets_its_tighter_sdk_limits(emulator, tmp_path):
     robot.connect()
     try:
         margin = robot.config.safety.joint_margin
-        assert robot.safety.hi[1] == pytest.approx(2.024581 - margin)  # joint 2: 116 deg
-        assert robot.safety.lo[2] == pytest.approx(-3.822271 + margin)  # joint 3: -219 deg
+        limits = robot.joint_limits
+        assert limits[1, 1] == pytest.approx(2.024581 - margin)  # joint 2: 116 deg
+        assert limits[2, 0] == pytest.approx(-3.822271 + margin)  # joint 3: -219 deg
     finally:
         robot.disconnect()
