@@ -318,21 +318,42 @@ robot = XArm6Real(XArm6RealConfig(ip=sys.argv[1], shadow=False, max_late=0.5))
 robot.connect()
 robot.send_action({f"joint{i}.pos": 0.3 if i == 1 else 0.0 for i in range(1, 7)})
 print("streaming", flush=True)
+if sys.argv[2] == "exit":
+    sys.stdin.readline()
+    raise SystemExit(3)  # without disconnecting
 time.sleep(600)
 """
 
 
-def test_a_killed_parent_leaves_the_arm_stopped_in_position_mode(emulator):
+@pytest.mark.parametrize("end", ["kill-9", "ctrl-c", "exit"])
+def test_a_parent_that_ends_without_disconnecting_leaves_the_arm_stopped(emulator, end):
+    # kill -9: nothing of the parent runs, the child sees its pipe end. Ctrl-C: the terminal
+    # signals the whole process group, the child too. An exit without disconnect:
+    # multiprocessing ends the daemon child with SIGTERM.
     parent = subprocess.Popen(
-        [sys.executable, "-c", _PARENT, emulator.ip], stdout=subprocess.PIPE, text=True
+        [sys.executable, "-c", _PARENT, emulator.ip, end],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+        start_new_session=True,  # a process group of its own, as a terminal's job has
     )
     try:
         assert parent.stdout is not None and parent.stdout.readline().strip() == "streaming"
         assert wait_for(lambda: emulator.status()["servo_commands"] > 10)
+        if end == "kill-9":
+            parent.kill()
+        elif end == "ctrl-c":
+            os.killpg(parent.pid, signal.SIGINT)
+        else:
+            assert parent.stdin is not None
+            parent.stdin.write("\n")
+            parent.stdin.flush()
+        parent.wait(30)
     finally:
-        parent.kill()  # SIGKILL: nothing of the parent runs
-        parent.wait()
-    # The child saw its pipe end: it stopped the arm and left position mode, holding still.
+        if parent.poll() is None:
+            parent.kill()
+            parent.wait()
+    # The child stopped the arm and left position mode, holding still.
     assert wait_for(lambda: emulator.status()["command_clients"] == 0, 20)
     assert settings(emulator.commands())[-3:] == ["SET_STATE(4)", "SET_MODE(0)", "SET_STATE(0)"]
     sent = emulator.status()["servo_commands"]

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
+import signal
 import threading
 from collections.abc import Callable
 from multiprocessing.connection import Connection
@@ -54,6 +55,11 @@ def _serve(
     settings: StreamSettings, calls: Connection, stops: Connection, events: Connection
 ) -> None:
     """The child: connect, then answer calls until told to disconnect or the parent goes."""
+    # Ctrl-C at the terminal reaches the whole process group: the parent handles it (and
+    # disconnects this child), so that the arm is not stopped under a call in flight. At
+    # exit, multiprocessing ends a daemon child with SIGTERM: stop the arm first (finally).
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _exit_on_term)
     from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
     from legible_il.robots.xarm_sdk import sdk_api
 
@@ -91,6 +97,10 @@ def _serve(
     finally:
         arm.disconnect()
     calls.send(("ok", None))
+
+
+def _exit_on_term(signum: int, frame: object) -> None:
+    raise SystemExit(128 + signum)
 
 
 def _serve_stops(arm: ArmStream, stops: Connection) -> None:
@@ -173,7 +183,7 @@ class ArmProcess:
             target=_serve,
             args=(self.config, child_calls, child_stops, child_events),
             name=f"xarm-{self.config.ip}",
-            daemon=True,  # multiprocessing ends it at exit; it then stops the arm
+            daemon=True,  # multiprocessing ends it (SIGTERM) at exit; it stops the arm first
         )
         process.start()
         for end in (child_calls, child_stops, child_events):
