@@ -2,8 +2,15 @@
 xArm controller emulator the real-arm tests drive through UFACTORY's SDK."""
 
 import os
+import signal
 
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+# A shell starts a background job (`cmd &`, as a CI runner may) with Ctrl-C ignored, and the
+# ignoring passes to every process it starts: the tests that press Ctrl-C on a command would
+# then press nothing. A terminal's foreground job, which those tests stand for, has it on.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 import pytest
