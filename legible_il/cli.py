@@ -7,6 +7,7 @@ imports MuJoCo, torch or LeRobot when it runs.
 from __future__ import annotations
 
 import json
+import os
 import sys
 from collections.abc import Sequence
 from typing import Annotated, Any
@@ -281,22 +282,29 @@ _RUNNERS = {
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Parse ``argv``, run the command, print its result as JSON; 2 on bad input."""
-    cfg = tyro.cli(
-        Command,  # type: ignore[arg-type]
-        args=argv,
-        prog="legible-il",
-        description="Viewpoint-aware legible motion for the xArm6: simulate, record, score.",
-    )
     try:
-        result = _RUNNERS[type(cfg)](cfg)
-    except UserError as err:
-        print(f"legible-il: error: {err}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("legible-il: interrupted", file=sys.stderr)
-        return 130
-    if result is not None:
-        print(json.dumps(result, indent=2))
+        cfg = tyro.cli(
+            Command,  # type: ignore[arg-type]
+            args=argv,
+            prog="legible-il",
+            description="Viewpoint-aware legible motion for the xArm6: simulate, record, score.",
+        )
+        try:
+            result = _RUNNERS[type(cfg)](cfg)
+        except UserError as err:
+            print(f"legible-il: error: {err}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt:
+            print("legible-il: interrupted", file=sys.stderr)
+            return 130
+        if result is not None:
+            print(json.dumps(result, indent=2))
+            sys.stdout.flush()
+    except BrokenPipeError:
+        # The reader left (`legible-il eval --help | head`): not an error of ours. Point
+        # stdout at /dev/null so that the interpreter's own flush at exit cannot raise again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141  # 128 + SIGPIPE, as a shell reports a command its pipe's reader left
     return 0
 
 

@@ -34,6 +34,22 @@ def test_help_imports_nothing_heavy():
     assert "render" in out.stdout
 
 
+@pytest.mark.parametrize("args", [["eval", "--help"], ["dataset", "info", "--help"]])
+def test_a_reader_that_leaves_the_pipe_gets_no_traceback(args):
+    # `legible-il eval --help | head -5`: the reader's end is closed before the command
+    # writes (here, before it starts), so every write meets EPIPE.
+    read_end, write_end = os.pipe()
+    os.close(read_end)
+    try:
+        out = subprocess.run(
+            [*CLI, *args], stdout=write_end, stderr=subprocess.PIPE, text=True, timeout=120
+        )
+    finally:
+        os.close(write_end)
+    assert "Traceback" not in out.stderr, out.stderr
+    assert out.returncode == 141
+
+
 def test_render_command(tmp_path):
     out = run(
         "render",
