@@ -122,3 +122,25 @@ def test_two_process_accelerate_run_completes_and_loads(demos_60, tmp_path):
     result = json.loads(run.stdout[run.stdout.index("{") :])
     assert result["processes"] == 2
     load_policy(str(out / "policy"))
+
+
+def test_joint_noise_adds_jittered_copies_of_the_training_frames(demos_60, tmp_path):
+    plain = train(
+        TrainConfig(dataset=str(demos_60), output=tmp_path / "plain", steps=40, progress=False)
+    )
+    noisy = train(
+        TrainConfig(
+            dataset=str(demos_60),
+            output=tmp_path / "noisy",
+            steps=40,
+            joint_noise=0.02,
+            noise_copies=3,
+            progress=False,
+        )
+    )
+    assert plain["jittered_frames"] == 0
+    assert noisy["jittered_frames"] == 3 * noisy["train_frames"]
+    assert noisy["val_episodes"] == plain["val_episodes"]  # the same split, scored clean
+    assert noisy["final_train_loss"] != plain["final_train_loss"]
+    with pytest.raises(UserError, match="--joint-noise -1"):
+        train(TrainConfig(dataset=str(demos_60), output=tmp_path / "bad", joint_noise=-1))

@@ -32,6 +32,12 @@ class TrainConfig:
     """Adam learning rate."""
     hidden: tuple[int, ...] = (256, 256)
     """Hidden layer widths."""
+    joint_noise: float = 0.0
+    """Std of the noise, rad, on the joint positions of jittered copies of the training
+    frames, which keep the recorded action so the policy learns to steer back onto the
+    demonstrations (legible_il.policies.augment); 0 trains on the frames as recorded."""
+    noise_copies: int = 4
+    """Jittered copies of each training frame, with --joint-noise above 0."""
     val_episodes: int = 6
     """Whole episodes held out for validation."""
     seed: int = 0
@@ -66,6 +72,10 @@ def _validate(cfg: TrainConfig) -> None:
         raise UserError(f"--lr {cfg.lr}: it must be a positive number")
     if cfg.val_episodes < 1:
         raise UserError(f"--val-episodes {cfg.val_episodes}: hold out at least 1 episode")
+    if not (cfg.joint_noise >= 0 and math.isfinite(cfg.joint_noise)):
+        raise UserError(f"--joint-noise {cfg.joint_noise}: give a std in rad, 0 or more")
+    if cfg.noise_copies < 1:
+        raise UserError(f"--noise-copies {cfg.noise_copies}: give 1 or more copies")
     if not cfg.hidden or min(cfg.hidden) < 1:
         raise UserError(f"--hidden {cfg.hidden}: give one or more positive layer widths")
     _check_output(cfg)
@@ -181,7 +191,17 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
 
     train_idx = train_rows
     val_batch = {k: v[torch.as_tensor(np.flatnonzero(is_val))] for k, v in tensors.items()}
-    train_full = {k: v[train_idx] for k, v in tensors.items()}
+    train_full = train_recorded = {k: v[train_idx] for k, v in tensors.items()}
+    if cfg.joint_noise > 0:
+        from legible_il.policies.augment import jitter_joints
+
+        copies = jitter_joints(
+            {k: v.numpy() for k, v in train_full.items()},
+            cfg.joint_noise,
+            cfg.noise_copies,
+            seed=cfg.seed,
+        )
+        train_full = {k: torch.cat([v, torch.from_numpy(copies[k])]) for k, v in train_full.items()}
     loader = DataLoader(
         TensorDataset(*(train_full[k] for k in keys)),
         batch_size=min(cfg.batch_size, len(train_idx)),
@@ -256,8 +276,9 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
         "steps": cfg.steps,
         "processes": accelerator.num_processes,
         "train_frames": len(train_idx),
+        "jittered_frames": len(train_full[keys[0]]) - len(train_idx),
         "val_episodes": sorted(int(e) for e in val_set),
-        "final_train_loss": evaluate(train_full),
+        "final_train_loss": evaluate(train_recorded),
         "final_val_loss": evaluate(val_batch),
         "seconds": round(seconds, 2),
     }
