@@ -52,10 +52,9 @@ def jitter_joints(
         fk = _Kinematics(model)
         base = fk.ee(q)
         moved = fk.ee(jittered.reshape(-1, JOINTS)).reshape(copies, n, 3) - base[None]
-        out["observation.ee_pos"] = (
-            np.tile(columns["observation.ee_pos"].astype(np.float64), (copies, 1))
-            + moved.reshape(-1, 3)
-        ).astype(np.float32)
+        out["observation.ee_pos"] = (out["observation.ee_pos"] + moved.reshape(-1, 3)).astype(
+            np.float32
+        )
     return out
 
 
