@@ -288,7 +288,8 @@ def test_a_second_writer_is_refused_naming_the_first(tmp_path):
         _frames(first, Viewpoint.top(), 10)
         first.save_episode(success=True)
         held = (
-            rf"being recorded by another writer \(pid {os.getpid()}: .*pytest.* \(through "
+            # The pid and command line of this process (a pytest-xdist worker's is python -c).
+            rf"being recorded by another writer \(pid {os.getpid()}: .*python.* \(through "
             r"its recorder process, pid \d+\)\); nothing was written"
         )
         with pytest.raises(UserError, match=held):
