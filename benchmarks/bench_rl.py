@@ -1,13 +1,16 @@
-"""SAC training throughput with 1 and with K environments, measured side by side in one run.
+"""RL training throughput of each algorithm (and environment count), side by side in one run.
 
-    uv run python benchmarks/bench_rl.py [--n-envs 4] [--steps 3000] [--updates-per-step 0.25]
+    uv run python benchmarks/bench_rl.py [--algos sac sac-jax crossq] [--n-envs 4]
+        [--steps 3000] [--updates-per-step 1.0]
 
-For each environment count: environment steps per second of sampling alone (random torques
-through the vectorised env) and of training (SAC with the settings of ``legible-il rl train``,
-timed after ``learning_starts``), where that training time goes (the gradient updates, the
-environment steps, the rest: acting, the replay buffer, callbacks), then the K/1 ratios and the
-projected wall time of a 200K step run. The machine's load average is printed with the
-figures: on a shared machine they are noisy.
+For each algorithm and environment count: environment steps per second of sampling alone
+(random torques through the vectorised env) and of training (with the settings of
+``legible-il rl train``, timed after ``learning_starts`` and a warm-up that compiles the JAX
+updates), where that training time goes (the gradient updates, the environment steps, the
+rest: acting, the replay buffer, callbacks), the projected wall time of a 200K step run, and
+each row's training speed over the first row's. The machine's load average is printed with
+the figures: on a shared machine they are noisy. ``sac-jax`` and ``crossq`` need the
+``rl-jax`` extra.
 """
 
 from __future__ import annotations
@@ -48,11 +51,13 @@ def timed_learn(model: Any, steps: int) -> tuple[float, dict[str, float], int]:
 
 
 def main() -> None:
+    from legible_il.rl.algos import ALGOS
     from legible_il.rl.config import RLTrainConfig
 
     defaults = RLTrainConfig(output=Path("."))  # the settings of `legible-il rl train`
-    parser = argparse.ArgumentParser(description="SAC training steps/s with 1 and K envs")
-    parser.add_argument("--n-envs", type=int, default=defaults.n_envs)
+    parser = argparse.ArgumentParser(description="RL training steps/s per algorithm and envs")
+    parser.add_argument("--algos", nargs="+", choices=ALGOS, default=list(ALGOS))
+    parser.add_argument("--n-envs", type=int, nargs="+", default=[defaults.n_envs])
     parser.add_argument("--steps", type=int, default=3000)
     parser.add_argument("--updates-per-step", type=float, default=defaults.updates_per_step)
     parser.add_argument("--hidden", type=int, nargs="+", default=list(defaults.hidden))
@@ -62,9 +67,11 @@ def main() -> None:
     import numpy as np
     import torch
 
+    from legible_il.rl.algos import limit_jax_threads
     from legible_il.rl.train import build_model, make_vec_env
 
     torch.set_num_threads(1)
+    limit_jax_threads(1)
     base = RLTrainConfig(
         output=Path(tempfile.mkdtemp()),
         hidden=tuple(args.hidden),
@@ -73,37 +80,36 @@ def main() -> None:
         learning_starts=1000,
         progress=False,
     )
-    results = {}
-    for n in (1, args.n_envs):
-        cfg = replace(base, n_envs=n)
-        env = make_vec_env(cfg, 0)
-        env.reset()
-        actions = np.random.default_rng(0).uniform(-1, 1, (500, n, 6)).astype(np.float32)
-        t = time.perf_counter()
-        for a in actions:
-            env.step(a)
-        sample = 500 * n / (time.perf_counter() - t)
-        model = build_model(cfg, env)
-        model.learn(cfg.learning_starts)  # fill the buffer (uniform actions, no updates)
-        wall, spent, updates = timed_learn(model, args.steps)
-        trained = args.steps / wall
-        results[n] = (sample, trained)
-        env.close()
-        rest = wall - spent["updates"] - spent["env"]
-        print(
-            f"{n} env(s): sampling {sample:8.0f} env steps/s, "
-            f"training {trained:6.1f} env steps/s "
-            f"(200K steps in {200_000 / trained / 60:5.1f} min); of the training time "
-            f"updates {100 * spent['updates'] / wall:.0f}% "
-            f"({1000 * spent['updates'] / max(updates, 1):.1f} ms each, {updates}), "
-            f"env steps {100 * spent['env'] / wall:.0f}%, the rest {100 * rest / wall:.0f}%",
-            flush=True,
-        )
-    (s1, t1), (sk, tk) = results[1], results[args.n_envs]
+    first = None
+    for algo in args.algos:
+        for n in args.n_envs:
+            cfg = replace(base, n_envs=n, algo=algo)
+            env = make_vec_env(cfg, 0)
+            env.reset()
+            actions = np.random.default_rng(0).uniform(-1, 1, (500, n, 6)).astype(np.float32)
+            t = time.perf_counter()
+            for a in actions:
+                env.step(a)
+            sample = 500 * n / (time.perf_counter() - t)
+            model = build_model(cfg, env)
+            model.learn(cfg.learning_starts + 200)  # fill the buffer; compile the updates
+            wall, spent, updates = timed_learn(model, args.steps)
+            trained = args.steps / wall
+            first = first or trained
+            env.close()
+            rest = wall - spent["updates"] - spent["env"]
+            print(
+                f"{algo:8s} {n} env(s): sampling {sample:6.0f} env steps/s, "
+                f"training {trained:6.1f} env steps/s ({trained / first:.2f}x; "
+                f"200K steps in {200_000 / trained / 60:5.1f} min); of the training time "
+                f"updates {100 * spent['updates'] / wall:.0f}% "
+                f"({1000 * spent['updates'] / max(updates, 1):.2f} ms each, {updates}), "
+                f"env steps {100 * spent['env'] / wall:.0f}%, the rest {100 * rest / wall:.0f}%",
+                flush=True,
+            )
     print(
-        f"ratio {args.n_envs} envs / 1 env: sampling {sk / s1:.2f}x, training {tk / t1:.2f}x; "
         f"hidden {args.hidden}, batch {args.batch_size}, {args.updates_per_step} updates/step, "
-        f"1 torch thread; load average {os.getloadavg()[0]:.2f}"
+        f"1 thread; load average {os.getloadavg()[0]:.2f}"
     )
 
 

@@ -132,6 +132,11 @@ class RLTrainConfig:
     'paper' (Eq. 1 exactly as the paper writes it); the flags below override its terms."""
     shaping: tyro.conf.OmitArgPrefixes[ShapingFlags] = field(default_factory=ShapingFlags)
     """Overrides of the preset's shaping terms."""
+    algo: Literal["sac", "sac-jax", "crossq"] = "sac"
+    """The algorithm: 'sac' (Stable-Baselines3, torch), 'sac-jax' (the same SAC in sbx, its
+    updates jit-compiled by JAX) or 'crossq' (sbx's CrossQ: no target networks, batch
+    renormalisation); the JAX ones need `uv sync --extra rl-jax`. Every one exports the
+    same legible_sac policy."""
     hidden: tuple[int, ...] = (128, 128)
     """Hidden widths of the actor and of each critic."""
     batch_size: int = 128
@@ -155,7 +160,8 @@ class RLTrainConfig:
     log_every: int = 5000
     """Environment steps between log rows (progress.csv, TensorBoard, a log line)."""
     torch_threads: int = 1
-    """CPU threads of torch (small networks gain nothing from more on a shared machine)."""
+    """CPU threads of torch, and of JAX for the sbx algorithms (small networks gain nothing
+    from more on a shared machine)."""
     resume: bool = True
     """Continue from the newest checkpoint in the output folder, if there is one."""
     progress: bool = True

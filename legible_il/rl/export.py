@@ -1,8 +1,8 @@
-"""Export a trained SB3 SAC actor as a ``legible_sac`` policy folder (config.json +
-model.safetensors, and LeRobot's processor files): what ``legible-il eval --policy`` and
-``lerobot-eval --policy.path`` load, no pickles involved. Reading the checkpoint is a pickle
-load (SB3 zips hold cloudpickle): only one inside the run folder, unless the user vouches for
-it (``--trust-checkpoint``)."""
+"""Export a trained actor (SB3's SAC, or sbx's SAC or CrossQ) as a ``legible_sac`` policy
+folder (config.json + model.safetensors, and LeRobot's processor files): what ``legible-il
+eval --policy`` and ``lerobot-eval --policy.path`` load, no pickles involved. Reading the
+checkpoint is a pickle load (SB3 and sbx zips hold cloudpickle): only one inside the run
+folder, unless the user vouches for it (``--trust-checkpoint``)."""
 
 from __future__ import annotations
 
@@ -18,10 +18,13 @@ __all__ = ["export_policy", "export_run"]
 
 
 def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
-    """Copy ``model.actor``'s deterministic path into a :class:`LegibleSACPolicy`; save it.
+    """Copy ``model``'s deterministic actor into a :class:`LegibleSACPolicy`; save it.
 
     ``torque_scale``: the run's (action 1.0 = that fraction of the effort limits).
     """
+    import torch
+
+    from legible_il.rl.algos import actor_layers
     from legible_il.rl.policy import (
         LegibleSACConfig,
         LegibleSACPolicy,
@@ -29,17 +32,21 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
     )
     from legible_il.robots.xarm6 import EFFORT_LIMITS
 
-    actor = model.actor
-    hidden = tuple(int(m.out_features) for m in actor.latent_pi if hasattr(m, "out_features"))
+    layers, (mu_w, mu_b) = actor_layers(model)
     config = LegibleSACConfig(
-        hidden=hidden,
+        hidden=tuple(int(w.shape[0]) for w, _ in layers),
         action_scale=tuple(float(v) * torque_scale for v in EFFORT_LIMITS),
         lr=float(model.learning_rate) if isinstance(model.learning_rate, float) else 3e-4,
         device="cpu",
     )
     policy = LegibleSACPolicy(config)
-    policy.latent_pi.load_state_dict(actor.latent_pi.state_dict())
-    policy.mu.load_state_dict(actor.mu.state_dict())
+    linears = [m for m in policy.latent_pi if isinstance(m, torch.nn.Linear)]
+    with torch.no_grad():
+        for m, (w, b) in zip(linears, layers, strict=True):
+            m.weight.copy_(torch.from_numpy(w))
+            m.bias.copy_(torch.from_numpy(b))
+        policy.mu.weight.copy_(torch.from_numpy(mu_w))
+        policy.mu.bias.copy_(torch.from_numpy(mu_b))
     policy.save_pretrained(folder)
     for pipeline in make_legible_sac_pre_post_processors(config):  # LeRobot's policy folder
         pipeline.save_pretrained(folder)
@@ -77,8 +84,7 @@ def _check_output(cfg: RLExportConfig, out: Path) -> None:
 
 def export_run(cfg: RLExportConfig) -> Path:
     """``legible-il rl export``: the actor of a checkpoint into a policy folder."""
-    from stable_baselines3 import SAC
-
+    from legible_il.rl.algos import algo_class, limit_jax_threads
     from legible_il.rl.checkpoints import latest_checkpoint
 
     ckpt = cfg.checkpoint or latest_checkpoint(cfg.run)
@@ -91,10 +97,14 @@ def export_run(cfg: RLExportConfig) -> Path:
     out = cfg.output or cfg.run / "policy"
     _check_output(cfg, out)
 
-    try:
-        model = SAC.load(ckpt, device="cpu")
-    except Exception as err:  # not an SB3 SAC zip
-        raise UserError(f"--checkpoint {ckpt}: not a SAC checkpoint ({err})") from None
     saved = cfg.run / "train_config.json"
-    scale = json.loads(saved.read_text()).get("torque_scale", 1.0) if saved.is_file() else 1.0
-    return export_policy(model, out, float(scale))
+    settings = json.loads(saved.read_text()) if saved.is_file() else {}
+    algo = settings.get("algo", "sac")  # runs from before --algo were SB3's SAC
+    limit_jax_threads(1)
+    try:
+        model = algo_class(algo).load(ckpt, device="cpu")
+    except UserError:
+        raise
+    except Exception as err:  # not a checkpoint of that algorithm
+        raise UserError(f"--checkpoint {ckpt}: not a {algo.upper()} checkpoint ({err})") from None
+    return export_policy(model, out, float(settings.get("torque_scale", 1.0)))

@@ -75,6 +75,9 @@ def _validate(cfg: RLTrainConfig) -> None:
         raise UserError(f"--view-region / --hold-out-grid: {err}") from None
     if cfg.output.exists() and not cfg.output.is_dir():
         raise UserError(f"--output {cfg.output} is a file; give a folder for the run")
+    from legible_il.rl.algos import algo_class
+
+    algo_class(cfg.algo)  # an unknown one, or a JAX one without JAX: refused before any work
 
 
 def make_env(cfg: RLTrainConfig) -> Any:
@@ -129,10 +132,11 @@ def update_schedule(n_envs: int, updates_per_step: float) -> tuple[int, int]:
 
 
 def build_model(cfg: RLTrainConfig, env: Any) -> Any:
-    from stable_baselines3 import SAC
+    from legible_il.rl.algos import algo_class, limit_jax_threads
 
+    limit_jax_threads(cfg.torch_threads)
     train_freq, gradient_steps = update_schedule(cfg.n_envs, cfg.updates_per_step)
-    return SAC(
+    return algo_class(cfg.algo)(
         "MlpPolicy",
         env,
         learning_rate=cfg.lr,
@@ -153,9 +157,9 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
     """Train (or resume) in ``cfg.output``; export the actor; return a summary."""
     _validate(cfg)
     import torch
-    from stable_baselines3 import SAC
     from stable_baselines3.common.logger import configure
 
+    from legible_il.rl.algos import algo_class, limit_jax_threads
     from legible_il.rl.callbacks import TrainingLog
     from legible_il.rl.curve import plot_learning_curve
     from legible_il.rl.export import export_policy
@@ -171,7 +175,8 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
         )
     if ckpt is not None:
         _check_same_run(cfg, saved)
-        model = SAC.load(ckpt, device=cfg.device)
+        limit_jax_threads(cfg.torch_threads)
+        model = algo_class(cfg.algo).load(ckpt, device=cfg.device)
         start = int(model.num_timesteps)
         # Fresh scenes after a resume: the envs are re-seeded from where training stopped.
         env = make_vec_env(cfg, cfg.seed + start)

@@ -97,7 +97,12 @@ class StudyServer:
                 study, self.store, self.participant_token, self.results_token, origins=origins
             )
             config = uvicorn.Config(
-                app, log_level="warning", access_log=False, timeout_graceful_shutdown=5
+                app,
+                log_level="warning",
+                access_log=False,
+                timeout_graceful_shutdown=5,
+                # The same loop whether or not uvloop is installed (a JAX extra brings it).
+                loop="asyncio",
             )
             self._server = uvicorn.Server(config)
             self._thread = threading.Thread(
