@@ -4,9 +4,11 @@ action is the algorithm's own deterministic one (CrossQ's batch renormalisation 
 import json
 import subprocess
 import sys
+from dataclasses import replace
 
 import numpy as np
 import pytest
+from rl_helpers import tiny
 from test_rl_export import _batch
 
 from legible_il.errors import UserError
@@ -60,27 +62,23 @@ def test_exported_actor_matches_the_deterministic_action(model, tmp_path):
 def test_train_resumes_and_export_reads_the_algorithm_from_the_run(tmp_path):
     """CrossQ: its checkpoint holds batch statistics as well (sbx's SAC saves the same way)."""
     algo = "crossq"
-    cfg = RLTrainConfig(
-        output=tmp_path / "run",
+    cfg = tiny(
+        tmp_path / "run",
         algo=algo,
         steps=200,
         n_envs=1,
-        hidden=(16, 16),
-        batch_size=16,
         learning_starts=50,
         checkpoint_every=100,
         log_every=100,
         episode_seconds=1.0,
-        device="cpu",
-        progress=False,
     )
     first = train(cfg)
     assert first["steps"] == 200 and first["resumed_from"] == 0
     assert json.loads((cfg.output / "train_config.json").read_text())["algo"] == algo
-    again = train(RLTrainConfig(**{**cfg.__dict__, "steps": 300}))
+    again = train(replace(cfg, steps=300))
     assert again["resumed_from"] == 200 and again["steps"] == 300
     with pytest.raises(UserError, match="was trained with algo"):
-        train(RLTrainConfig(**{**cfg.__dict__, "steps": 400, "algo": "sac"}))
+        train(replace(cfg, steps=400, algo="sac"))
     policy = load_policy(str(export_run(RLExportConfig(run=cfg.output, output=tmp_path / "p"))))
     assert policy.config.hidden == (16, 16)
 
