@@ -14,6 +14,7 @@ torch, JAX or SB3 at import time.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 from typing import Any, Literal
 
@@ -22,7 +23,7 @@ from numpy.typing import NDArray
 
 from legible_il.errors import UserError
 
-__all__ = ["ALGOS", "Algo", "actor_layers", "algo_class", "limit_jax_threads"]
+__all__ = ["ALGOS", "Algo", "actor_layers", "algo_class", "check_algo", "limit_jax_threads"]
 
 Algo = Literal["sac", "sac-jax", "crossq"]
 ALGOS: tuple[Algo, ...] = ("sac", "sac-jax", "crossq")
@@ -45,21 +46,34 @@ def limit_jax_threads(threads: int) -> None:
         )
 
 
+def check_algo(algo: str) -> None:
+    """Refuse an unknown ``algo``, or a JAX one without sbx installed, without importing it
+    (so a check before training neither pays for JAX's import nor runs it before
+    :func:`limit_jax_threads`)."""
+    if algo not in ALGOS:
+        raise UserError(f"--algo {algo}: choose one of {', '.join(ALGOS)}")
+    if algo == "sac":
+        return
+    try:
+        found = importlib.util.find_spec("sbx") is not None
+    except ValueError:  # in sys.modules as None: taken out on purpose
+        found = False
+    if not found:
+        raise UserError(
+            f"--algo {algo} runs on JAX (sbx), which is not installed: "
+            "uv sync --extra rl-jax (scripts/setup.sh installs it)"
+        )
+
+
 def algo_class(algo: str) -> Any:
     """The SB3-style class of ``algo`` (``.load``, ``.learn``, ``.save`` as SB3's)."""
+    check_algo(algo)
     if algo == "sac":
         from stable_baselines3 import SAC
 
         return SAC
-    if algo not in ALGOS:
-        raise UserError(f"--algo {algo}: choose one of {', '.join(ALGOS)}")
-    try:
-        import sbx
-    except ImportError:
-        raise UserError(
-            f"--algo {algo} runs on JAX (sbx), which is not installed: "
-            "uv sync --extra rl-jax (scripts/setup.sh installs it)"
-        ) from None
+    import sbx
+
     return sbx.SAC if algo == "sac-jax" else sbx.CrossQ
 
 

@@ -75,9 +75,9 @@ def _validate(cfg: RLTrainConfig) -> None:
         raise UserError(f"--view-region / --hold-out-grid: {err}") from None
     if cfg.output.exists() and not cfg.output.is_dir():
         raise UserError(f"--output {cfg.output} is a file; give a folder for the run")
-    from legible_il.rl.algos import algo_class
+    from legible_il.rl.algos import check_algo
 
-    algo_class(cfg.algo)  # an unknown one, or a JAX one without JAX: refused before any work
+    check_algo(cfg.algo)  # an unknown one, or a JAX one without JAX: refused before any work
 
 
 def make_env(cfg: RLTrainConfig) -> Any:
