@@ -1,14 +1,23 @@
-"""RL training throughput of each algorithm (and environment count), side by side in one run.
+"""RL training throughput of each algorithm (and environment count), side by side in one run;
+with ``--to-bar``, the wall time each setting takes to reach the success bar.
 
     uv run python benchmarks/bench_rl.py [--algos sac sac-jax crossq] [--n-envs 4]
         [--steps 3000] [--updates-per-step 1.0]
+    uv run python benchmarks/bench_rl.py --to-bar [--seeds 0 1] [--max-steps 200000]
 
 For each algorithm and environment count: environment steps per second of sampling alone
 (random torques through the vectorised env) and of training (with the settings of
 ``legible-il rl train``, timed after ``learning_starts`` and a warm-up that compiles the JAX
 updates), where that training time goes (the gradient updates, the environment steps, the
 rest: acting, the replay buffer, callbacks), the projected wall time of a 200K step run, and
-each row's training speed over the first row's. The machine's load average is printed with
+each row's training speed over the first row's.
+
+``--to-bar`` trains, for each seed, the settings of ``rl train`` before issue 19 (SB3's SAC on
+the raw observation) and today's defaults, one after the other, each validated every 10K
+steps on 20 fixed scenes per view and stopped when every view reaches ``--bar`` (or at
+``--max-steps``): it prints the wall time and steps to the bar, and the ratio. This takes
+real training time (up to about 30 min a run for the old settings). The machine's load
+average is printed with
 the figures: on a shared machine they are noisy. ``sac-jax`` and ``crossq`` need the
 ``rl-jax`` extra.
 """
@@ -62,7 +71,14 @@ def main() -> None:
     parser.add_argument("--updates-per-step", type=float, default=defaults.updates_per_step)
     parser.add_argument("--hidden", type=int, nargs="+", default=list(defaults.hidden))
     parser.add_argument("--batch-size", type=int, default=defaults.batch_size)
+    parser.add_argument("--to-bar", action="store_true", help="wall time to the success bar")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0])
+    parser.add_argument("--max-steps", type=int, default=defaults.steps)
+    parser.add_argument("--bar", type=float, default=0.95)
     args = parser.parse_args()
+    if args.to_bar:
+        to_bar(defaults, args.seeds, args.max_steps, args.bar)
+        return
 
     import numpy as np
     import torch
@@ -111,6 +127,46 @@ def main() -> None:
         f"hidden {args.hidden}, batch {args.batch_size}, {args.updates_per_step} updates/step, "
         f"1 thread; load average {os.getloadavg()[0]:.2f}"
     )
+
+
+def to_bar(defaults: Any, seeds: list[int], max_steps: int, bar: float) -> None:
+    """Train the old and today's settings to the validation bar; print wall time and steps."""
+    from legible_il.rl.train import train
+
+    settings = {
+        "before (sac, raw observation)": replace(defaults, algo="sac", offsets=False),
+        "today's defaults": defaults,
+    }
+    root = Path(tempfile.mkdtemp())
+    for seed in seeds:
+        walls = {}
+        for name, cfg in settings.items():
+            cfg = replace(
+                cfg,
+                output=root / f"{len(walls)}_seed{seed}",
+                seed=seed,
+                steps=max_steps,
+                validate_every=10_000,
+                validate_episodes=20,
+                stop_at=bar,
+                progress=False,
+            )
+            out = train(cfg)
+            reached = out["validation"]["stopped_at_bar"]
+            walls[name] = out["wall_s"] if reached else None
+            what = f"reached the bar at {reached} steps" if reached else "did not reach it"
+            print(
+                f"seed {seed} {name:30s} ({cfg.algo}, offsets {cfg.offsets}): {what}, "
+                f"{out['steps']} steps in {out['wall_s'] / 60:.1f} min "
+                f"({out['steps_per_s']} env steps/s)",
+                flush=True,
+            )
+        old, new = walls.values()
+        if old and new:
+            print(f"seed {seed}: {old / new:.2f}x less wall time to the bar", flush=True)
+        else:
+            print(f"seed {seed}: wall to the bar, before {old} s, today {new} s", flush=True)
+    print(f"bar {bar:.0%} of 20 validation scenes per view; load average {os.getloadavg()[0]:.2f}")
 
 
 if __name__ == "__main__":

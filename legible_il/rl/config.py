@@ -137,6 +137,10 @@ class RLTrainConfig:
     updates jit-compiled by JAX) or 'crossq' (sbx's CrossQ: no target networks, batch
     renormalisation); the JAX ones need `uv sync --extra rl-jax`. Every one exports the
     same legible_sac policy."""
+    offsets: bool = False
+    """Append the goal's and the distractor's offsets from the end effector (decimetres) to
+    what the networks see, so that the last centimetres are differences they are given, not
+    ones they must learn to compute; the exported policy computes them the same way."""
     hidden: tuple[int, ...] = (128, 128)
     """Hidden widths of the actor and of each critic."""
     batch_size: int = 128
@@ -155,6 +159,16 @@ class RLTrainConfig:
     """Discount factor."""
     episode_seconds: float = 6.0
     """Time limit of a training episode, s (30 Hz control)."""
+    validate_every: int = 0
+    """Environment steps between validations of the deterministic policy (0: none). Each
+    runs --validate-episodes fixed scenes per training viewpoint (none of them training or
+    eval scenes), logs validation.csv, and exports the best policy so far (by its worst
+    view) to policy/, so that a later collapse does not cost it."""
+    validate_episodes: int = 20
+    """Scenes per training viewpoint in each validation."""
+    stop_at: float | None = None
+    """Stop training once every view's validation success reaches this rate (0 to 1; needs
+    --validate-every): the wall time to the success bar."""
     checkpoint_every: int = 20_000
     """Environment steps between checkpoints (the model and its replay buffer)."""
     log_every: int = 5000

@@ -17,10 +17,13 @@ from legible_il.rl.config import RLExportConfig
 __all__ = ["export_policy", "export_run"]
 
 
-def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
+def export_policy(
+    model: Any, folder: Path, torque_scale: float = 1.0, offsets: bool = False
+) -> Path:
     """Copy ``model``'s deterministic actor into a :class:`LegibleSACPolicy`; save it.
 
-    ``torque_scale``: the run's (action 1.0 = that fraction of the effort limits).
+    ``torque_scale`` and ``offsets``: the run's (action 1.0 = that fraction of the effort
+    limits; whether it saw the goal's and distractor's offsets).
     """
     import torch
 
@@ -36,6 +39,7 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
     config = LegibleSACConfig(
         hidden=tuple(int(w.shape[0]) for w, _ in layers),
         action_scale=tuple(float(v) * torque_scale for v in EFFORT_LIMITS),
+        offsets=offsets,
         lr=float(model.learning_rate) if isinstance(model.learning_rate, float) else 3e-4,
         device="cpu",
     )
@@ -107,4 +111,5 @@ def export_run(cfg: RLExportConfig) -> Path:
         raise
     except Exception as err:  # not a checkpoint of that algorithm
         raise UserError(f"--checkpoint {ckpt}: not a {algo.upper()} checkpoint ({err})") from None
-    return export_policy(model, out, float(settings.get("torque_scale", 1.0)))
+    torque_scale = float(settings.get("torque_scale", 1.0))
+    return export_policy(model, out, torque_scale, bool(settings.get("offsets", False)))

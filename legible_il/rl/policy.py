@@ -24,6 +24,7 @@ from legible_il.policies.mlp import (
     default_output_features,
     make_plain_pre_post_processors,
 )
+from legible_il.rl.observation import OFFSETS_SIZE, offsets
 from legible_il.robots.xarm6 import Actuation
 
 __all__ = [
@@ -52,6 +53,9 @@ class LegibleSACConfig(FramePolicyPresets, PreTrainedConfig):
     actuation: str = "torque"
     """How the robot must be driven for this policy's action: always torque (kept so that
     saved configs load; any other value is refused, the class decides)."""
+    offsets: bool = False
+    """Whether the actor also reads the goal's and the distractor's offsets from the end
+    effector, in decimetres (``legible_il.rl.observation``), after the observation."""
     lr: float = 3e-4
     """Adam learning rate, for fine-tuning through forward()."""
     input_features: dict[str, PolicyFeature] | None = field(default_factory=default_input_features)
@@ -73,7 +77,9 @@ class LegibleSACConfig(FramePolicyPresets, PreTrainedConfig):
     @property
     def input_size(self) -> int:
         feats = self.input_features or {}
-        return sum(int(feats[k].shape[0]) for k in INPUT_KEYS)
+        return sum(int(feats[k].shape[0]) for k in INPUT_KEYS) + (
+            OFFSETS_SIZE if self.offsets else 0
+        )
 
 
 class LegibleSACPolicy(PreTrainedPolicy):
@@ -105,10 +111,11 @@ class LegibleSACPolicy(PreTrainedPolicy):
     def reset(self) -> None:
         """Nothing to reset: the policy keeps no state between steps."""
 
-    @staticmethod
-    def observation(batch: dict[str, Tensor]) -> Tensor:
-        """(B, 24) the Gymnasium observation, from the dataset features."""
-        return torch.cat([batch[k].float().reshape(batch[k].shape[0], -1) for k in INPUT_KEYS], -1)
+    def observation(self, batch: dict[str, Tensor]) -> Tensor:
+        """(B, 24) the Gymnasium observation, from the dataset features, and (B, 6) the
+        offsets after it if the policy reads them: what the actor saw in training."""
+        obs = torch.cat([batch[k].float().reshape(batch[k].shape[0], -1) for k in INPUT_KEYS], -1)
+        return torch.cat([obs, *offsets(obs)], -1) if self.config.offsets else obs
 
     def normalized_action(self, obs: Tensor) -> Tensor:
         """(B, 6) the action in [-1, 1], as SAC's environment takes it."""

@@ -44,9 +44,18 @@ def _validate(cfg: RLTrainConfig) -> None:
     for name in ("steps", "n_envs", "batch_size", "buffer_size"):
         if getattr(cfg, name) < 1:
             raise UserError(f"--{name.replace('_', '-')} {getattr(cfg, name)}: it must be >= 1")
-    for name in ("checkpoint_every", "log_every", "torch_threads"):
+    for name in ("checkpoint_every", "log_every", "torch_threads", "validate_episodes"):
         if getattr(cfg, name) < 1:
             raise UserError(f"--{name.replace('_', '-')} {getattr(cfg, name)}: it must be >= 1")
+    if cfg.validate_every < 0:
+        raise UserError(f"--validate-every {cfg.validate_every}: it must be >= 0 (0: none)")
+    if cfg.stop_at is not None:
+        if not 0 < cfg.stop_at <= 1:
+            raise UserError(f"--stop-at {cfg.stop_at}: give a success rate in (0, 1]")
+        if not cfg.validate_every:
+            raise UserError(
+                "--stop-at needs --validate-every N: the bar is judged on the validations"
+            )
     if cfg.learning_starts < 0:
         raise UserError(f"--learning-starts {cfg.learning_starts}: it must be >= 0")
     if not (cfg.updates_per_step > 0 and math.isfinite(cfg.updates_per_step)):
@@ -82,6 +91,7 @@ def _validate(cfg: RLTrainConfig) -> None:
 
 def make_env(cfg: RLTrainConfig) -> Any:
     """One training environment: LegibleReach in torque mode, reward Eq. 1 plus shaping."""
+    from legible_il.rl.observation import OffsetObservation
     from legible_il.rl.reward import ScaledTorque, ShapedReward
     from legible_il.task.env import LegibleReachEnv
 
@@ -93,6 +103,8 @@ def make_env(cfg: RLTrainConfig) -> Any:
     )
     if cfg.torque_scale != 1.0:
         env = ScaledTorque(env, cfg.torque_scale)
+    if cfg.offsets:
+        env = OffsetObservation(env)
     # Outermost, so the action cost sees the policy's own action in [-1, 1].
     return ShapedReward(env, cfg.reward_terms(), gamma=cfg.gamma)
 
@@ -157,12 +169,14 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
     """Train (or resume) in ``cfg.output``; export the actor; return a summary."""
     _validate(cfg)
     import torch
+    from stable_baselines3.common.callbacks import CallbackList
     from stable_baselines3.common.logger import configure
 
     from legible_il.rl.algos import algo_class, limit_jax_threads
     from legible_il.rl.callbacks import TrainingLog
     from legible_il.rl.curve import plot_learning_curve
     from legible_il.rl.export import export_policy
+    from legible_il.rl.validation import Validation
 
     torch.set_num_threads(cfg.torch_threads)
     out = cfg.output
@@ -182,7 +196,7 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
         env = make_vec_env(cfg, cfg.seed + start)
         model.set_env(env)
         model.load_replay_buffer(ckpt.with_suffix(".buffer.pkl"))
-        for name in ("episodes.csv", "progress.csv"):
+        for name in ("episodes.csv", "progress.csv", "validation.csv"):
             _truncate_csv(out / name, start)
     else:
         start = 0
@@ -191,13 +205,26 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
     saved.write_text(json.dumps(_saved(cfg), indent=2))
     model.set_logger(configure(str(out / "tensorboard"), ["tensorboard"]))
     log = TrainingLog(out, cfg.steps, cfg.log_every, cfg.checkpoint_every, cfg.progress)
+
+    def export(m: Any, folder: Path) -> Path:
+        return export_policy(m, folder, cfg.torque_scale, cfg.offsets)
+
+    callbacks: list[Any] = [log]
+    validation = Validation(cfg, export, make_env) if cfg.validate_every else None
+    if validation is not None:
+        callbacks.append(validation)
+    bar = cfg.stop_at
+    at_bar = bar is not None and validation is not None and (validation.best or (0.0,))[0] >= bar
     t0 = time.perf_counter()
-    if cfg.steps > start:
-        model.learn(cfg.steps - start, callback=log, reset_num_timesteps=False)
+    if cfg.steps > start and not at_bar:  # a run stopped at the bar is not continued
+        model.learn(cfg.steps - start, callback=CallbackList(callbacks), reset_num_timesteps=False)
         log.save_checkpoint()
     wall = time.perf_counter() - t0
     env.close()
-    policy_dir = export_policy(model, out / "policy", cfg.torque_scale)
+    # With validation, policy/ holds the best validated actor; otherwise the last one.
+    if validation is None or validation.best is None:
+        export(model, out / "policy")
+    policy_dir = out / "policy"
     curve = plot_learning_curve(out / "episodes.csv", out / "learning_curve.png")
     return {
         "output": str(out),
@@ -207,11 +234,29 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
         "wall_s": round(wall, 1),
         "steps_per_s": round((model.num_timesteps - start) / wall, 1) if wall > 0 else None,
         **curve,
+        **({} if validation is None else _validation_summary(out, validation)),
     }
 
 
-RESUMABLE_CHANGES = ("steps", "device", "progress", "resume", "log_every", "checkpoint_every")
+RESUMABLE_CHANGES = (
+    "steps",
+    "device",
+    "progress",
+    "resume",
+    "log_every",
+    "checkpoint_every",
+    "validate_every",
+    "validate_episodes",
+    "stop_at",
+)
 """Settings a resumed run may change; any other would silently mix two experiments."""
+
+
+def _validation_summary(out: Path, validation: Any) -> dict[str, Any]:
+    """The exported policy's validation record, and the step that reached --stop-at."""
+    record = out / "policy" / "validation.json"
+    chosen = json.loads(record.read_text()) if record.is_file() else None
+    return {"validation": {"policy": chosen, "stopped_at_bar": validation.reached}}
 
 
 def _saved(cfg: RLTrainConfig) -> dict[str, Any]:

@@ -1,0 +1,44 @@
+"""What the SAC actor and critics see: the Gymnasium observation, optionally followed by the
+goal's and the distractor's offsets from the end effector.
+
+The raw observation gives the end effector, the goal and the distractor as absolute positions
+in metres, so a network must subtract two inputs of about 0.5 to find a miss of 2 cm.
+``offsets`` hands it the differences, in decimetres, where the last centimetres are 0.1 each.
+The same function feeds the training environment (NumPy) and the exported ``legible_sac``
+policy (torch), so the policy sees in evaluation what it saw in training.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["OFFSETS_SCALE", "OFFSETS_SIZE", "OffsetObservation", "offsets"]
+
+EE, GOAL, DISTRACTOR = slice(12, 15), slice(15, 18), slice(18, 21)
+"""Where the end effector, the goal and the distractor sit in LegibleReach's observation."""
+OFFSETS_SCALE = 10.0
+"""The offsets' unit: decimetres (1 cm is 0.1)."""
+OFFSETS_SIZE = 6
+
+
+def offsets(obs: Any) -> list[Any]:
+    """[goal - end effector, distractor - end effector], each (..., 3) in decimetres, of a
+    NumPy array or a torch tensor of observations (..., 24): concatenate them after it."""
+    ee = obs[..., EE]
+    return [(obs[..., GOAL] - ee) * OFFSETS_SCALE, (obs[..., DISTRACTOR] - ee) * OFFSETS_SCALE]
+
+
+class OffsetObservation(gym.ObservationWrapper[NDArray[np.float32], Any, NDArray[np.float32]]):
+    """LegibleReach's observation (24) followed by :func:`offsets` (6): 30 values."""
+
+    def __init__(self, env: gym.Env) -> None:
+        super().__init__(env)
+        size = int(np.prod(env.observation_space.shape or (0,))) + OFFSETS_SIZE
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (size,), np.float32)
+
+    def observation(self, observation: NDArray[np.float32]) -> NDArray[np.float32]:
+        return np.concatenate([observation, *offsets(observation)], -1).astype(np.float32)

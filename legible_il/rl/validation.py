@@ -1,0 +1,166 @@
+"""Validation during training: the deterministic policy on fixed scenes of each training view.
+
+Training success is that of the stochastic policy, and the two part ways: a run that trains
+to 92% may reach 37% of held-out scenes with the mean action (docs/rl_results.md). So every
+``validate_every`` steps the policy that would be exported (``predict(deterministic=True)``)
+runs ``validate_episodes`` fixed scenes per training viewpoint. The rows go to
+``validation.csv``; the best policy so far (by its worst view, then its mean) is exported to
+``policy/`` at once, so a run that later collapses keeps it; and a run may stop as soon as
+every view reaches ``stop_at``: the wall time to the success bar.
+
+The scenes are drawn from a seed sequence of their own, so they are none of the training
+scenes and none of ``legible-il eval``'s held-out ones (seed 2024 by default).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+
+from legible_il.rl.config import RLTrainConfig
+
+__all__ = ["VALIDATION_FIELDS", "Validation", "best_so_far", "validation_scenes"]
+
+VALIDATION_FIELDS = ("step", "wall_s", "view", "episodes", "success_rate", "mean_steps")
+_SCENE_TAG = 1013
+"""The second word of the validation scenes' seed sequence (``eval``'s is 7)."""
+
+
+def validation_scenes(cfg: RLTrainConfig, episodes: int) -> dict[str, list[Any]]:
+    """``episodes`` fixed scenes for each training viewpoint ('random': a view drawn for each
+    scene from the run's region), keyed by the viewpoint as the run names it."""
+    from legible_il.task.sampling import TaskConfig, sample_scene
+    from legible_il.task.viewpoint import Viewpoint
+    from legible_il.task.viewregion import is_random
+
+    task, region = TaskConfig(), cfg.region()
+    scenes: dict[str, list[Any]] = {}
+    for i, name in enumerate(dict.fromkeys(cfg.viewpoints)):
+        scenes[name] = []
+        for k in range(episodes):
+            seq = np.random.SeedSequence([cfg.seed, _SCENE_TAG, i, k])
+            rng = np.random.default_rng(seq)
+            view = region.sample(rng) if is_random(name) else Viewpoint.parse(name)
+            scenes[name].append(sample_scene(task, view, rng))
+    return scenes
+
+
+def run_scenes(
+    predict: Callable[[np.ndarray], np.ndarray], envs: list[Any], scenes: list[Any]
+) -> tuple[float, float]:
+    """Roll ``predict`` (a batch of observations to a batch of actions) out on ``scenes``,
+    ``len(envs)`` at a time; (success rate, mean steps of the episodes)."""
+    successes, steps = [], []
+    for start in range(0, len(scenes), len(envs)):
+        batch = scenes[start : start + len(envs)]
+        obs = [env.reset(options={"scene": s})[0] for env, s in zip(envs, batch, strict=False)]
+        live = list(range(len(batch)))
+        done = [False] * len(batch)
+        count = [0] * len(batch)
+        while live:
+            actions = predict(np.stack([obs[j] for j in live]))
+            still = []
+            for j, a in zip(live, actions, strict=True):
+                obs[j], _, terminated, truncated, info = envs[j].step(a)
+                count[j] += 1
+                if terminated or truncated:
+                    done[j] = bool(info["is_success"])
+                else:
+                    still.append(j)
+            live = still
+        successes += done
+        steps += count
+    return float(np.mean(successes)), float(np.mean(steps))
+
+
+def best_so_far(output: Path) -> tuple[float, float] | None:
+    """(worst view, mean) success of the policy in ``output/policy``, if validation chose it."""
+    path = output / "policy" / "validation.json"
+    if not path.is_file():
+        return None
+    record = json.loads(path.read_text())
+    return float(record["worst"]), float(record["mean"])
+
+
+class Validation(BaseCallback):
+    """Every ``cfg.validate_every`` steps: validate, log, export the best, maybe stop."""
+
+    def __init__(
+        self,
+        cfg: RLTrainConfig,
+        export: Callable[[Any, Path], Path],
+        make_env: Callable[[RLTrainConfig], Any],
+        parallel: int = 10,
+        scenes: dict[str, list[Any]] | None = None,
+    ) -> None:
+        """``scenes``: the scenes per view (default: :func:`validation_scenes`)."""
+        super().__init__()
+        self.cfg = cfg
+        self.export = export
+        self.make_env = make_env
+        self.parallel = parallel
+        self.reached: int | None = None
+        """The step at which every view reached ``stop_at``, if it did."""
+        self.best = best_so_far(cfg.output)
+        self._given = scenes
+
+    def _on_training_start(self) -> None:
+        self._t0 = time.perf_counter()
+        self._scenes = self._given or validation_scenes(self.cfg, self.cfg.validate_episodes)
+        most = max(len(s) for s in self._scenes.values())
+        self._envs = [self.make_env(self.cfg) for _ in range(min(self.parallel, most))]
+        every = self.cfg.validate_every
+        self._next = (self.num_timesteps // every + 1) * every
+        path = self.cfg.output / "validation.csv"
+        new = not path.is_file() or path.stat().st_size == 0
+        self._file = path.open("a", newline="")
+        self._writer = csv.DictWriter(self._file, VALIDATION_FIELDS)
+        if new:
+            self._writer.writeheader()
+
+    def _predict(self, obs: np.ndarray) -> np.ndarray:
+        return self.model.predict(obs, deterministic=True)[0]
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps < self._next:
+            return True
+        self._next += self.cfg.validate_every
+        rates = {}
+        for name, scenes in self._scenes.items():
+            rate, steps = run_scenes(self._predict, self._envs, scenes)
+            rates[name] = rate
+            self._writer.writerow(
+                {
+                    "step": self.num_timesteps,
+                    "wall_s": round(time.perf_counter() - self._t0, 2),
+                    "view": name,
+                    "episodes": len(scenes),
+                    "success_rate": round(rate, 4),
+                    "mean_steps": round(steps, 1),
+                }
+            )
+        self._file.flush()
+        worst, mean = min(rates.values()), float(np.mean(list(rates.values())))
+        for name, rate in rates.items():
+            self.logger.record(f"validation/success_{name}", rate)
+        if self.best is None or (worst, mean) >= self.best:
+            self.best = (worst, mean)
+            folder = self.export(self.model, self.cfg.output / "policy")
+            record = {"step": self.num_timesteps, "worst": worst, "mean": mean, "views": rates}
+            (folder / "validation.json").write_text(json.dumps(record, indent=2))
+        if self.cfg.stop_at is not None and worst >= self.cfg.stop_at:
+            self.reached = self.num_timesteps
+            return False  # SB3 ends learn(); train() saves the checkpoint
+        return True
+
+    def _on_training_end(self) -> None:
+        self._file.close()
+        for env in self._envs:
+            env.close()
