@@ -165,6 +165,9 @@ def _ray(address: str | None, max_concurrent: int | None) -> Iterator[Any]:
         ) from None
     if address is None:
         ray.init(
+            # "local": a new instance even when a cluster runs on this machine (without it
+            # Ray joins that one, and refuses num_cpus there).
+            address="local",
             num_cpus=max_concurrent or os.cpu_count() or 1,
             include_dashboard=False,
             log_to_driver=False,

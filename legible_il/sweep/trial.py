@@ -74,9 +74,22 @@ def run_trial(
         },
         "wall_s": round(time.perf_counter() - t0, 1),
         "curve": _curve(run / "episodes.csv"),
+        "where": _where(),
     }
     write_done(run, record)
     return record
+
+
+def _where() -> dict[str, Any]:
+    """The machine, and the Ray node, that ran the trial (which node of a cluster did what)."""
+    import socket
+    import sys
+
+    node = None
+    ray = sys.modules.get("ray")  # imported by the worker running this task, if any
+    if ray is not None and ray.is_initialized():
+        node = ray.get_runtime_context().get_node_id()
+    return {"host": socket.gethostname(), "ray_node": node, "pid": os.getpid()}
 
 
 def _curve(episodes_csv: Path) -> dict[str, list[int]]:
