@@ -17,9 +17,7 @@ the raw observation) and today's defaults, one after the other, each validated e
 steps on 20 fixed scenes per view and stopped when every view reaches ``--bar`` (or at
 ``--max-steps``): it prints the wall time and steps to the bar, and the ratio. This takes
 real training time (up to about 30 min a run for the old settings). The machine's load
-average is printed with
-the figures: on a shared machine they are noisy. ``sac-jax`` and ``crossq`` need the
-``rl-jax`` extra.
+average is printed with the figures: on a shared machine they are noisy.
 """
 
 from __future__ import annotations
@@ -74,10 +72,13 @@ def main() -> None:
     parser.add_argument("--to-bar", action="store_true", help="wall time to the success bar")
     parser.add_argument("--seeds", type=int, nargs="+", default=[0])
     parser.add_argument("--max-steps", type=int, default=defaults.steps)
-    parser.add_argument("--bar", type=float, default=0.95)
+    parser.add_argument("--bar", type=float, default=defaults.stop_at)
+    parser.add_argument(
+        "--settings", nargs="+", choices=("before", "today"), default=["before", "today"]
+    )
     args = parser.parse_args()
     if args.to_bar:
-        to_bar(defaults, args.seeds, args.max_steps, args.bar)
+        to_bar(defaults, args.seeds, args.max_steps, args.bar, args.settings)
         return
 
     import numpy as np
@@ -129,14 +130,15 @@ def main() -> None:
     )
 
 
-def to_bar(defaults: Any, seeds: list[int], max_steps: int, bar: float) -> None:
+def to_bar(defaults: Any, seeds: list[int], max_steps: int, bar: float, which: list[str]) -> None:
     """Train the old and today's settings to the validation bar; print wall time and steps."""
     from legible_il.rl.train import train
 
-    settings = {
-        "before (sac, raw observation)": replace(defaults, algo="sac", offsets=False),
-        "today's defaults": defaults,
+    named = {
+        "before": ("before (sac, raw observation)", replace(defaults, algo="sac", offsets=False)),
+        "today": ("today's defaults", defaults),
     }
+    settings = dict(named[w] for w in which)
     root = Path(tempfile.mkdtemp())
     for seed in seeds:
         walls = {}
@@ -161,12 +163,14 @@ def to_bar(defaults: Any, seeds: list[int], max_steps: int, bar: float) -> None:
                 f"({out['steps_per_s']} env steps/s)",
                 flush=True,
             )
-        old, new = walls.values()
-        if old and new:
-            print(f"seed {seed}: {old / new:.2f}x less wall time to the bar", flush=True)
-        else:
-            print(f"seed {seed}: wall to the bar, before {old} s, today {new} s", flush=True)
-    print(f"bar {bar:.0%} of 20 validation scenes per view; load average {os.getloadavg()[0]:.2f}")
+        if len(walls) == 2:
+            old, new = walls.values()
+            if old and new:
+                print(f"seed {seed}: {old / new:.2f}x less wall time to the bar", flush=True)
+            else:
+                print(f"seed {seed}: wall to the bar, before {old} s, today {new} s", flush=True)
+    load = os.getloadavg()[0]
+    print(f"bar {bar:.0%} of 20 validation scenes per view; load average {load:.2f}")
 
 
 if __name__ == "__main__":

@@ -73,8 +73,7 @@ fi
 # The locked environment; bytecode is compiled (see pyproject's [tool.uv]), since this
 # environment may set PYTHONDONTWRITEBYTECODE and imports are 3x slower without it. uv
 # checks what is there, so a second run installs nothing. The `cluster` extra is Ray, which
-# `legible-il rl sweep` runs on; `rl-jax` is sbx on JAX, for `rl train --algo sac-jax|crossq`
-# (the tests need both).
-step "Python environment (uv sync --locked --extra cluster --extra rl-jax into .venv; about 40 s on a fresh machine, 30 s more for Ray and JAX)" \
-  uv sync --locked --extra cluster --extra rl-jax
+# `legible-il rl sweep` runs on (the tests need it).
+step "Python environment (uv sync --locked --extra cluster into .venv; about 40 s on a fresh machine, 30 s more for Ray and JAX)" \
+  uv sync --locked --extra cluster
 say "done (details in .setup.log)"

@@ -8,6 +8,7 @@ from legible_il.rl.config import RLTrainConfig, ShapingFlags
 def tiny(output, **kw) -> RLTrainConfig:
     base = RLTrainConfig(
         output=output,
+        algo="sac",  # SB3's: no JAX compilation in each tiny run (test_rl_algos covers JAX)
         steps=600,
         n_envs=2,
         hidden=(16, 16),

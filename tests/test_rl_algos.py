@@ -27,6 +27,7 @@ def model(request, tmp_path_factory):
     cfg = RLTrainConfig(
         output=tmp_path_factory.mktemp("m"),
         algo=request.param,
+        offsets=False,  # the observation _batch() gives the exported policy
         n_envs=2,
         hidden=(16, 8),
         learning_starts=100,
@@ -90,7 +91,7 @@ def test_without_sbx_the_jax_algorithms_say_how_to_install_it():
         "algo_class('crossq')\n"
     )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
-    assert res.returncode != 0 and "uv sync --extra rl-jax" in res.stderr
+    assert res.returncode != 0 and "uv sync --locked" in res.stderr
 
 
 def test_an_unknown_algorithm_is_refused_before_any_work(tmp_path):

@@ -21,7 +21,12 @@ from legible_il.robots.xarm6 import EFFORT_LIMITS
 @pytest.fixture(scope="module")
 def model(tmp_path_factory):
     cfg = RLTrainConfig(
-        output=tmp_path_factory.mktemp("m"), n_envs=2, hidden=(16, 8), learning_starts=100
+        output=tmp_path_factory.mktemp("m"),
+        algo="sac",
+        offsets=False,
+        n_envs=2,
+        hidden=(16, 8),
+        learning_starts=100,
     )
     env = make_vec_env(cfg, 0)
     m = build_model(cfg, env)

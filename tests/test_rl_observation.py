@@ -46,7 +46,8 @@ def test_the_wrapped_environment_sees_the_observation_then_its_offsets():
 
 
 def test_make_env_adds_them_only_when_asked(tmp_path):
-    plain, with_offsets = make_env(tiny(tmp_path)), make_env(tiny(tmp_path, offsets=True))
+    plain = make_env(tiny(tmp_path, offsets=False))
+    with_offsets = make_env(tiny(tmp_path, offsets=True))
     assert plain.observation_space.shape == (24,)
     assert with_offsets.observation_space.shape == (30,)
     plain.close()
@@ -59,7 +60,7 @@ def test_exported_policy_reads_24_features_and_acts_as_the_actor_on_30(tmp_path)
     model = build_model(cfg, env)
     model.learn(300)
     env.close()
-    policy = load_policy(str(export_policy(model, tmp_path / "policy", offsets=True)))
+    policy = load_policy(str(export_policy(model, tmp_path / "policy")))
     assert policy.config.offsets and policy.config.input_size == 30
     obs = np.random.default_rng(0).normal(0, 0.5, (64, 24)).astype(np.float32)
     seen = np.concatenate([obs, *offsets(obs)], -1)
@@ -77,6 +78,6 @@ def test_a_run_with_offsets_exports_and_re_exports_a_policy_that_reads_them(tmp_
     assert load_policy(str(cfg.output / "policy")).config.offsets
     again = export_run(RLExportConfig(run=cfg.output, output=tmp_path / "again"))
     assert load_policy(str(again)).config.offsets
-    plain = tiny(tmp_path / "plain", steps=300)
+    plain = tiny(tmp_path / "plain", offsets=False, steps=300)
     train(replace(plain))
     assert not load_policy(str(plain.output / "policy")).config.offsets

@@ -19,7 +19,9 @@ from legible_il.task.viewpoint import Viewpoint
 def run_dir(tmp_path_factory):
     """A run folder as rl train leaves it (only the policy/ matters to eval)."""
     root = tmp_path_factory.mktemp("rl")
-    cfg = RLTrainConfig(output=root, n_envs=2, hidden=(16, 16), learning_starts=100)
+    cfg = RLTrainConfig(
+        output=root, algo="sac", offsets=False, n_envs=2, hidden=(16, 16), learning_starts=100
+    )
     env = make_vec_env(cfg, 0)
     model = build_model(cfg, env)
     model.learn(300)

@@ -33,7 +33,13 @@ def _eq1_from_obs(sim: Simulation, obs: np.ndarray, view: Viewpoint) -> float:
 
 def test_replay_buffer_rewards_are_eq1_in_the_episode_viewpoint_projection(tmp_path):
     cfg = RLTrainConfig(
-        output=tmp_path, n_envs=2, hidden=(8,), learning_starts=10_000, reward="paper"
+        output=tmp_path,
+        algo="sac",
+        offsets=False,  # the raw observation, whose layout this test reads
+        n_envs=2,
+        hidden=(8,),
+        learning_starts=10_000,
+        reward="paper",
     )
     env = make_vec_env(cfg, 3)
     model = build_model(cfg, env)

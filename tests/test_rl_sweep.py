@@ -20,6 +20,7 @@ CLI = [sys.executable, "-m", "legible_il.cli"]
 
 # A few seconds of training per trial: 1 s episodes, so a 240-step run logs episodes.
 TINY_BASE = {
+    "algo": "sac",
     "steps": 240,
     "n_envs": 1,
     "hidden": [16, 16],

@@ -71,9 +71,8 @@ def test_run_scenes_counts_what_the_policy_reaches(tmp_path):
     def still(obs):  # no torque: the arm sags and never gets to a far goal
         return np.zeros((len(obs), 6), np.float32)
 
-    rate, steps = run_scenes(still, envs, [reached, far, far])
-    assert rate == pytest.approx(1 / 3)
-    assert steps == pytest.approx((1 + 180 + 180) / 3)
+    successes, steps = run_scenes(still, envs, [reached, far, far])  # two, then one
+    assert successes == [True, False, False] and steps == [1, 180, 180]
     for env in envs:
         env.close()
 
@@ -120,7 +119,7 @@ def test_a_run_validates_keeps_the_best_policy_and_resumes(tmp_path):
 @pytest.mark.parametrize(
     ("change", "message"),
     [
-        ({"stop_at": 0.9}, "--stop-at needs --validate-every"),
+        ({"stop_at": 0.9, "validate_every": 0}, "--stop-at needs --validate-every"),
         ({"stop_at": 1.5, "validate_every": 100}, r"--stop-at 1.5: give a success rate"),
         ({"validate_every": -1}, "--validate-every -1"),
         ({"validate_episodes": 0, "validate_every": 100}, "--validate-episodes 0"),

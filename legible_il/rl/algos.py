@@ -1,15 +1,15 @@
 """The RL algorithms ``rl train --algo`` offers, and each one's deterministic actor as plain
 layers (what ``export`` copies into a ``legible_sac`` policy).
 
-- ``sac``: Stable-Baselines3's SAC in torch (the reference).
-- ``sac-jax``: the same algorithm in sbx (SB3's API on JAX), its updates jit-compiled: per
+- ``sac-jax`` (the default): SAC in sbx (SB3's API on JAX), its updates jit-compiled: per
   update it is several times cheaper for these small networks, whose cost is per-operation
   overhead (docs/benchmarks.md).
+- ``sac``: Stable-Baselines3's SAC in torch (the reference).
 - ``crossq``: sbx's CrossQ (Bhatt et al., ICLR 2024): no target networks, batch
   renormalisation in actor and critics; meant to match SAC's sample efficiency.
 
-The JAX ones need the ``rl-jax`` extra (``uv sync --extra rl-jax``). No module here imports
-torch, JAX or SB3 at import time.
+sbx-rl (and JAX) is one of legible-il's dependencies. No module here imports torch, JAX or
+SB3 at import time.
 """
 
 from __future__ import annotations
@@ -60,8 +60,8 @@ def check_algo(algo: str) -> None:
         found = False
     if not found:
         raise UserError(
-            f"--algo {algo} runs on JAX (sbx), which is not installed: "
-            "uv sync --extra rl-jax (scripts/setup.sh installs it)"
+            f"--algo {algo} runs on JAX (sbx-rl, one of legible-il's dependencies), which is "
+            "not installed here: reinstall with `uv sync --locked` (or bash scripts/setup.sh)"
         )
 
 

@@ -107,7 +107,8 @@ class RLTrainConfig:
     """Run folder: checkpoints/, progress.csv, episodes.csv, TensorBoard events,
     learning_curve.png and the exported policy/ (safetensors + config.json)."""
     steps: int = 200_000
-    """Environment steps in total (summed over the vectorised environments)."""
+    """Environment steps in total (summed over the vectorised environments), at most: the
+    run stops earlier when it reaches --stop-at."""
     viewpoints: tuple[str, ...] = ("top", "side")
     """Viewpoints sampled per episode: each 'top', 'side', 'AZ,EL' or 'random' (a fresh view
     from --view-region, uniform over its area on the sphere)."""
@@ -132,12 +133,12 @@ class RLTrainConfig:
     'paper' (Eq. 1 exactly as the paper writes it); the flags below override its terms."""
     shaping: tyro.conf.OmitArgPrefixes[ShapingFlags] = field(default_factory=ShapingFlags)
     """Overrides of the preset's shaping terms."""
-    algo: Literal["sac", "sac-jax", "crossq"] = "sac"
-    """The algorithm: 'sac' (Stable-Baselines3, torch), 'sac-jax' (the same SAC in sbx, its
-    updates jit-compiled by JAX) or 'crossq' (sbx's CrossQ: no target networks, batch
-    renormalisation); the JAX ones need `uv sync --extra rl-jax`. Every one exports the
-    same legible_sac policy."""
-    offsets: bool = False
+    algo: Literal["sac", "sac-jax", "crossq"] = "sac-jax"
+    """The algorithm: 'sac-jax' (SAC in sbx, its updates jit-compiled by JAX: 3.2 times the
+    speed of SB3's here), 'sac' (Stable-Baselines3's SAC, torch) or 'crossq' (sbx's CrossQ:
+    no target networks, batch renormalisation). Every one exports the same legible_sac
+    policy."""
+    offsets: bool = True
     """Append the goal's and the distractor's offsets from the end effector (decimetres) to
     what the networks see, so that the last centimetres are differences they are given, not
     ones they must learn to compute; the exported policy computes them the same way."""
@@ -159,16 +160,16 @@ class RLTrainConfig:
     """Discount factor."""
     episode_seconds: float = 6.0
     """Time limit of a training episode, s (30 Hz control)."""
-    validate_every: int = 0
+    validate_every: int = 10_000
     """Environment steps between validations of the deterministic policy (0: none). Each
     runs --validate-episodes fixed scenes per training viewpoint (none of them training or
     eval scenes), logs validation.csv, and exports the best policy so far (by its worst
     view) to policy/, so that a later collapse does not cost it."""
     validate_episodes: int = 20
     """Scenes per training viewpoint in each validation."""
-    stop_at: float | None = None
+    stop_at: float | None = 1.0
     """Stop training once every view's validation success reaches this rate (0 to 1; needs
-    --validate-every): the wall time to the success bar."""
+    --validate-every; --stop-at None trains all --steps): the wall time to the success bar."""
     checkpoint_every: int = 20_000
     """Environment steps between checkpoints (the model and its replay buffer)."""
     log_every: int = 5000

@@ -17,29 +17,32 @@ from legible_il.rl.config import RLExportConfig
 __all__ = ["export_policy", "export_run"]
 
 
-def export_policy(
-    model: Any, folder: Path, torque_scale: float = 1.0, offsets: bool = False
-) -> Path:
+def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
     """Copy ``model``'s deterministic actor into a :class:`LegibleSACPolicy`; save it.
 
-    ``torque_scale`` and ``offsets``: the run's (action 1.0 = that fraction of the effort
-    limits; whether it saw the goal's and distractor's offsets).
+    ``torque_scale``: the run's (action 1.0 = that fraction of the effort limits). Whether
+    the actor read the offsets (``--offsets``) is told by the size of what it read.
     """
     import torch
 
     from legible_il.rl.algos import actor_layers
+    from legible_il.rl.observation import OFFSETS_SIZE
     from legible_il.rl.policy import (
         LegibleSACConfig,
         LegibleSACPolicy,
         make_legible_sac_pre_post_processors,
     )
     from legible_il.robots.xarm6 import EFFORT_LIMITS
+    from legible_il.task.env import OBS_SIZE
 
     layers, (mu_w, mu_b) = actor_layers(model)
+    seen = int(layers[0][0].shape[1]) if layers else int(mu_w.shape[1])
+    if seen not in (OBS_SIZE, OBS_SIZE + OFFSETS_SIZE):
+        raise UserError(f"the actor reads {seen} values, not a LegibleReach observation")
     config = LegibleSACConfig(
         hidden=tuple(int(w.shape[0]) for w, _ in layers),
         action_scale=tuple(float(v) * torque_scale for v in EFFORT_LIMITS),
-        offsets=offsets,
+        offsets=seen == OBS_SIZE + OFFSETS_SIZE,
         lr=float(model.learning_rate) if isinstance(model.learning_rate, float) else 3e-4,
         device="cpu",
     )
@@ -111,5 +114,4 @@ def export_run(cfg: RLExportConfig) -> Path:
         raise
     except Exception as err:  # not a checkpoint of that algorithm
         raise UserError(f"--checkpoint {ckpt}: not a {algo.upper()} checkpoint ({err})") from None
-    torque_scale = float(settings.get("torque_scale", 1.0))
-    return export_policy(model, out, torque_scale, bool(settings.get("offsets", False)))
+    return export_policy(model, out, float(settings.get("torque_scale", 1.0)))

@@ -54,7 +54,8 @@ def _validate(cfg: RLTrainConfig) -> None:
             raise UserError(f"--stop-at {cfg.stop_at}: give a success rate in (0, 1]")
         if not cfg.validate_every:
             raise UserError(
-                "--stop-at needs --validate-every N: the bar is judged on the validations"
+                "--stop-at needs --validate-every N: the bar is judged on the validations "
+                "(or --stop-at None to train all --steps)"
             )
     if cfg.learning_starts < 0:
         raise UserError(f"--learning-starts {cfg.learning_starts}: it must be >= 0")
@@ -101,10 +102,10 @@ def make_env(cfg: RLTrainConfig) -> Any:
         view_region=cfg.region(),
         episode_seconds=cfg.episode_seconds,
     )
-    if cfg.torque_scale != 1.0:
-        env = ScaledTorque(env, cfg.torque_scale)
     if cfg.offsets:
         env = OffsetObservation(env)
+    if cfg.torque_scale != 1.0:
+        env = ScaledTorque(env, cfg.torque_scale)
     # Outermost, so the action cost sees the policy's own action in [-1, 1].
     return ShapedReward(env, cfg.reward_terms(), gamma=cfg.gamma)
 
@@ -207,7 +208,7 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
     log = TrainingLog(out, cfg.steps, cfg.log_every, cfg.checkpoint_every, cfg.progress)
 
     def export(m: Any, folder: Path) -> Path:
-        return export_policy(m, folder, cfg.torque_scale, cfg.offsets)
+        return export_policy(m, folder, cfg.torque_scale)
 
     callbacks: list[Any] = [log]
     validation = Validation(cfg, export, make_env) if cfg.validate_every else None
@@ -273,7 +274,8 @@ def _check_same_run(cfg: RLTrainConfig, saved: Path) -> None:
     # A setting added since that run was made is taken at its old default there: before
     # the presets the shaping terms were all flags (zero by default, saved in ``shaping``)
     # and 0.25 updates per step. The preset's name is not compared, its terms are.
-    old_defaults = {"updates_per_step": 0.25}
+    # Before issue 19's recipe, runs were SB3's SAC on the raw observation.
+    old_defaults = {"updates_per_step": 0.25, "algo": "sac", "offsets": False}
     defaults = _saved(RLTrainConfig(output=cfg.output))
     saved_cfg = json.loads(saved.read_text())
     zero_shaping = _jsonable(asdict(ShapingConfig()))

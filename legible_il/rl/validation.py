@@ -54,10 +54,12 @@ def validation_scenes(cfg: RLTrainConfig, episodes: int) -> dict[str, list[Any]]
 
 def run_scenes(
     predict: Callable[[np.ndarray], np.ndarray], envs: list[Any], scenes: list[Any]
-) -> tuple[float, float]:
+) -> tuple[list[bool], list[int]]:
     """Roll ``predict`` (a batch of observations to a batch of actions) out on ``scenes``,
-    ``len(envs)`` at a time; (success rate, mean steps of the episodes)."""
-    successes, steps = [], []
+    ``len(envs)`` at a time (one call of ``predict`` a step for the whole batch, which is
+    what costs with a jit-compiled actor); each scene's success, and its episode's steps."""
+    successes: list[bool] = []
+    steps: list[int] = []
     for start in range(0, len(scenes), len(envs)):
         batch = scenes[start : start + len(envs)]
         obs = [env.reset(options={"scene": s})[0] for env, s in zip(envs, batch, strict=False)]
@@ -77,7 +79,7 @@ def run_scenes(
             live = still
         successes += done
         steps += count
-    return float(np.mean(successes)), float(np.mean(steps))
+    return successes, steps
 
 
 def best_so_far(output: Path) -> tuple[float, float] | None:
@@ -97,7 +99,7 @@ class Validation(BaseCallback):
         cfg: RLTrainConfig,
         export: Callable[[Any, Path], Path],
         make_env: Callable[[RLTrainConfig], Any],
-        parallel: int = 10,
+        parallel: int = 40,
         scenes: dict[str, list[Any]] | None = None,
     ) -> None:
         """``scenes``: the scenes per view (default: :func:`validation_scenes`)."""
@@ -113,9 +115,7 @@ class Validation(BaseCallback):
 
     def _on_training_start(self) -> None:
         self._t0 = time.perf_counter()
-        self._scenes = self._given or validation_scenes(self.cfg, self.cfg.validate_episodes)
-        most = max(len(s) for s in self._scenes.values())
-        self._envs = [self.make_env(self.cfg) for _ in range(min(self.parallel, most))]
+        self._envs: list[Any] = []  # made at the first validation (a short run has none)
         every = self.cfg.validate_every
         self._next = (self.num_timesteps // every + 1) * every
         path = self.cfg.output / "validation.csv"
@@ -132,18 +132,25 @@ class Validation(BaseCallback):
         if self.num_timesteps < self._next:
             return True
         self._next += self.cfg.validate_every
+        if not self._envs:
+            self._scenes = self._given or validation_scenes(self.cfg, self.cfg.validate_episodes)
+            total = sum(len(s) for s in self._scenes.values())
+            self._envs = [self.make_env(self.cfg) for _ in range(min(self.parallel, total))]
+        views = [name for name, scenes in self._scenes.items() for _ in scenes]
+        every_scene = [s for scenes in self._scenes.values() for s in scenes]
+        successes, steps = run_scenes(self._predict, self._envs, every_scene)
         rates = {}
-        for name, scenes in self._scenes.items():
-            rate, steps = run_scenes(self._predict, self._envs, scenes)
-            rates[name] = rate
+        for name in self._scenes:
+            mine = [i for i, v in enumerate(views) if v == name]
+            rates[name] = float(np.mean([successes[i] for i in mine]))
             self._writer.writerow(
                 {
                     "step": self.num_timesteps,
                     "wall_s": round(time.perf_counter() - self._t0, 2),
                     "view": name,
-                    "episodes": len(scenes),
-                    "success_rate": round(rate, 4),
-                    "mean_steps": round(steps, 1),
+                    "episodes": len(mine),
+                    "success_rate": round(rates[name], 4),
+                    "mean_steps": round(float(np.mean([steps[i] for i in mine])), 1),
                 }
             )
         self._file.flush()
