@@ -114,12 +114,15 @@ def test_a_run_validates_keeps_the_best_policy_and_resumes(tmp_path):
     assert again["resumed_from"] == 400
     with (cfg.output / "validation.csv").open() as f:
         assert [r["step"] for r in csv.DictReader(f)][-2:] == ["600", "600"]
+    # Resumed without validation, the last actor is exported, and no record claims it.
+    last = train(replace(cfg, steps=700, validate_every=0, stop_at=None))
+    assert "validation" not in last and not (cfg.output / "policy" / "validation.json").exists()
 
 
 @pytest.mark.parametrize(
     ("change", "message"),
     [
-        ({"stop_at": 0.9, "validate_every": 0}, "--stop-at needs --validate-every"),
+        ({"stop_at": 0.9, "validate_every": 0}, "--stop-at 0.9 needs validation.*--stop-at None"),
         ({"stop_at": 1.5, "validate_every": 100}, r"--stop-at 1.5: give a success rate"),
         ({"validate_every": -1}, "--validate-every -1"),
         ({"validate_episodes": 0, "validate_every": 100}, "--validate-episodes 0"),

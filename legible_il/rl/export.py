@@ -55,6 +55,8 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
         policy.mu.weight.copy_(torch.from_numpy(mu_w))
         policy.mu.bias.copy_(torch.from_numpy(mu_b))
     policy.save_pretrained(folder)
+    # A validation record beside it would describe the actor this one replaces.
+    (folder / "validation.json").unlink(missing_ok=True)
     for pipeline in make_legible_sac_pre_post_processors(config):  # LeRobot's policy folder
         pipeline.save_pretrained(folder)
     return folder

@@ -54,8 +54,8 @@ def _validate(cfg: RLTrainConfig) -> None:
             raise UserError(f"--stop-at {cfg.stop_at}: give a success rate in (0, 1]")
         if not cfg.validate_every:
             raise UserError(
-                "--stop-at needs --validate-every N: the bar is judged on the validations "
-                "(or --stop-at None to train all --steps)"
+                f"--stop-at {cfg.stop_at} needs validation (the bar is judged on it): with "
+                "--validate-every 0 give --stop-at None too, to train all --steps"
             )
     if cfg.learning_starts < 0:
         raise UserError(f"--learning-starts {cfg.learning_starts}: it must be >= 0")
