@@ -7,6 +7,13 @@ base:
   steps: 200000
   reward: paper            # the variants predate the presets: Eq. 1 plus the terms named
   updates_per_step: 0.25
+  # ... and issue 19's recipe: they were SB3's SAC on the raw observation, all 200K steps.
+  # Without these four lines each trial runs today's defaults (sac-jax, the goal's offsets,
+  # stopped at the validation bar: minutes a trial, rl_results.md).
+  algo: sac
+  offsets: false
+  validate_every: 0
+  stop_at: null
 variants:
   - {name: paper}
   - {name: shaped, reach3d: 1, success_bonus: 10}
