@@ -158,11 +158,16 @@ def _ray(address: str | None, max_concurrent: int | None) -> Iterator[Any]:
     os.environ.setdefault("RAY_ENABLE_UV_RUN_RUNTIME_ENV", "0")
     try:
         import ray
+        from ray._private import ray_constants
     except ImportError:
         raise UserError(
             "rl sweep runs on Ray, which is not installed: `uv sync --extra cluster` "
             "(or `pip install 'legible-il[cluster]'`)"
         ) from None
+    # Ray reads that variable once, when it is first imported: if something imported it
+    # before this sweep, workers would still be given a `uv run` environment to build,
+    # and under `uv run pytest` they hung there. Ray has no public switch for it.
+    ray_constants.RAY_ENABLE_UV_RUN_RUNTIME_ENV = False
     if address is None:
         ray.init(
             # "local": a new instance even when a cluster runs on this machine (without it
