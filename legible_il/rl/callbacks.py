@@ -18,7 +18,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from legible_il.rl.checkpoints import checkpoint_path
 
-__all__ = ["EPISODE_FIELDS", "PROGRESS_FIELDS", "TrainingLog"]
+__all__ = ["EPISODE_FIELDS", "PROGRESS_FIELDS", "TrainingLog", "append_csv"]
 
 EPISODE_FIELDS = ("step", "viewpoint", "reward", "length", "success")
 PROGRESS_FIELDS = (
@@ -32,7 +32,8 @@ PROGRESS_FIELDS = (
 )
 
 
-def _append(path: Path, fields: tuple[str, ...]) -> tuple[TextIO, Any]:
+def append_csv(path: Path, fields: tuple[str, ...]) -> tuple[TextIO, Any]:
+    """A CSV opened for appending and its writer, the header written if the file is new."""
     new = not path.is_file() or path.stat().st_size == 0
     handle = path.open("a", newline="")
     writer = csv.DictWriter(handle, fields)
@@ -71,8 +72,8 @@ class TrainingLog(BaseCallback):
         self._start_step = self.num_timesteps
         self._next_log = (self.num_timesteps // self.log_every + 1) * self.log_every
         self._next_ckpt = (self.num_timesteps // self.checkpoint_every + 1) * self.checkpoint_every
-        self._ep_file, self._ep_writer = _append(self.output / "episodes.csv", EPISODE_FIELDS)
-        self._pr_file, self._pr_writer = _append(self.output / "progress.csv", PROGRESS_FIELDS)
+        self._ep_file, self._ep_writer = append_csv(self.output / "episodes.csv", EPISODE_FIELDS)
+        self._pr_file, self._pr_writer = append_csv(self.output / "progress.csv", PROGRESS_FIELDS)
         if self.progress:
             from tqdm import tqdm
 

@@ -14,7 +14,6 @@ scenes and none of ``legible-il eval``'s held-out ones (seed 2024 by default).
 
 from __future__ import annotations
 
-import csv
 import json
 import time
 from collections.abc import Callable
@@ -24,6 +23,7 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
+from legible_il.rl.callbacks import append_csv
 from legible_il.rl.config import RLTrainConfig
 
 __all__ = ["VALIDATION_FIELDS", "Validation", "best_so_far", "validation_scenes"]
@@ -118,12 +118,7 @@ class Validation(BaseCallback):
         self._envs: list[Any] = []  # made at the first validation (a short run has none)
         every = self.cfg.validate_every
         self._next = (self.num_timesteps // every + 1) * every
-        path = self.cfg.output / "validation.csv"
-        new = not path.is_file() or path.stat().st_size == 0
-        self._file = path.open("a", newline="")
-        self._writer = csv.DictWriter(self._file, VALIDATION_FIELDS)
-        if new:
-            self._writer.writeheader()
+        self._file, self._writer = append_csv(self.cfg.output / "validation.csv", VALIDATION_FIELDS)
 
     def _predict(self, obs: np.ndarray) -> np.ndarray:
         return self.model.predict(obs, deterministic=True)[0]
