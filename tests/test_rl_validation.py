@@ -56,11 +56,15 @@ def test_the_scenes_are_fixed_per_view_and_none_of_evals(tmp_path):
     assert not np.allclose(other_seed["top"][0].goal, scenes["top"][0].goal)
 
 
-def test_random_views_are_drawn_from_the_runs_region(tmp_path):
+def test_random_views_are_spread_over_the_runs_region(tmp_path):
     cfg = tiny(tmp_path, viewpoints=("random",), view_region="10:40,20:50")
-    views = [s.viewpoint for s in validation_scenes(cfg, 8)["random"]]
+    views = [s.viewpoint for s in validation_scenes(cfg, 3, region_views=8)["random"]]
     assert len({str(v) for v in views}) == 8
     assert all(10 <= v.azimuth <= 40 and 20 <= v.elevation <= 50 for v in views)
+    # By default a region gets validate_region_views scenes, named views validate_episodes.
+    mixed_cfg = replace(cfg, viewpoints=("random", "top"), validate_region_views=12)
+    mixed = validation_scenes(mixed_cfg, 3)
+    assert len(mixed["random"]) == 12 and len(mixed["top"]) == 3
 
 
 def test_run_scenes_counts_what_the_policy_reaches(tmp_path):
@@ -126,6 +130,7 @@ def test_a_run_validates_keeps_the_best_policy_and_resumes(tmp_path):
         ({"stop_at": 1.5, "validate_every": 100}, r"--stop-at 1.5: give a success rate"),
         ({"validate_every": -1}, "--validate-every -1"),
         ({"validate_episodes": 0, "validate_every": 100}, "--validate-episodes 0"),
+        ({"validate_region_views": 0}, "--validate-region-views 0"),
     ],
 )
 def test_bad_validation_settings_are_refused_before_any_work(tmp_path, change, message):

@@ -99,6 +99,36 @@ def test_held_out_views_are_never_drawn() -> None:
         ViewRegion.parse("-10:10,0:10").holding_out([Viewpoint(0, 5)], 40).sample(rng)
 
 
+def _cells(views: list[Viewpoint]) -> np.ndarray:
+    """Counts in 8 cells of equal area: 4 azimuth quarters by elevation below/above 30."""
+    counts = np.zeros(8, int)
+    for v in views:
+        counts[int((v.azimuth + 180.0) // 90.0) % 4 + 4 * (v.elevation > 30.0)] += 1
+    return counts
+
+
+def test_a_spread_covers_the_region_evenly_and_keeps_out_of_held_out_views() -> None:
+    region = ViewRegion()
+    views = region.spread(100)
+    assert len({str(v) for v in views}) == 100 and all(region.contains(v) for v in views)
+    assert views == region.spread(100)  # deterministic
+    # Every equal-area cell holds its share (12.5) to within 2; 100 draws do not promise it,
+    # and 20 draws (the old validation) leave cells nearly empty.
+    assert np.abs(_cells(views) - 12.5).max() <= 2
+    rng = np.random.default_rng(0)
+    assert np.abs(_cells([region.sample(rng) for _ in range(100)]) - 12.5).max() > 2
+    # Held-out discs are skipped and the count kept.
+    grid = region.grid(45, 30)
+    held = region.holding_out(grid, 10.0)
+    kept = held.spread(100)
+    assert len(kept) == 100 and not any(held.held_out(v) for v in kept)
+    assert float(angles_between(kept, grid).min()) >= 10.0
+    sub = ViewRegion.parse("10:40,20:50").spread(9)
+    assert all(10 <= v.azimuth <= 40 and 20 <= v.elevation <= 50 for v in sub)
+    with pytest.raises(ViewpointError, match="held-out"):
+        ViewRegion.parse("-10:10,0:10").holding_out([Viewpoint(0, 5)], 40).spread(3)
+
+
 def test_angles_are_great_circle_degrees() -> None:
     assert nearest_angle(Viewpoint.top(), [Viewpoint.side()]) == pytest.approx(90)
     assert nearest_angle(Viewpoint(179, 0), [Viewpoint(-179, 0)]) == pytest.approx(2)

@@ -166,7 +166,11 @@ class RLTrainConfig:
     eval scenes), logs validation.csv, and exports the best policy so far (by its worst
     view) to policy/, so that a later collapse does not cost it."""
     validate_episodes: int = 20
-    """Scenes per training viewpoint in each validation."""
+    """Scenes per named training viewpoint in each validation."""
+    validate_region_views: int = 100
+    """Scenes validating 'random': one from each of this many views spread evenly over the
+    region (outside its held-out views). A region needs more than a named view: with 20
+    random views a run passed its bar and then reached 84% of a held-out grid."""
     stop_at: float | None = 1.0
     """Stop training once every view's validation success reaches this rate (0 to 1; needs
     --validate-every; --stop-at None trains all --steps): the wall time to the success bar."""

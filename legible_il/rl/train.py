@@ -44,7 +44,13 @@ def _validate(cfg: RLTrainConfig) -> None:
     for name in ("steps", "n_envs", "batch_size", "buffer_size"):
         if getattr(cfg, name) < 1:
             raise UserError(f"--{name.replace('_', '-')} {getattr(cfg, name)}: it must be >= 1")
-    for name in ("checkpoint_every", "log_every", "torch_threads", "validate_episodes"):
+    for name in (
+        "checkpoint_every",
+        "log_every",
+        "torch_threads",
+        "validate_episodes",
+        "validate_region_views",
+    ):
         if getattr(cfg, name) < 1:
             raise UserError(f"--{name.replace('_', '-')} {getattr(cfg, name)}: it must be >= 1")
     if cfg.validate_every < 0:
@@ -248,6 +254,7 @@ RESUMABLE_CHANGES = (
     "checkpoint_every",
     "validate_every",
     "validate_episodes",
+    "validate_region_views",
     "stop_at",
 )
 """Settings a resumed run may change; any other would silently mix two experiments."""

@@ -3,7 +3,8 @@
 Training success is that of the stochastic policy, and the two part ways: a run that trains
 to 92% may reach 37% of held-out scenes with the mean action (docs/rl_results.md). So every
 ``validate_every`` steps the policy that would be exported (``predict(deterministic=True)``)
-runs ``validate_episodes`` fixed scenes per training viewpoint. The rows go to
+runs ``validate_episodes`` fixed scenes per training viewpoint (for 'random', one scene from
+each of ``validate_region_views`` views spread evenly over the region). The rows go to
 ``validation.csv``; the best policy so far (by its worst view, then its mean) is exported to
 ``policy/`` at once, so a run that later collapses keeps it; and a run may stop as soon as
 every view reaches ``stop_at``: the wall time to the success bar.
@@ -33,9 +34,12 @@ _SCENE_TAG = 1013
 """The second word of the validation scenes' seed sequence (``eval``'s is 7)."""
 
 
-def validation_scenes(cfg: RLTrainConfig, episodes: int) -> dict[str, list[Any]]:
-    """``episodes`` fixed scenes for each training viewpoint ('random': a view drawn for each
-    scene from the run's region), keyed by the viewpoint as the run names it."""
+def validation_scenes(
+    cfg: RLTrainConfig, episodes: int, region_views: int | None = None
+) -> dict[str, list[Any]]:
+    """``episodes`` fixed scenes for each named training viewpoint and, for 'random', one
+    scene from each of ``region_views`` views spread evenly over the run's region (default
+    ``cfg.validate_region_views``), keyed by the viewpoint as the run names it."""
     from legible_il.task.sampling import TaskConfig, sample_scene
     from legible_il.task.viewpoint import Viewpoint
     from legible_il.task.viewregion import is_random
@@ -43,12 +47,14 @@ def validation_scenes(cfg: RLTrainConfig, episodes: int) -> dict[str, list[Any]]
     task, region = TaskConfig(), cfg.region()
     scenes: dict[str, list[Any]] = {}
     for i, name in enumerate(dict.fromkeys(cfg.viewpoints)):
+        if is_random(name):
+            views = region.spread(region_views or cfg.validate_region_views)
+        else:
+            views = [Viewpoint.parse(name)] * episodes
         scenes[name] = []
-        for k in range(episodes):
+        for k, view in enumerate(views):
             seq = np.random.SeedSequence([cfg.seed, _SCENE_TAG, i, k])
-            rng = np.random.default_rng(seq)
-            view = region.sample(rng) if is_random(name) else Viewpoint.parse(name)
-            scenes[name].append(sample_scene(task, view, rng))
+            scenes[name].append(sample_scene(task, view, np.random.default_rng(seq)))
     return scenes
 
 

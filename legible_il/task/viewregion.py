@@ -202,6 +202,36 @@ class ViewRegion:
             views += [Viewpoint(round(self._wrap(az), 6), el) for az in azimuths]
         return views
 
+    def spread(self, n: int) -> list[Viewpoint]:
+        """``n`` views spread evenly over the region's area, outside its held-out discs.
+
+        A Fibonacci lattice on the cap: equal steps in the sine of the elevation (equal areas)
+        and golden-ratio steps in azimuth, so any patch of the region holds about its share of
+        views, which ``n`` independent draws do not promise (20 draws leave whole quarters of
+        the hemisphere empty). Deterministic. The lattice grows until ``n`` of its points lie
+        outside the held-out discs; those are the views, in lattice order.
+        """
+        if n < 1:
+            raise ViewpointError(f"spread of {n} views: ask for at least 1")
+        (a0, a1), (e0, e1) = self.azimuth, self.elevation
+        z0, z1 = math.sin(math.radians(e0)), math.sin(math.radians(e1))
+        golden = (math.sqrt(5.0) - 1.0) / 2.0
+        for m in range(n, 100 * n + 1):
+            views = []
+            for k in range(m):
+                z = z0 + (k + 0.5) / m * (z1 - z0)
+                el = math.degrees(math.asin(min(1.0, z)))
+                az = self._wrap(a0 + ((k * golden) % 1.0) * (a1 - a0))
+                view = Viewpoint(round(az, _DRAW_DECIMALS), round(el, _DRAW_DECIMALS))
+                if not self._near_held_out(view.direction):
+                    views.append(view)
+            if len(views) >= n:
+                return views[:n]
+        raise ViewpointError(
+            f"view region {self}: fewer than {n} views lie outside its held-out discs; hold "
+            "out fewer views or a smaller radius"
+        )
+
     def dense(self, n: int = 4000, seed: int = 0) -> list[Viewpoint]:
         """``n`` seeded draws: the region as a point set (for distances to it)."""
         rng = np.random.default_rng(seed)
