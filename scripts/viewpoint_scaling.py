@@ -17,6 +17,11 @@ import sys
 from pathlib import Path
 
 _STYLES = ("-", ":", "-.")  # "--" marks the targets
+_CURVES = (  # held_out key, marker, colour, alpha, label
+    ("success_rate", "o", "tab:blue", 1.0, "success rate"),
+    ("relative_score", "s", "tab:orange", 1.0, "observer score / demonstrator's (arrived)"),
+    ("worst_success_rate", "o", "tab:blue", 0.4, "worst view's success"),
+)
 
 
 def _read(args: list[str]) -> dict[str, list[tuple[int, dict]]]:
@@ -56,31 +61,9 @@ def main(argv: list[str]) -> int:
         ns = [n for n, _ in points]
         all_ns.update(ns)
         ls, tag = _STYLES[k % len(_STYLES)], f" ({name})" if name else ""
-        ax.plot(
-            ns,
-            [h["success_rate"] for _, h in points],
-            "o",
-            ls=ls,
-            color="tab:blue",
-            label=f"success rate{tag}",
-        )
-        ax.plot(
-            ns,
-            [h.get("relative_score", float("nan")) for _, h in points],
-            "s",
-            ls=ls,
-            color="tab:orange",
-            label=f"observer score / demonstrator's (arrived){tag}",
-        )
-        ax.plot(
-            ns,
-            [h["worst_success_rate"] for _, h in points],
-            "o",
-            ls=ls,
-            color="tab:blue",
-            alpha=0.4,
-            label=f"worst view's success{tag}",
-        )
+        for key, marker, color, alpha, label in _CURVES:
+            values = [h.get(key, float("nan")) for _, h in points]
+            ax.plot(ns, values, marker, ls=ls, color=color, alpha=alpha, label=label + tag)
     ax.axhline(TARGET_SUCCESS, color="tab:blue", ls="--", lw=0.8)
     ax.axhline(TARGET_RELATIVE_SCORE, color="tab:orange", ls="--", lw=0.8)
     ticks = sorted(all_ns)
