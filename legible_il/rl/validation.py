@@ -137,21 +137,21 @@ class Validation(BaseCallback):
             self._scenes = self._given or validation_scenes(self.cfg, self.cfg.validate_episodes)
             total = sum(len(s) for s in self._scenes.values())
             self._envs = [self.make_env(self.cfg) for _ in range(min(self.parallel, total))]
-        views = [name for name, scenes in self._scenes.items() for _ in scenes]
         every_scene = [s for scenes in self._scenes.values() for s in scenes]
         successes, steps = run_scenes(self._predict, self._envs, every_scene)
-        rates = {}
-        for name in self._scenes:
-            mine = [i for i, v in enumerate(views) if v == name]
-            rates[name] = float(np.mean([successes[i] for i in mine]))
+        rates, start = {}, 0
+        for name, scenes in self._scenes.items():  # each view's scenes, in turn
+            mine = slice(start, start + len(scenes))
+            start = mine.stop
+            rates[name] = float(np.mean(successes[mine]))
             self._writer.writerow(
                 {
                     "step": self.num_timesteps,
                     "wall_s": round(time.perf_counter() - self._t0, 2),
                     "view": name,
-                    "episodes": len(mine),
+                    "episodes": len(scenes),
                     "success_rate": round(rates[name], 4),
-                    "mean_steps": round(float(np.mean([steps[i] for i in mine])), 1),
+                    "mean_steps": round(float(np.mean(steps[mine])), 1),
                 }
             )
         self._file.flush()

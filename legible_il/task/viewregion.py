@@ -160,14 +160,18 @@ class ViewRegion:
         """An azimuth in [-180, 180), the convention of every drawn and grid view."""
         return (az + 180.0) % 360.0 - 180.0
 
+    def _view(self, az: float, z: float) -> Viewpoint:
+        """The view at azimuth ``az`` and height ``z`` (the sine of its elevation) on the
+        sphere, as every drawn view is rounded."""
+        el = math.degrees(math.asin(min(1.0, z)))
+        return Viewpoint(round(self._wrap(az), _DRAW_DECIMALS), round(el, _DRAW_DECIMALS))
+
     def sample(self, rng: np.random.Generator, max_tries: int = 10_000) -> Viewpoint:
         """One view, uniform over the region's area and outside its held-out discs."""
         (a0, a1), (e0, e1) = self.azimuth, self.elevation
         z0, z1 = math.sin(math.radians(e0)), math.sin(math.radians(e1))
         for _ in range(max_tries):
-            az = self._wrap(float(rng.uniform(a0, a1)))
-            el = math.degrees(math.asin(min(1.0, float(rng.uniform(z0, z1)))))
-            view = Viewpoint(round(az, _DRAW_DECIMALS), round(el, _DRAW_DECIMALS))
+            view = self._view(float(rng.uniform(a0, a1)), float(rng.uniform(z0, z1)))
             if not self._near_held_out(view.direction):
                 return view
         raise ViewpointError(
@@ -219,10 +223,8 @@ class ViewRegion:
         for m in range(n, 100 * n + 1):
             views = []
             for k in range(m):
-                z = z0 + (k + 0.5) / m * (z1 - z0)
-                el = math.degrees(math.asin(min(1.0, z)))
-                az = self._wrap(a0 + ((k * golden) % 1.0) * (a1 - a0))
-                view = Viewpoint(round(az, _DRAW_DECIMALS), round(el, _DRAW_DECIMALS))
+                az = a0 + ((k * golden) % 1.0) * (a1 - a0)
+                view = self._view(az, z0 + (k + 0.5) / m * (z1 - z0))
                 if not self._near_held_out(view.direction):
                     views.append(view)
             if len(views) >= n:
