@@ -21,12 +21,9 @@ DISTRACTOR = np.array([0.45, -0.02, 0.05])
 
 
 def _eq1_from_obs(sim: Simulation, obs: np.ndarray, view: Viewpoint) -> float:
-    """Eq. 1 recomputed from a stored observation (flange rotation by forward kinematics).
-
-    MuJoCo's kinematics after mj_step are those at the start of the last 2 ms substep, so the
-    joints are taken back by one (semi-implicit Euler) substep: qpos - dt * qvel.
-    """
-    sim.data.qpos[:] = obs[:6] - sim.model.opt.timestep * obs[6:12]
+    """Eq. 1 recomputed from a stored observation (flange rotation by forward kinematics of
+    the observed joints: the simulation brings its kinematics up to them after each step)."""
+    sim.data.qpos[:] = obs[:6]
     mujoco.mj_forward(sim.model, sim.data)
     return legibility_reward(obs[12:15], sim.ee_rot, obs[15:18], obs[18:21], view).reward
 

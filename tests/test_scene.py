@@ -54,4 +54,4 @@ def test_place_objects_moves_reach_points_and_objects_stand_on_table():
 
 def test_torque_scene_builds():
     m = build_scene(actuation=Actuation.TORQUE)
-    assert m.nu == 6 and all(m.actuator_biastype == mujoco.mjtBias.mjBIAS_NONE)
+    assert m.nu == 6 and all(m.actuator_biastype == mujoco.mjtBias.mjBIAS_AFFINE)

@@ -55,7 +55,11 @@ def test_torque_model_limits():
         np.testing.assert_allclose(
             m.actuator(name).ctrlrange, [-EFFORT_LIMITS[i], EFFORT_LIMITS[i]]
         )
-        assert m.actuator(name).biastype == mujoco.mjtBias.mjBIAS_NONE
+        # A DC motor's torque-speed curve: the torque falls to nothing at 180 deg/s.
+        assert m.actuator(name).biastype == mujoco.mjtBias.mjBIAS_AFFINE
+        np.testing.assert_allclose(
+            m.actuator(name).biasprm[:3], [0.0, 0.0, -EFFORT_LIMITS[i] / np.pi]
+        )
 
 
 def test_home_pose_is_the_real_arms(position_model):

@@ -48,6 +48,7 @@ from numpy.typing import NDArray
 from legible_il.emulator.config import EmulatorConfig
 from legible_il.emulator.protocol import Flag
 from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
+from legible_il.robots.limits import XARM6_LIMITS
 
 if TYPE_CHECKING:
     from legible_il.robots.simulation import Simulation
@@ -60,8 +61,9 @@ __all__ = ["Controller", "Snapshot", "joint_limits", "rotation_vector", "tcp_pos
 
 log = logging.getLogger("legible_il.emulator")
 
-SPEED_CAP = math.radians(180.0)
-"""The xArm's joint speed in servo mode (UFACTORY's servo-mode guide), rad/s."""
+SPEED_CAP = min(XARM6_LIMITS.joint_speed)
+"""The xArm's joint speed in servo mode (UFACTORY's servo-mode guide: 180 deg/s), rad/s: the
+one definition, :data:`legible_il.robots.limits.XARM6_LIMITS`."""
 LIMIT_SLACK = math.radians(0.1)
 """The SDK's own tolerance on its joint range check; the controller clamps within it."""
 ARM_BODIES = ("link_base", "link1", "link2", "link3", "link4", "link5", "link6")

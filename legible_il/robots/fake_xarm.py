@@ -39,6 +39,8 @@ from typing import Any
 
 import numpy as np
 
+from legible_il.robots.limits import XARM6_LIMITS
+
 # The SDK prints its version on import; stdout is for our JSON results.
 with contextlib.redirect_stdout(sys.stderr):
     from xarm.core.config.x_config import XCONF
@@ -47,7 +49,7 @@ with contextlib.redirect_stdout(sys.stderr):
 __all__ = ["FakeXArmAPI"]
 
 _LIMITS = np.array(XCONF.Robot.JOINT_LIMITS[6][XCONF.Robot.Type.XARM6_X4])
-_SPEED_CAP = math.radians(180.0)
+_SPEED_CAP = min(XARM6_LIMITS.joint_speed)  # the one definition: 180 deg/s
 _SLACK = math.radians(0.1)  # the SDK's own tolerance on its joint range check
 
 

@@ -11,6 +11,7 @@ import mujoco
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from legible_il.robots.limits import XARM6_LIMITS, ArmLimits
 from legible_il.robots.xarm6 import (
     EE_SITE,
     EFFORT_LIMITS,
@@ -34,6 +35,9 @@ from legible_il.task.viewpoint import Viewpoint
 __all__ = ["Simulation", "SimulationConfig", "check_joint_targets"]
 
 _LIMIT_TOLERANCE = 1e-6
+_LEVER = 1.0
+"""An upper bound on the distance from any joint axis of the xArm6 to its flange, m (its
+reach is about 0.7 m)."""
 
 
 @dataclass(frozen=True)
@@ -50,6 +54,9 @@ class SimulationConfig:
     """Looks and the observer camera."""
     gains: ServoGains = field(default_factory=ServoGains)
     """Position servo gains."""
+    limits: ArmLimits = XARM6_LIMITS
+    """How fast the arm may move: position targets are rate-limited to them, torques meet
+    the motors' torque-speed curve, and the drives' speed supervision holds both."""
 
     def validate(self) -> None:
         if not (0 < self.control_hz <= 1 / PHYSICS_TIMESTEP):
@@ -91,6 +98,10 @@ class Simulation:
         self.control_dt = 1.0 / cfg.control_hz
         self._tick = 0
         self._ee = model.site(EE_SITE).id
+        self._jacp = np.zeros((3, model.nv))
+        self._joint_speed = cfg.limits.joint_speed_array
+        self._slowest = float(self._joint_speed.min())
+        self._tool_speed = cfg.limits.tool_speed
         self._renderers: dict[tuple[int, int], mujoco.Renderer] = {}
         self._camera_view: Viewpoint | None = None
         self._objects: tuple[NDArray, NDArray] | None = None
@@ -165,15 +176,67 @@ class Simulation:
 
         Time advances to the next multiple of the control period, so a rate that does not
         divide 500 Hz (30 Hz: 16 or 17 physics steps) still keeps exact time on average.
-        Returns the command as applied.
+        A position target is approached at no more than the arm's speed limits
+        (:meth:`ArmLimits.limit_step`), moving linearly over the period like a servo's
+        interpolated setpoint; after every physics step the drives' speed supervision
+        (:meth:`_supervise`) holds each joint and the flange to their limits.
+        Returns the command as applied (for position actuation, the rate-limited target).
         """
         ctrl = check_joint_targets(command, self.cfg.actuation)
-        self.data.ctrl[:] = ctrl
         self._tick += 1
         remaining = self._tick * self.control_dt - self.data.time
         nstep = max(0, round(remaining / PHYSICS_TIMESTEP))
-        mujoco.mj_step(self.model, self.data, nstep=nstep)
+        data = self.data
+        if self.cfg.actuation is Actuation.POSITION:
+            start = data.ctrl.copy()
+            ctrl = self.cfg.limits.limit_step(start, ctrl, self.control_dt, self._jacobian())
+            for k in range(1, nstep + 1):
+                data.ctrl[:] = start + (ctrl - start) * (k / nstep)
+                mujoco.mj_step(self.model, data)
+                self._supervise()
+        else:
+            data.ctrl[:] = ctrl
+            for _ in range(nstep):
+                mujoco.mj_step(self.model, data)
+                self._supervise()
+        # mj_step leaves the kinematics of its last step's start: bring the flange's pose up
+        # to the joints reached, so that what is observed is where the arm is.
+        mujoco.mj_kinematics(self.model, data)
         return ctrl
+
+    def _jacobian(self) -> NDArray[np.float64]:
+        """(3, 6) flange position Jacobian at the current state."""
+        mujoco.mj_jacSite(self.model, self.data, self._jacp, None, self._ee)
+        return self._jacp[:, :6]
+
+    def _supervise(self) -> None:
+        """The drives' speed supervision: where a joint or the flange moves faster than its
+        limit, every joint's speed is scaled down together (the motion keeps its direction)
+        until none does. With the motors' torque-speed curve and rate-limited targets it acts
+        only on what inertia and coupling between the links add."""
+        qvel = self.data.qvel[:6]
+        # No lever arm from a joint axis to the flange is longer than _LEVER: below both
+        # limits by that bound, there is nothing to check (the usual case; plain floats,
+        # since this runs at every physics step).
+        speeds = [abs(v) for v in qvel.tolist()]
+        if max(speeds) <= self._slowest and sum(speeds) * _LEVER <= self._tool_speed:
+            return
+        scale = float(np.min(self._joint_speed / np.maximum(np.abs(qvel), 1e-12)))
+        tool = float(np.linalg.norm(self._jacobian() @ qvel))
+        if tool > 0.8 * self._tool_speed:
+            # Near the limit, the Jacobian at the joints this step has reached, not at those
+            # it started from (mj_step leaves the kinematics of its start).
+            mujoco.mj_kinematics(self.model, self.data)
+            mujoco.mj_comPos(self.model, self.data)
+            tool = float(np.linalg.norm(self._jacobian() @ qvel))
+        if tool > 0:
+            scale = min(scale, self._tool_speed / tool)
+        if scale < 1.0:
+            # The step has already moved the joints at the speed it ends with: take back the
+            # part above the limit from the position too (hinge joints: qpos adds up qvel).
+            excess = qvel * (1.0 - scale)
+            self.data.qvel[:6] -= excess
+            self.data.qpos[:6] -= excess * PHYSICS_TIMESTEP
 
     # -- rendering ---------------------------------------------------------------------
 

@@ -18,6 +18,8 @@ from typing import Final
 import mujoco
 import numpy as np
 
+from legible_il.robots.limits import XARM6_LIMITS
+
 __all__ = [
     "EE_SITE",
     "EFFORT_LIMITS",
@@ -47,8 +49,8 @@ JOINT_LIMITS: Final = np.array(
 """(6, 2) joint position limits in radians, as the xArm SDK states them for the xArm6."""
 EFFORT_LIMITS: Final = np.array([50.0, 50.0, 32.0, 32.0, 32.0, 20.0])
 """Joint torque limits in N m (UFACTORY's URDF)."""
-MAX_JOINT_SPEED: Final = math.radians(180.0)
-"""The xArm's joint speed cap, rad/s."""
+MAX_JOINT_SPEED: Final = max(XARM6_LIMITS.joint_speed)
+"""The xArm's joint speed cap, rad/s (:data:`legible_il.robots.limits.XARM6_LIMITS`)."""
 HOME_QPOS: Final = np.zeros(6)
 """The xArm6 home pose (the SDK's ``move_gohome``): all joints at zero, flange pointing down."""
 EE_SITE: Final = "ee"
@@ -163,6 +165,13 @@ def xarm6_spec(
         else:
             act.set_to_motor()
             act.ctrlrange = np.array([-EFFORT_LIMITS[i], EFFORT_LIMITS[i]])
+            # A DC motor's torque-speed curve (back-EMF): the torque a command gives falls
+            # linearly with speed, to nothing at the joint's speed limit, so no command drives
+            # a joint faster than the arm can move.
+            act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+            bias = np.zeros(10)
+            bias[2] = -EFFORT_LIMITS[i] / XARM6_LIMITS.joint_speed[i]
+            act.biasprm = bias
 
     spec.body("link6").add_site(
         name=EE_SITE, pos=(0.0, 0.0, 0.0), size=(0.008, 0, 0), rgba=(1, 0.4, 0, 1), group=4

@@ -3,8 +3,11 @@
 Observation (float32, 24): joint positions (6), joint velocities (6), end-effector position
 (3), goal (3), distractor (3), viewpoint encoding (3, the unit direction to the observer).
 Action: normalised joint torques in [-1, 1] (scaled by the xArm6's effort limits, the paper's
-action space) or absolute joint position targets in radians. Reward: Eq. 1 in the episode's
-viewpoint projection. Terminated on success, truncated at the time limit. ``rgb_array``
+action space) or absolute joint position targets in radians. Either way the arm moves within
+its limits (:mod:`legible_il.robots.limits`): a torque meets the motor's torque-speed curve,
+so a held full torque drives a joint at 180 deg/s at most, and a position target is
+approached no faster than 180 deg/s per joint and 1 m/s at the flange. Reward: Eq. 1 in the
+episode's viewpoint projection. Terminated on success, truncated at the time limit. ``rgb_array``
 renders from the observer's camera.
 """
 
