@@ -2,6 +2,7 @@
 
 import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -39,8 +40,15 @@ def _check_schema(result: dict) -> None:
             "t_video_s",
             "dragan_legibility",
             "min_clearance",
+            "pace_fair_score",
+            "pace_fair_score_arrived",
+            "peak_tool_speed_m_s",
+            "peak_joint_speed_deg_s",
+            "over_limit",
         } <= set(c)
         for key in (
+            "pace_fair_score",
+            "pace_fair_score_arrived",
             "time_to_goal_s",
             "observer_score",
             "observer_score_arrived",
@@ -177,6 +185,9 @@ def test_trained_policy_is_less_legible_from_the_view_it_was_not_told(trained_po
     assert result["source"]["kind"] == "policy"
     assert min(c["success_rate"] for c in result["conditions"]) >= 0.75
     assert all(d["drop"] > 0.05 for d in cross_view_drops(result))
+    # A BC rollout moves within the arm's limits.
+    assert all(c["over_limit"] == 0 for c in result["conditions"])
+    assert max(c["peak_joint_speed_deg_s"]["max"] for c in result["conditions"]) <= 180 * 1.03
 
 
 def test_bad_input(tmp_path):
@@ -217,3 +228,47 @@ def test_policy_with_other_input_features_is_refused(trained_policy, tmp_path):
     (bent / "config.json").write_text(json.dumps(config))
     with pytest.raises(UserError, match=r"--policy .*(cannot load its|does not provide)"):
         evaluate(EvalConfig(output=tmp_path / "o", policy=str(bent), episodes=1))
+
+
+def test_the_straight_line_control_loses_to_the_demonstrator_on_the_pace_fair_score(tmp_path):
+    """The control that should lose, on the default scenes, in every view: and at the arm's
+    top speed it is faster than the demonstrator, which Eq. 3 may reward and the pace-fair
+    score does not."""
+    runs = {}
+    for name, cfg in (
+        ("demonstrator", EvalConfig(output=tmp_path / "demonstrator", demonstrator=True)),
+        ("straight", EvalConfig(output=tmp_path / "straight", baseline="straight")),
+        ("fast", EvalConfig(output=tmp_path / "fast", baseline="straight-fast")),
+    ):
+        runs[name] = evaluate(replace(cfg, episodes=10, seed=31, progress=False))
+    assert runs["straight"]["source"] == {"kind": "baseline", "baseline": "straight"}
+    for k, view in enumerate(("top", "side")):
+        demo, line, fast = (runs[n]["conditions"][k] for n in ("demonstrator", "straight", "fast"))
+        assert demo["query_viewpoint"] == line["query_viewpoint"] == view
+        assert demo["success_rate"] == line["success_rate"] == 1.0
+        fair = demo["pace_fair_score_arrived"]["mean"]
+        assert line["pace_fair_score_arrived"]["mean"] < 0.85 * fair
+        assert fast["pace_fair_score_arrived"]["mean"] < 0.85 * fair
+        # The same straight path at either pace: the pace-fair score cannot tell them apart.
+        assert math.isclose(
+            fast["pace_fair_score_arrived"]["mean"],
+            line["pace_fair_score_arrived"]["mean"],
+            abs_tol=0.01,
+        )
+        assert fast["time_to_goal_s"]["mean"] < 0.5 * line["time_to_goal_s"]["mean"]
+        # Every mover within the arm's limits, and the fast control near them.
+        for c in (demo, line, fast):
+            assert c["over_limit"] == 0
+        assert fast["peak_tool_speed_m_s"]["max"] > 0.7
+        assert demo["peak_tool_speed_m_s"]["max"] < 0.3
+    report = (tmp_path / "fast" / "report.md").read_text()
+    assert "Source: baseline straight-fast" in report and "pace-fair score, arrived" in report
+    cues = runs["straight"]["cues"]["top"]
+    assert 0 <= cues["goal_farther"] <= 1 and cues["farther_object_score"] is not None
+
+
+def test_the_baseline_is_refused_with_another_source(tmp_path):
+    with pytest.raises(UserError, match="exactly one of"):
+        evaluate(EvalConfig(output=tmp_path / "o", demonstrator=True, baseline="straight"))
+    with pytest.raises(UserError, match="--baseline: compare it on --viewpoints"):
+        evaluate(EvalConfig(output=tmp_path / "o", baseline="straight", viewpoint_grid=(45, 30)))

@@ -352,7 +352,7 @@ def test_bad_parameters_raise_value_error() -> None:
 
 def test_defaults_are_documented_values() -> None:
     assert DEFAULT_BETA == 20.0
-    assert ObserverConfig(beta=20.0, threshold=0.8, reaction_time=0.0) == leg.DEFAULT_OBSERVER
+    assert ObserverConfig(beta=20.0, threshold=0.8, reaction_time=0.25) == leg.DEFAULT_OBSERVER
     assert leg.DEFAULT_GOAL_RADIUS == 0.03
     # The default beta moves the posterior clearly over a 40 cm reach to one of two goals
     # 20 cm apart: about 0.7 half way, near certainty at the end.

@@ -44,7 +44,7 @@ def test_a_multi_observer_score_is_the_per_observer_scores_it_is_made_of():
 
 
 def test_the_demonstrator_plans_for_both_observers_of_a_set():
-    task = TaskConfig()
+    task = TaskConfig(sampler="between")  # the paper's scenes: the distractor on the way
     for seed in range(4):
         scene = sample_scene_for_all(task, [TOP, SIDE], seed)
         g, d = scene.goal, scene.distractor
@@ -78,7 +78,10 @@ def test_eval_reports_what_each_observer_gives_up(tmp_path):
     for name, entry in row["per_observer"].items():
         mine = entry["for_the_set"]["mean"]
         alone = entry["for_this_observer_alone"]["mean"]
-        assert entry["given_up"] == pytest.approx((alone - mine) / alone)
+        if alone:
+            assert entry["given_up"] == pytest.approx((alone - mine) / alone)
+        else:  # nothing to give up (a scene this observer model cannot credit): no ratio
+            assert entry["given_up"] is None
         assert set(entry["for_another_observer_alone"]) == {"top", "side"} - {name}
     assert row["min"]["mean"] <= row["mean"]["mean"]
     report = (tmp_path / "ev" / "report.md").read_text()

@@ -26,6 +26,8 @@ GOAL = np.array([0.45, 0.1, 0.05])
 DISTRACTOR = np.array([0.45, -0.1, 0.05])
 GOALS = np.stack([GOAL, DISTRACTOR])
 ASIDE = START + np.array([0.05, 0.1, 0.0])  # a step towards the goal's side
+INSTANT = ObserverConfig(reaction_time=0.0)
+"""The default observer without its reaction time: the pauses below are computed by hand."""
 
 
 def line(a: NDArray[np.float64], b: NDArray[np.float64], n: int) -> NDArray[np.float64]:
@@ -48,7 +50,7 @@ def test_a_path_that_misleads_then_corrects_is_guessed_wrong_and_scores_zero() -
     assert post[-1, 1] > 0.9  # sure of the distractor before the turn
     path = np.concatenate([out, line(out[-1], GOAL, 40)[1:]])
     assert goal_posterior(path, GOALS, TOP)[-1, 0] > 0.95  # it ends sure of the goal
-    obs = observer_score(path, GOALS, TOP, DT)
+    obs = observer_score(path, GOALS, TOP, DT, observer=INSTANT)
     i, which = first_sure(path, 0.8)
     assert which == 1
     assert int(obs.guess) == 1
@@ -59,7 +61,7 @@ def test_a_path_that_misleads_then_corrects_is_guessed_wrong_and_scores_zero() -
 def test_a_path_that_is_never_sure_scores_zero_with_no_guess() -> None:
     # Straight ahead between the two objects: equally far from both all the way.
     path = line(START, np.array([0.45, 0.0, 0.05]), 60)
-    obs = observer_score(path, GOALS, TOP, DT)
+    obs = observer_score(path, GOALS, TOP, DT, observer=INSTANT)
     assert float(obs.score) == 0.0
     assert int(obs.guess) == -1
     assert math.isnan(float(obs.t_pause))
@@ -76,7 +78,7 @@ def test_a_motionless_path_is_never_sure_at_any_valid_threshold() -> None:
 def test_an_early_committing_path_away_from_the_distractor_scores_high() -> None:
     # Sideways towards the goal's side first, then in: clearly not the distractor, early.
     path = np.concatenate([line(START, ASIDE, 20), line(ASIDE, GOAL, 41)[1:]])
-    obs = observer_score(path, GOALS, TOP, DT)
+    obs = observer_score(path, GOALS, TOP, DT, observer=INSTANT)
     i, which = first_sure(path, 0.8)
     assert (int(obs.guess), which) == (0, 0)
     assert float(obs.score) == pytest.approx((len(path) - 1 - i) / (len(path) - 1))
@@ -93,14 +95,14 @@ def test_the_pause_is_the_first_sure_sample_not_the_settled_one() -> None:
     post = goal_posterior(path, GOALS, TOP)[:, 0]
     first = int(np.argmax(post >= 0.8))
     assert (post[first:] < 0.8).any()  # it dropped again after the first moment
-    obs = observer_score(path, GOALS, TOP, DT)
+    obs = observer_score(path, GOALS, TOP, DT, observer=INSTANT)
     assert float(obs.t_pause) == pytest.approx(first * DT)
     assert int(obs.guess) == 0
 
 
 def test_reaction_time_delays_the_pause_and_a_press_after_the_end_is_none() -> None:
     path = np.concatenate([line(START, ASIDE, 20), line(ASIDE, GOAL, 41)[1:]])
-    base = observer_score(path, GOALS, TOP, DT)
+    base = observer_score(path, GOALS, TOP, DT, observer=INSTANT)
     slow = observer_score(path, GOALS, TOP, DT, observer=ObserverConfig(reaction_time=0.4))
     assert float(slow.t_pause) == pytest.approx(float(base.t_pause) + 0.4)
     t_video = (len(path) - 1) * DT

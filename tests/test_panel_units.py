@@ -170,7 +170,9 @@ def test_joint_jog_is_rate_limited_and_the_session_ends_after_its_episodes(
 
 
 def test_random_view_per_episode_draws_a_view_and_a_scene_for_it(tmp_path: Path) -> None:
-    from legible_il.task.sampling import is_ambiguous
+    from dataclasses import replace
+
+    from legible_il.task.sampling import ambiguous_for
     from legible_il.task.viewpoint import Viewpoint
     from legible_il.teleop.page import RANDOM_CHOICE
     from legible_il.teleop.panel_app import Panel
@@ -186,9 +188,9 @@ def test_random_view_per_episode_draws_a_view_and_a_scene_for_it(tmp_path: Path)
         first = panel.viewpoint
         assert panel.random_views and first != Viewpoint.top()
         task = panel.task
-        assert is_ambiguous(
-            task.start, panel.sim.goal, panel.sim.distractor, first, task.ambiguity_radius
-        )
+        # A view at the horizon may hold only scenes ambiguous over a shorter share.
+        least = replace(task, ambiguous_until=0.1)
+        assert ambiguous_for(least, panel.sim.goal, panel.sim.distractor, first)
         for page in panel._each_page():  # every tab shows the entry and the view drawn
             assert page.view.value == RANDOM_CHOICE and page.azimuth.value == first.azimuth
         panel.submit(panel.start_episode).result(10)
@@ -235,7 +237,8 @@ def test_the_live_verdict_is_the_online_observers() -> None:
     reach = np.concatenate([np.linspace(start, goal, 45), np.repeat(goal[None], 20, axis=0)])
     _, text = verdict(reach)
     expected = score_episode(reach, goal, distractor, top, panel.dt, panel.observer)
-    assert f"observer score **{expected.observer_score:.2f}**" in text
+    assert f"pace-fair score **{expected.pace_fair_score:.2f}**" in text
+    assert f"observer score {expected.observer_score:.2f}" in text
     assert "guessed **the goal**" in text
 
 

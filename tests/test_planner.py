@@ -10,8 +10,10 @@ START = np.array([0.207, 0.0, 0.112])
 
 
 def _scene(view: str, seed: int = 0):
+    """The paper's kind of scene, the distractor on the way to the goal (the earlier
+    sampler): where rising over it or curving around it is what legibility asks."""
     vp = Viewpoint.parse(view)
-    return vp, sample_scene(TaskConfig(), vp, seed)
+    return vp, sample_scene(TaskConfig(sampler="between"), vp, seed)
 
 
 def _straight(path):

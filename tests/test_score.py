@@ -60,6 +60,8 @@ def test_score_npy_gives_json_ready_results(npy: pathlib.Path, tmp_path: pathlib
     assert list(result["viewpoints"]) == ["top", "side"]
     top, side = result["viewpoints"]["top"], result["viewpoints"]["side"]
     keys = {
+        "pace_fair_score",
+        "pace_fair_guess",
         "dragan_legibility",
         "observer_score",
         "t_pause",
@@ -72,8 +74,9 @@ def test_score_npy_gives_json_ready_results(npy: pathlib.Path, tmp_path: pathlib
         "samples",
     }
     assert set(top) == keys
-    assert result["observer"] == {"beta": 20.0, "threshold": 0.8, "reaction_time": 0.0}
+    assert result["observer"] == {"beta": 20.0, "threshold": 0.8, "reaction_time": 0.25}
     assert result["clip"] == {"arrival_radius_m": 0.03, "hold_after_arrival_s": 0.5}
+    assert top["pace_fair_guess"] == "goal" and 0.0 < top["pace_fair_score"] <= 1.0
     # The curve on the table: the top observer sees it and commits sooner than the side one.
     assert top["dragan_legibility"] > side["dragan_legibility"]
     assert top["observer_score"] > side["observer_score"] > 0.0
@@ -176,9 +179,14 @@ def test_fps_sets_npy_clock_and_defaults(npy: pathlib.Path) -> None:
     slow = score(config(npy, fps=10.0, viewpoints=("top",)))
     assert slow["duration_s"] == pytest.approx(9.0)
     fast = score(config(npy, viewpoints=("top",)))
-    # The same shape at a third of the speed: times scale, unit-free scores do not.
-    assert slow["viewpoints"]["top"]["t_pause"] == pytest.approx(
-        3 * fast["viewpoints"]["top"]["t_pause"]
+    # The same shape at a third of the speed: the moment the observer is sure scales (its
+    # reaction time, 0.25 s, does not), and the pace-fair score stays.
+    rt = slow["observer"]["reaction_time"]
+    assert slow["viewpoints"]["top"]["t_pause"] - rt == pytest.approx(
+        3 * (fast["viewpoints"]["top"]["t_pause"] - rt)
+    )
+    assert slow["viewpoints"]["top"]["pace_fair_score"] == pytest.approx(
+        fast["viewpoints"]["top"]["pace_fair_score"], abs=0.01
     )
     # The clip holds 0.5 s after arrival in seconds, whatever the rate: Eq. 3 on it.
     top = slow["viewpoints"]["top"]

@@ -54,7 +54,7 @@ def test_demonstrator_succeeds_on_ambiguous_scenes(rig):
 
 def test_executed_motion_shows_the_papers_behaviour(rig):
     robot, teleop = rig
-    task = TaskConfig()
+    task = TaskConfig(sampler="between")  # the paper's scenes: the distractor on the way
     side = sample_scene(task, Viewpoint.side(), 5)
     top = sample_scene(task, Viewpoint.top(), 5)
     side_path = run_episode(robot, teleop, side)

@@ -41,10 +41,16 @@ def test_grid_eval_writes_a_map_with_one_cell_per_view(trained_policy, tmp_path)
     # The demonstrator ran on the very scenes the policy did: its rows are the reference.
     for row, ref in zip(rows, demo["conditions"], strict=True):
         assert row["reference"]["observer_score_arrived"] == ref["observer_score_arrived"]
-        mine, theirs = row["observer_score_arrived"]["mean"], ref["observer_score_arrived"]["mean"]
+        # The map compares pace-fair scores.
+        key = "pace_fair_score_arrived"
+        assert row["reference"][key] == ref[key]
+        mine, theirs = row[key]["mean"], ref[key]["mean"]
         if mine is not None:  # one scene a view: the ratio on the same scene
-            assert row["relative_score"] == pytest.approx(mine / theirs)
             assert row["paired"]["episodes"] == 1
+            if theirs:
+                assert row["relative_score"] == pytest.approx(mine / theirs)
+            else:  # a scene no motion makes this observer sure of: nothing to compare
+                assert row["relative_score"] is None
     # Trained on top and side: only the top view of this grid is within 10 degrees of one.
     assert [r["trained"] for r in rows] == [False, False, False, False, True]
     assert rows[0]["nearest_training_view_deg"] == pytest.approx(90.0)

@@ -4,7 +4,9 @@
 Hub cards and the study clips all score an episode with :func:`score_episode`: cut the
 recording to its clip (:func:`legible_il.eval.clip.clip_of`), then let the automatic observer
 (:mod:`legible_il.eval.observer`) watch it from a viewpoint. So the same motion gets the same
-numbers from every command. Pure NumPy.
+numbers from every command. Beside Eq. 3 it gives the pace-fair score: the same observer
+watching the clip's path re-timed to the reference pace (:mod:`legible_il.eval.pace`), which
+no re-timing of the same path can change. Pure NumPy.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from legible_il.eval.clip import Clip, clip_of
 from legible_il.eval.legibility import score_trajectories
 from legible_il.eval.observer import DEFAULT_OBSERVER, ObserverConfig
+from legible_il.eval.pace import DEFAULT_PACE, Pace, retime
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["GUESS_NAMES", "EpisodeLegibility", "score_episode"]
@@ -45,10 +48,17 @@ class EpisodeLegibility:
     """3D length of the clip's path, m."""
     posterior: NDArray[np.float64] = field(repr=False)
     """P(goal) after each sample of the clip."""
+    pace_fair_score: float = math.nan
+    """Eq. 3 on the clip's path re-timed to the reference pace (:mod:`legible_il.eval.pace`):
+    the same path at any speed scores the same."""
+    pace_fair_guess: int = -1
+    """The observer's guess on the re-timed clip: 0 the goal, 1 the distractor, -1 none."""
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready (None, never NaN): the clip, the observer's answer and the measures."""
         return {
+            "pace_fair_score": self.pace_fair_score,
+            "pace_fair_guess": GUESS_NAMES.get(self.pace_fair_guess),
             "observer_score": self.observer_score,
             "t_pause": self.t_pause,
             "guess": GUESS_NAMES.get(self.guess),
@@ -66,6 +76,7 @@ def score_episode(
     viewpoint: Viewpoint | str,
     dt: float,
     observer: ObserverConfig = DEFAULT_OBSERVER,
+    pace: Pace = DEFAULT_PACE,
 ) -> EpisodeLegibility:
     """Cut the flange path (T, 3), ``dt`` s apart, to its clip and score it from ``viewpoint``.
 
@@ -79,6 +90,7 @@ def score_episode(
     goals = np.stack([g, np.asarray(distractor, dtype=np.float64)])
     r = score_trajectories(watched, goals, viewpoint, dt, observer=observer)
     t_pause = float(r["t_pause"])
+    fair = score_trajectories(retime(p, g, dt, pace), goals, viewpoint, pace.dt, observer=observer)
     return EpisodeLegibility(
         clip=clip,
         observer_score=float(r["observer_score"]),
@@ -88,4 +100,6 @@ def score_episode(
         min_clearance=float(r["min_clearance"]),
         path_length=float(r["path_length"]),
         posterior=np.asarray(r["posterior"])[:, 0],
+        pace_fair_score=float(fair["observer_score"]),
+        pace_fair_guess=int(fair["guess"]),
     )

@@ -25,7 +25,7 @@ import math
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -51,6 +51,10 @@ class EvalConfig:
     recorded."""
     demonstrator: bool = False
     """Evaluate the scripted legible demonstrator."""
+    baseline: Literal["straight", "straight-fast"] | None = None
+    """Evaluate a straight-line control, the baseline that should lose: a minimum-jerk
+    straight reach at the demonstrator's pace (straight) or at the arm's top speed
+    (straight-fast), driven like the demonstrator."""
     viewpoints: tuple[str, ...] = ("top", "side")
     """Viewpoints to evaluate: each 'top', 'side' or 'AZ,EL'."""
     episodes: int = 20
@@ -61,6 +65,10 @@ class EvalConfig:
     """Write an mp4 per condition of its first episode, from the observer's camera."""
     seed: int = 2024
     """Seed of the held-out scenes (generate uses seed 0 by default)."""
+    scenes: Literal["balanced", "between"] = "balanced"
+    """How the held-out scenes are drawn: balanced (a straight reach fools the observer
+    whichever object is the goal, which a coin picks) or between (the earlier sampler: the
+    distractor on the way to a goal that is always the farther object)."""
     max_seconds: float = 8.0
     """Time limit of a rollout, s."""
     batch: int = 16
@@ -103,14 +111,16 @@ def _canonical(p2: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarra
 
 def _score_run(run: Run, observer_view: Any, observer: Any) -> EpisodeScore:
     from legible_il.eval.episode import score_episode
+    from legible_il.eval.motion import motion_stats
 
     r = score_episode(run.ee_path, run.goal, run.distractor, observer_view, run.dt, observer)
+    motion = motion_stats(run.ee_path, run.qpos, run.dt)
     grid = np.interp(np.linspace(0, 1, 50), np.linspace(0, 1, len(r.posterior)), r.posterior)
     proj = observer_view.project(r.clip.take(run.ee_path))
     start2, goal2 = proj[0], observer_view.project(run.goal)
     distractor2d = _canonical(observer_view.project(run.distractor), start2, goal2)
     return replace(
-        EpisodeScore.of(run.query, observer_view, r),
+        EpisodeScore.of(run.query, observer_view, r, motion),
         posterior=[round(float(v), 5) for v in grid],
         path2d=_canonical(proj, start2, goal2).round(4).tolist(),
         distractor2d=distractor2d.round(4).tolist(),
@@ -121,10 +131,12 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
     """``n`` held-out scenes for ``query``: ambiguous for it and, with ``cross_view``, for
     every viewpoint evaluated, with the objects ``min_separation`` apart in every one of
     those views' image planes (so each observer can tell them apart)."""
-    from legible_il.task.sampling import TaskConfig, is_ambiguous, sample_scene
+    from legible_il.task.sampling import TaskConfig, ambiguous_for, sample_scene
 
-    task = TaskConfig()
-    others = views if cfg.cross_view else [query]
+    task = TaskConfig(sampler=cfg.scenes)
+    # sample_scene already made the scene ambiguous for the query (as far as its view
+    # allows) with the objects apart in its image: only the other observers are checked.
+    others = [v for v in views if v != query] if cfg.cross_view else []
     scenes, k = [], 0
     while len(scenes) < n:
         seed = int(np.random.SeedSequence([cfg.seed, 7, k]).generate_state(1)[0])
@@ -134,10 +146,7 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
             float(np.linalg.norm(v.project(scene.goal - scene.distractor))) >= task.min_separation
             for v in others
         )
-        if apart and all(
-            is_ambiguous(task.start, scene.goal, scene.distractor, v, task.ambiguity_radius)
-            for v in others
-        ):
+        if apart and all(ambiguous_for(task, scene.goal, scene.distractor, v) for v in others):
             scenes.append(scene)
         if k > 200 * n:
             raise UserError(
@@ -280,17 +289,24 @@ def _rollout_policy(
 
 
 def _rollout_demonstrator(
-    scenes: list[Any], observers: tuple[Any, ...] | None = None
+    scenes: list[Any], observers: tuple[Any, ...] | None = None, baseline: str | None = None
 ) -> list[tuple[np.ndarray, np.ndarray]]:
     # Its plan holds at the goal for HOLD_AFTER_ARRIVAL (ScriptedDemonstratorConfig.hold):
     # the clip is all recorded frames.
     """The scripted demonstrator, noise-free, exactly as generate drives it (planning for
-    ``observers`` together, when given, instead of each scene's viewpoint)."""
+    ``observers`` together, when given, instead of each scene's viewpoint), or the
+    straight-line control ``baseline`` driven the same way."""
     from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-    from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
+    from legible_il.teleop.scripted import (
+        ScriptedDemonstrator,
+        ScriptedDemonstratorConfig,
+        baseline_config,
+    )
 
     robot = XArm6Sim(XArm6SimConfig())
-    teleop = ScriptedDemonstrator(ScriptedDemonstratorConfig())
+    teleop = ScriptedDemonstrator(
+        baseline_config(baseline) if baseline else ScriptedDemonstratorConfig()
+    )
     robot.connect()
     teleop.connect()
     paths = []
@@ -408,13 +424,16 @@ def _read_reference(cfg: EvalConfig, views: list[Any]) -> list[dict[str, Any]]:
     for key, mine in (("seed", cfg.seed), ("episodes_per_condition", cfg.episodes)):
         if ref.get(key) != mine:
             problems.append(f"{key} {ref.get(key)} (this evaluation: {mine})")
+    # An eval.json without "scenes" predates the balanced sampler: its scenes were "between".
+    if ref.get("scenes", "between") != cfg.scenes:
+        problems.append(f"scenes {ref.get('scenes', 'between')} (this evaluation: {cfg.scenes})")
     if [c["query_viewpoint"] for c in ref.get("conditions", [])] != [str(v) for v in views]:
         problems.append("its views are not this grid's")
     if problems:
         raise UserError(
             f"--reference {path}: not the same scenes: {'; '.join(problems)}; run "
-            "`eval --demonstrator` with the same --viewpoint-grid, --view-region, --seed and "
-            "--episodes, or leave --reference out"
+            "`eval --demonstrator` with the same --viewpoint-grid, --view-region, --seed, "
+            "--scenes and --episodes, or leave --reference out"
         )
     return ref["conditions"]
 
@@ -428,12 +447,17 @@ def _reference_episodes(folder: Path) -> list[tuple[str, str, bool, float]]:
         rows = read_runs(path)
     except (OSError, ValueError, KeyError) as err:
         raise UserError(f"--reference {folder}: cannot read {path} ({err})") from None
+    if any("pace_fair_score" not in r["scores"][r["query"]] for r in rows):
+        raise UserError(
+            f"--reference {folder}: {path} predates the pace-fair score; run `eval "
+            "--demonstrator` with the same --viewpoint-grid, --seed and --episodes again"
+        )
     return [
         (
             r["query"],
             r["origin"],
             r["scores"][r["query"]]["success"],
-            r["scores"][r["query"]]["observer_score"],
+            r["scores"][r["query"]]["pace_fair_score"],
         )
         for r in rows
     ]
@@ -447,6 +471,32 @@ def _conditions(scores: list[EpisodeScore], views: list[Any], cross: bool) -> li
             if group:
                 conditions.append(summarise(group, str(q), str(o)))
     return conditions
+
+
+def _cues(
+    runs: list[Run], scores: list[EpisodeScore], views: list[Any], observer: Any
+) -> dict[str, dict[str, float | None]]:
+    """Per query viewpoint: how often simple rules about the objects' places would pick the
+    goal (0.5 is chance), and the Eq. 3 score of a viewer who clicks the farther object at
+    once (:mod:`legible_il.eval.cues`)."""
+    from legible_il.eval.cues import farther_guess_score, scene_cues
+
+    out = {}
+    for view in views:
+        mine = [r for r in runs if str(r.query) == str(view)]
+        if not mine:
+            continue
+        matched = {(s.query, s.observer): s for s in scores if s.query == s.observer == str(view)}
+        clips = [s.t_video for s in scores if s.query == s.observer == str(view)]
+        cues: dict[str, float | None] = dict(
+            scene_cues([(r.goal, r.distractor, view) for r in mine])
+        )
+        if matched and len(clips) == len(mine):
+            cues["farther_object_score"] = farther_guess_score(
+                [r.goal for r in mine], [r.distractor for r in mine], clips, observer.reaction_time
+            )
+        out[str(view)] = cues
+    return out
 
 
 def _observer_sets(cfg: EvalConfig) -> list[tuple[str, tuple[Any, ...]]]:
@@ -504,9 +554,17 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
 
     from legible_il.task.viewpoint import Viewpoint, ViewpointError
 
-    sources = [s for s in (cfg.policy, cfg.dataset, cfg.demonstrator or None) if s]
+    sources = [s for s in (cfg.policy, cfg.dataset, cfg.demonstrator or None, cfg.baseline) if s]
     if len(sources) != 1:
-        raise UserError("give exactly one of --policy DIR, --dataset PATH or --demonstrator")
+        raise UserError(
+            "give exactly one of --policy DIR, --dataset PATH, --demonstrator or --baseline "
+            "straight|straight-fast"
+        )
+    if cfg.baseline and (cfg.viewpoint_grid is not None or cfg.observer_sets):
+        raise UserError(
+            "--baseline: compare it on --viewpoints (with --cross-view if you like); the grid "
+            "and observer sets take --policy or --demonstrator"
+        )
     if cfg.episodes < 1:
         raise UserError(f"--episodes {cfg.episodes}: evaluate at least 1 episode")
     try:
@@ -563,7 +621,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
             paths = (
                 _rollout_policy(cfg, policy, scenes)
                 if policy is not None
-                else _rollout_demonstrator(scenes)
+                else _rollout_demonstrator(scenes, baseline=cfg.baseline)
             )
             runs += [
                 Run(query, p, q, s.goal, s.distractor, dt=dt, origin=f"scene seed {s.seed}")
@@ -577,6 +635,8 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         source = (
             {"kind": "policy", "path": cfg.policy, "type": policy.type}
             if policy is not None
+            else {"kind": "baseline", "baseline": cfg.baseline}
+            if cfg.baseline
             else {"kind": "demonstrator"}
         )
     for run in runs:
@@ -590,7 +650,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         reference_scores = [_score_run(r, r.query, observer) for r in reference_runs]
         reference = _conditions(reference_scores, views, False)
         reference_episodes = [
-            (str(r.query), r.origin, s.success, s.observer_score)
+            (str(r.query), r.origin, s.success, s.pace_fair_score)
             for r, s in zip(reference_runs, reference_scores, strict=True)
         ]
     elif cfg.reference is not None:
@@ -599,12 +659,14 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         "source": source,
         "episodes_per_condition": cfg.episodes,
         "seed": cfg.seed,
+        "scenes": cfg.scenes,
         "viewpoints": [str(v) for v in views],
         "cross_view": cfg.cross_view,
         "observer": observer.to_dict(),
         "clip": {"arrival_radius_m": ARRIVAL_RADIUS, "hold_after_arrival_s": HOLD_AFTER_ARRIVAL},
         "conditions": conditions,
     }
+    result["cues"] = _cues(runs, scores, views, observer)
     training = None
     if grid:
         from legible_il.eval.viewmap import (
@@ -619,7 +681,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         pairs = None
         if reference is not None:  # grid runs are scored from their own view: 1 score a run
             mine = [
-                (str(r.query), r.origin, s.success, s.observer_score)
+                (str(r.query), r.origin, s.success, s.pace_fair_score)
                 for r, s in zip(runs, scores, strict=True)
             ]
             pairs = paired_scores(mine, reference_episodes)

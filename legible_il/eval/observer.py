@@ -55,8 +55,11 @@ class ObserverConfig:
     threshold: float = 0.8
     """Posterior for one object at which the observer is sure and pauses; must exceed 1/K
     for K objects (0.5 for the usual goal and distractor)."""
-    reaction_time: float = 0.0
-    """Seconds from becoming sure to the pause (a person's press lags their decision)."""
+    reaction_time: float = 0.25
+    """Seconds from becoming sure to the pause (a person's press lags their decision). 0.25 s
+    is a young adult's simple visual reaction time, about 0.2 to 0.25 s in large samples
+    (Woods et al. 2015, "Factors influencing the latency of simple reaction time", Front.
+    Hum. Neurosci. 9:131); ``legible-il study fit`` replaces it with the participants' own."""
 
     def validate(self, n_objects: int = 2) -> ObserverConfig:
         """Check the parameters for a scene of ``n_objects``; return self.

@@ -22,6 +22,13 @@ def _fmt(stat: dict[str, Any], digits: int = 3) -> str:
     return f"{stat['mean']:.{digits}f}{sem}"
 
 
+def _peak(stat: dict[str, Any], fmt: str) -> str:
+    """Mean of the episodes' peaks (the highest in brackets)."""
+    if stat.get("mean") is None:
+        return "n/a"
+    return f"{format(stat['mean'], fmt)} ({format(stat['max'], fmt)})"
+
+
 def _pct(value: float | None) -> str:
     return "n/a" if value is None else f"{value:.0%}"
 
@@ -33,7 +40,9 @@ def write_report(result: dict[str, Any], path: Path) -> None:
     lines = [
         "# legible-il evaluation",
         "",
-        f"Source: {src['kind']}" + (f" `{src['path']}`" if "path" in src else ""),
+        f"Source: {src['kind']}"
+        + (f" `{src['path']}`" if "path" in src else "")
+        + (f" {src['baseline']}" if "baseline" in src else ""),
         f"; {result['episodes_per_condition']} episodes per query viewpoint, seed "
         f"{result['seed']}.",
         "",
@@ -44,26 +53,43 @@ def write_report(result: dict[str, Any], path: Path) -> None:
         f"time {obs.get('reaction_time', 'n/a')} s); a clip runs from the start to arrival "
         f"(within {clip.get('arrival_radius_m', 'n/a')} m of the goal) plus "
         f"{clip.get('hold_after_arrival_s', 'n/a')} s, or the whole rollout if it never "
-        "arrives. 'Arrived' averages the episodes that reach the goal (the headline); 'all' "
-        "counts every episode. Mean ± standard error.",
+        "arrives. 'Arrived' averages the episodes that reach the goal; 'all' "
+        "counts every episode. The pace-fair score (the headline) is the same observer's "
+        "Eq. 3 on each path re-timed to the scripted demonstrator's pace, so that moving "
+        "faster or slower cannot change it. Peak speeds are the fastest between two "
+        "samples (the xArm6 allows 1 m/s at the flange and 180 deg/s per joint); "
+        "'over limit' counts episodes faster than that. Mean ± standard error.",
         "",
-        "| told (query) | watched from | n | success | time to goal (s) | observer score, "
-        "arrived | observer score, all | right guesses | no pause | t_pause (s) | "
-        "Dragan legibility | min clearance (m) |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| told (query) | watched from | n | success | pace-fair score, arrived | "
+        "Eq. 3 score, arrived | Eq. 3 score, all | time to goal (s) | peak flange speed "
+        "(m/s) | peak joint speed (deg/s) | over limit | right guesses | no pause | "
+        "t_pause (s) | Dragan legibility | min clearance (m) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- "
+        "| --- | --- |",
     ]
-    short = []
+    short, fast = [], []
     for c in result["conditions"]:
         lines.append(
             f"| {c['query_viewpoint']} | {c['observer_viewpoint']} | {c['n']} | "
-            f"{c['success_rate']:.0%} | {_fmt(c['time_to_goal_s'], 2)} | "
+            f"{c['success_rate']:.0%} | {_fmt(c['pace_fair_score_arrived'])} | "
             f"{_fmt(c['observer_score_arrived'])} | {_fmt(c['observer_score'])} | "
+            f"{_fmt(c['time_to_goal_s'], 2)} | {_peak(c['peak_tool_speed_m_s'], '.2f')} | "
+            f"{_peak(c['peak_joint_speed_deg_s'], '.0f')} | {c['over_limit']} | "
             f"{_pct(c.get('correct_guess_rate'))} | {_pct(c.get('no_pause_rate'))} | "
             f"{_fmt(c['t_pause_s'], 2)} | "
             f"{_fmt(c['dragan_legibility'])} | {_fmt(c['min_clearance'])} |"
         )
         if c["success_rate"] < MIN_SUCCESS:
             short.append(f"told {c['query_viewpoint']} ({c['success_rate']:.0%})")
+        if c["over_limit"]:
+            fast.append(f"told {c['query_viewpoint']} ({c['over_limit']} of {c['n']})")
+    if fast:
+        lines += [
+            "",
+            "**Faster than the arm**: episodes that moved faster than a real xArm6 can: "
+            + ", ".join(dict.fromkeys(fast))
+            + ". Their motion is no result for the arm.",
+        ]
     if short:
         lines += [
             "",
@@ -73,6 +99,25 @@ def write_report(result: dict[str, Any], path: Path) -> None:
             "episodes counts rollouts that never arrive; neither compares fairly with a "
             "source that arrives.",
         ]
+    cues = result.get("cues") or {}
+    if cues:
+        lines += [
+            "",
+            "Cues on these scenes: the share in which a rule about the objects' places picks "
+            "the goal (0.5 is chance), and the Eq. 3 score of a viewer who clicks the farther "
+            "object as soon as the clip starts.",
+            "",
+            "| told | goal farther | goal left in image | goal higher in image | "
+            "'farther object' score |",
+            "| --- | --- | --- | --- | --- |",
+        ]
+        for view, c in cues.items():
+            lines.append(
+                f"| {view} | {_num(c.get('goal_farther'), '.0%')} | "
+                f"{_num(c.get('goal_left_in_image'), '.0%')} | "
+                f"{_num(c.get('goal_higher_in_image'), '.0%')} | "
+                f"{_num(c.get('farther_object_score'))} |"
+            )
     drops = cross_view_drops(result)
     if drops:
         lines += ["", "## Cross-view drop (the paper's Mix ablation)", ""]
@@ -85,19 +130,20 @@ def write_report(result: dict[str, Any], path: Path) -> None:
                 "",
             ]
         lines += [
-            "Observer score over the episodes that arrive, told and watched from the same "
-            "viewpoint against watched from another.",
+            "Scores over the episodes that arrive, told and watched from the same "
+            "viewpoint against watched from another: the pace-fair score first, then Eq. 3.",
             "",
-            "| told | watched from | success | matched score | mismatched score | drop |",
-            "| --- | --- | --- | --- | --- | --- |",
+            "| told | watched from | success | pace-fair matched | pace-fair mismatched | "
+            "pace-fair drop | Eq. 3 matched | Eq. 3 mismatched | Eq. 3 drop |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
         ]
         for d in drops:
-            drop = f"{d['drop']:.0%}" if d["drop"] is not None else "n/a"
-            if not d["comparable"]:
-                drop += f" (under {MIN_SUCCESS:.0%} success: not comparable)"
+            note = "" if d["comparable"] else f" (under {MIN_SUCCESS:.0%} success: not comparable)"
             lines.append(
                 f"| {d['query']} | {d['observer']} | {d['success_rate']:.0%} | "
-                f"{d['matched']:.3f} | {d['mismatched']:.3f} | {drop} |"
+                f"{_num(d['pace_fair_matched'])} | {_num(d['pace_fair_mismatched'])} | "
+                f"{_num(d['pace_fair_drop'], '.0%')}{note} | "
+                f"{d['matched']:.3f} | {d['mismatched']:.3f} | {_num(d['drop'], '.0%')}{note} |"
             )
     if "grid" in result:
         lines += _grid_lines(result)
@@ -160,8 +206,8 @@ def _grid_lines(result: dict[str, Any]) -> list[str]:
         ),
         "",
     ]
-    head = "| view | success | observer score, arrived |"
-    rule = "| --- | --- | --- |"
+    head = "| view | success | pace-fair score, arrived | Eq. 3 score, arrived |"
+    rule = "| --- | --- | --- | --- |"
     if has_ref:
         head += " demonstrator's score | relative |"
         rule += " --- | --- |"
@@ -170,12 +216,13 @@ def _grid_lines(result: dict[str, Any]) -> list[str]:
         rule += " --- | --- |"
     lines += [head, rule]
     for r in rows:
+        fair = _fmt(r.get("pace_fair_score_arrived") or {"mean": None})
         score = _fmt(r["observer_score_arrived"])
-        line = f"| {r['viewpoint']} | {r['success_rate']:.0%} | {score} |"
+        line = f"| {r['viewpoint']} | {r['success_rate']:.0%} | {fair} | {score} |"
         if has_ref:
             ref = r.get("reference") or {}
             line += (
-                f" {_fmt(ref['observer_score_arrived']) if ref else 'n/a'} | "
+                f" {_fmt(ref['pace_fair_score_arrived']) if ref else 'n/a'} | "
                 f"{_num(r.get('relative_score'), '.0%')} |"
             )
         if known:
@@ -189,10 +236,10 @@ def _grid_lines(result: dict[str, Any]) -> list[str]:
         lines += [
             "",
             f"Pooled over episodes (targets on held-out views: success >= "
-            f"{t['success_rate']:.0%}, arrived score >= {t['relative_score']:.0%} of the "
+            f"{t['success_rate']:.0%}, arrived pace-fair score >= {t['relative_score']:.0%} of the "
             "demonstrator's on the same scenes):",
             "",
-            "| views | n views | success | worst view's success | observer score, arrived | "
+            "| views | n views | success | worst view's success | pace-fair score, arrived | "
             "demonstrator's | relative | worst view's relative | views missing a bar |",
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
         ]
@@ -200,8 +247,8 @@ def _grid_lines(result: dict[str, Any]) -> list[str]:
             ref = e.get("reference") or {}
             lines.append(
                 f"| {name} | {e['views']} | {_num(e['success_rate'], '.1%')} | "
-                f"{e['worst_success_rate']:.0%} | {_num(e['observer_score_arrived'])} | "
-                f"{_num(ref.get('observer_score_arrived'))} | "
+                f"{e['worst_success_rate']:.0%} | {_num(e['pace_fair_score_arrived'])} | "
+                f"{_num(ref.get('pace_fair_score_arrived'))} | "
                 f"{_num(e.get('relative_score'), '.1%')} | "
                 f"{_num(e.get('worst_relative_score'), '.0%')} | "
                 f"{', '.join(e['missing_the_bar']) or 'none'} |"

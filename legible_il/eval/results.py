@@ -16,6 +16,7 @@ import numpy as np
 
 if TYPE_CHECKING:
     from legible_il.eval.episode import EpisodeLegibility
+    from legible_il.eval.motion import MotionStats
 
 __all__ = [
     "MIN_SUCCESS",
@@ -71,10 +72,29 @@ class EpisodeScore:
     """The observer's guess: 0 the goal, 1 the distractor, -1 none."""
     t_video: float = math.nan
     """The clip's duration, s."""
+    pace_fair_score: float = math.nan
+    """Eq. 3 on the path re-timed to the reference pace (:mod:`legible_il.eval.pace`)."""
+    pace_fair_guess: int = -1
+    """The observer's guess on the re-timed clip."""
+    peak_tool_speed: float = math.nan
+    """Fastest flange speed of the recording, m/s."""
+    peak_joint_speed: float = math.nan
+    """Fastest joint speed of the recording, deg/s."""
+    over_limit: bool = False
+    """Whether the recording moved faster than the xArm6 can."""
 
     @classmethod
-    def of(cls, query: Any, observer: Any, r: EpisodeLegibility) -> EpisodeScore:
+    def of(
+        cls, query: Any, observer: Any, r: EpisodeLegibility, motion: MotionStats | None = None
+    ) -> EpisodeScore:
         """The numbers of a scored episode, without the plots' series (see evaluate)."""
+        speeds = {}
+        if motion is not None:
+            speeds = {
+                "peak_tool_speed": motion.peak_tool_speed,
+                "peak_joint_speed": motion.peak_joint_speed,
+                "over_limit": motion.over_limit,
+            }
         return cls(
             query=str(query),
             observer=str(observer),
@@ -89,6 +109,9 @@ class EpisodeScore:
             t_pause=r.t_pause,
             guess=r.guess,
             t_video=r.clip.t_video,
+            pace_fair_score=r.pace_fair_score,
+            pace_fair_guess=r.pace_fair_guess,
+            **speeds,
         )
 
 
@@ -100,6 +123,14 @@ def _stat(values: list[float]) -> dict[str, float | None]:
     return {"mean": float(np.mean(vals)), "sem": sem}
 
 
+def _peak(values: list[float]) -> dict[str, float | None]:
+    """Mean and highest of per-episode peaks (NaN: not measured)."""
+    vals = [v for v in values if math.isfinite(v)]
+    if not vals:
+        return {"mean": None, "max": None}
+    return {"mean": float(np.mean(vals)), "max": float(np.max(vals))}
+
+
 def _share(flags: list[bool]) -> float | None:
     return float(np.mean(flags)) if flags else None
 
@@ -107,10 +138,13 @@ def _share(flags: list[bool]) -> float | None:
 def summarise(group: list[EpisodeScore], query: str, observer: str) -> dict[str, Any]:
     """One condition's row of eval.json: the success rate and each measure's mean and SEM.
 
-    ``observer_score_arrived`` averages the episodes that reach the goal: the headline, the
-    fair comparison between sources whose success rates differ. ``observer_score`` averages
-    every episode, one that never arrives watched over its whole rollout (a policy hovering
-    on the observer's line of sight through the goal can look sure of it).
+    ``pace_fair_score_arrived`` averages, over the episodes that reach the goal, the score
+    of their paths re-timed to the reference pace: the headline, fair between sources whose
+    success rates differ and between sources that move at different speeds.
+    ``observer_score_arrived`` is the paper's Eq. 3 on the same episodes as they moved;
+    ``observer_score`` averages every episode, one that never arrives watched over its whole
+    rollout (a policy hovering on the observer's line of sight through the goal can look
+    sure of it).
     ``correct_guess_rate`` is the share of episodes whose observer paused and guessed the
     goal, ``no_pause_rate`` the share where it never paused; ``t_pause_s`` averages the
     episodes where it paused.
@@ -122,6 +156,8 @@ def summarise(group: list[EpisodeScore], query: str, observer: str) -> dict[str,
         "n": len(group),
         "success_rate": float(np.mean([s.success for s in group])),
         "time_to_goal_s": _stat([s.time_to_goal for s in group if s.time_to_goal is not None]),
+        "pace_fair_score_arrived": _stat([s.pace_fair_score for s in arrived]),
+        "pace_fair_score": _stat([s.pace_fair_score for s in group]),
         "observer_score_arrived": _stat([s.observer_score for s in arrived]),
         "observer_score": _stat([s.observer_score for s in group]),
         "correct_guess_rate": _share([s.guess == 0 for s in group]),
@@ -131,13 +167,16 @@ def summarise(group: list[EpisodeScore], query: str, observer: str) -> dict[str,
         "t_video_s": _stat([s.t_video for s in group]),
         "dragan_legibility": _stat([s.dragan_legibility for s in group]),
         "min_clearance": _stat([s.min_clearance for s in group]),
+        "peak_tool_speed_m_s": _peak([s.peak_tool_speed for s in group]),
+        "peak_joint_speed_deg_s": _peak([s.peak_joint_speed for s in group]),
+        "over_limit": sum(bool(s.over_limit) for s in group),
     }
 
 
 def cross_view_drops(result: dict[str, Any]) -> list[dict[str, Any]]:
-    """For each query viewpoint and each other observer: the observer score over the
-    episodes that arrive, told and watched from the same viewpoint, watched from the other,
-    and the relative drop, with both conditions' success rates.
+    """For each query viewpoint and each other observer: the pace-fair score and Eq. 3 over
+    the episodes that arrive, told and watched from the same viewpoint, watched from the
+    other, and the relative drops, with both conditions' success rates.
 
     ``comparable`` is False when either condition arrives in under :data:`MIN_SUCCESS` of
     its episodes: its arrived score then stands for the few runs that made it.
@@ -152,10 +191,18 @@ def cross_view_drops(result: dict[str, Any]) -> list[dict[str, Any]]:
         other = c["observer_score_arrived"]["mean"]
         if same is None or other is None:
             continue
+        fair_same = matched.get("pace_fair_score_arrived", {}).get("mean")
+        fair_other = c.get("pace_fair_score_arrived", {}).get("mean")
+        fair_drop = None
+        if fair_same is not None and fair_other is not None and fair_same > 0:
+            fair_drop = (fair_same - fair_other) / fair_same
         drops.append(
             {
                 "query": q,
                 "observer": o,
+                "pace_fair_matched": fair_same,
+                "pace_fair_mismatched": fair_other,
+                "pace_fair_drop": fair_drop,
                 "matched": same,
                 "mismatched": other,
                 "drop": (same - other) / same if same > 0 else None,
@@ -190,6 +237,7 @@ def write_runs(runs: list[Run], scores: list[EpisodeScore], path: Path) -> None:
                 s.observer: {
                     "success": s.success,
                     "observer_score": s.observer_score,
+                    "pace_fair_score": s.pace_fair_score,
                     "t_pause": s.t_pause,
                     "guess": s.guess,
                     "t_video": s.t_video,

@@ -91,15 +91,20 @@ def training_views(policy: str | Path) -> TrainingViews | None:
     return None
 
 
-def _arrived_total(c: dict[str, Any]) -> tuple[float, int]:
+SCORE = "pace_fair_score_arrived"
+"""The score the map compares: the pace-fair score over the episodes that arrive (Eq. 3 is
+kept beside it in each row, as ``observer_score_arrived``)."""
+
+
+def _arrived_total(c: dict[str, Any], key: str = SCORE) -> tuple[float, int]:
     """(sum of arrived scores, arrived episodes) of a condition row of eval.json."""
     k = round(c["n"] * c["success_rate"])
-    mean = c["observer_score_arrived"]["mean"]
+    mean = (c.get(key) or {}).get("mean")
     return (0.0, 0) if mean is None or k == 0 else (mean * k, k)
 
 
 Episode = tuple[str, str, bool, float]
-"""(view, scene origin, arrived, observer score) of one scored episode."""
+"""(view, scene origin, arrived, pace-fair score) of one scored episode."""
 
 
 def paired_scores(
@@ -133,21 +138,23 @@ def grid_rows(
     rows = []
     for v in views:
         c = by[str(v)]
-        score = c["observer_score_arrived"]
+        score = c[SCORE]
         row: dict[str, Any] = {
             "viewpoint": str(v),
             "azimuth": v.azimuth,
             "elevation": v.elevation,
             "n": c["n"],
             "success_rate": c["success_rate"],
-            "observer_score_arrived": score,
+            SCORE: score,
+            "observer_score_arrived": c["observer_score_arrived"],
             "observer_score": c["observer_score"],
         }
         r = ref.get(str(v))
         if r is not None:
-            ref_score = r["observer_score_arrived"]["mean"]
+            ref_score = (r.get(SCORE) or {}).get("mean")
             row["reference"] = {
                 "success_rate": r["success_rate"],
+                SCORE: r.get(SCORE) or {"mean": None, "sem": None},
                 "observer_score_arrived": r["observer_score_arrived"],
             }
             row["relative_score"] = (
@@ -171,13 +178,15 @@ def grid_rows(
 def _pooled(rows: list[dict[str, Any]], key: str | None) -> dict[str, Any]:
     conds = [(r[key] if key else r) | {"n": r["n"]} for r in rows if key is None or key in r]
     n = sum(c["n"] for c in conds)
-    arrived = [_arrived_total(c) for c in conds]
-    k = sum(a[1] for a in arrived)
-    return {
+    out: dict[str, Any] = {
         "episodes": n,
         "success_rate": (sum(c["n"] * c["success_rate"] for c in conds) / n) if n else None,
-        "observer_score_arrived": (sum(a[0] for a in arrived) / k) if k else None,
     }
+    for name in (SCORE, "observer_score_arrived"):
+        arrived = [_arrived_total(c, name) for c in conds]
+        k = sum(a[1] for a in arrived)
+        out[name] = (sum(a[0] for a in arrived) / k) if k else None
+    return out
 
 
 def generalisation(rows: list[dict[str, Any]]) -> dict[str, Any]:
@@ -198,12 +207,12 @@ def generalisation(rows: list[dict[str, Any]]) -> dict[str, Any]:
         if all("reference" in r for r in group):
             ref = _pooled(group, "reference")
             entry["reference"] = ref
-            a, b = mine["observer_score_arrived"], ref["observer_score_arrived"]
+            a, b = mine[SCORE], ref[SCORE]
             entry["relative_score"] = a / b if a is not None and b else None
             if all("paired" in r for r in group):  # on the scenes where the source arrived
                 k = sum(r["paired"]["episodes"] for r in group)
                 theirs = sum(r["paired"]["reference_score"] for r in group)
-                ref["observer_score_same_scenes"] = theirs / k if k else None
+                ref["pace_fair_score_same_scenes"] = theirs / k if k else None
                 entry["relative_score"] = (
                     sum(r["paired"]["score"] for r in group) / theirs if theirs > 0 else None
                 )
@@ -262,8 +271,8 @@ def write_viewmap(
     panels: list[tuple[str, list[float | None], tuple[float, float], str]] = [
         ("success rate", [r["success_rate"] for r in rows], (0.0, 1.0), "RdYlGn"),
         (
-            "observer score (arrived)",
-            [r["observer_score_arrived"]["mean"] for r in rows],
+            "pace-fair score (arrived)",
+            [r[SCORE]["mean"] for r in rows],
             (0.0, 0.7),
             "viridis",
         ),
@@ -271,8 +280,8 @@ def write_viewmap(
     if has_ref:
         panels += [
             (
-                "demonstrator's observer score",
-                [r["reference"]["observer_score_arrived"]["mean"] for r in rows],
+                "demonstrator's pace-fair score",
+                [r["reference"][SCORE]["mean"] for r in rows],
                 (0.0, 0.7),
                 "viridis",
             ),

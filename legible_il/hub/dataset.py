@@ -111,19 +111,22 @@ def _counts_table(summary: dict[str, Any]) -> str:
 
     lines = [
         "| viewpoint | azimuth, elevation (deg) | episodes | frames | success "
-        "| observer score, arrived | right guesses |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
+        "| pace-fair score, arrived | Eq. 3 score, arrived | right guesses |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
+
+    def shown(stat: dict[str, Any]) -> str:
+        mean, sem = stat.get("mean"), stat.get("sem")
+        return "n/a" if mean is None else f"{mean:.3f}" + (f" ± {sem:.3f}" if sem else "")
+
     for name, v in summary["per_viewpoint"].items():
         vp = Viewpoint.parse(name)
         leg = v.get("legibility") or {}
-        score = leg.get("observer_score_arrived") or {}
-        mean, sem = score.get("mean"), score.get("sem")
-        shown = "n/a" if mean is None else f"{mean:.3f}" + (f" ± {sem:.3f}" if sem else "")
         right = leg.get("correct_guess_rate")
         lines.append(
             f"| {name} | {vp.azimuth:g}, {vp.elevation:g} | {v['episodes']} | {v['frames']} "
-            f"| {v['success_rate']:.0%} | {shown} | "
+            f"| {v['success_rate']:.0%} | {shown(leg.get('pace_fair_score_arrived') or {})} | "
+            f"{shown(leg.get('observer_score_arrived') or {})} | "
             f"{'n/a' if right is None else f'{right:.0%}'} |"
         )
     lines += ["", "| source | episodes | frames |", "| --- | --- | --- |"]

@@ -132,9 +132,10 @@ def _eval_table(result: dict[str, Any]) -> str:
             "online observer; re-run legible-il eval for comparable numbers)."
         ),
         "",
-        "| told (query) | watched from | episodes | success | observer score, arrived "
-        "| observer score, all | Dragan legibility |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
+        "| told (query) | watched from | episodes | success | pace-fair score, arrived "
+        "| Eq. 3 score, arrived | Eq. 3 score, all | time to goal (s) | peak flange speed "
+        "(m/s) | Dragan legibility |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
 
     def fmt(stat: dict[str, Any]) -> str:
@@ -146,8 +147,10 @@ def _eval_table(result: dict[str, Any]) -> str:
     for c in result.get("conditions", []):
         lines.append(
             f"| {c['query_viewpoint']} | {c['observer_viewpoint']} | {c['n']} "
-            f"| {c['success_rate']:.0%} | {fmt(c.get('observer_score_arrived') or {})} "
-            f"| {fmt(c['observer_score'])} | {fmt(c['dragan_legibility'])} |"
+            f"| {c['success_rate']:.0%} | {fmt(c.get('pace_fair_score_arrived') or {})} "
+            f"| {fmt(c.get('observer_score_arrived') or {})} "
+            f"| {fmt(c['observer_score'])} | {fmt(c.get('time_to_goal_s') or {})} "
+            f"| {fmt(c.get('peak_tool_speed_m_s') or {})} | {fmt(c['dragan_legibility'])} |"
         )
     return "\n".join(lines)
 

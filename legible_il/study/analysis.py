@@ -122,6 +122,13 @@ def _group(study: Study, rows: list[dict[str, Any]], bootstrap: int, seed: int) 
                 "automatic_score": _stat(
                     [float(c.automatic.get("score") or 0.0) for c in cond_clips]
                 ),
+                "automatic_pace_fair_score": _stat(
+                    [
+                        float(c.automatic["pace_fair_score"])
+                        for c in cond_clips
+                        if c.automatic.get("pace_fair_score") is not None
+                    ]
+                ),
                 "automatic_correct_share": _share(
                     [c.automatic.get("guess") == "goal" for c in cond_clips]
                 ),

@@ -53,6 +53,8 @@ def _label(source: dict[str, Any]) -> str:
     kind = str(source.get("kind", "source"))
     if kind == "demonstrator":
         return "demonstrator"
+    if kind == "baseline":
+        return f"{source.get('baseline') or 'straight'} line"
     path = str(source.get("path") or "").rstrip("/")
     name = Path(path).name if path else ""
     return f"{kind} {name}".strip()
@@ -224,8 +226,31 @@ def create_study(cfg: CreateConfig) -> dict[str, Any]:
         "conditions": len(conditions),
         "trial_clips": len(trials),
         "practice_clips": len(clips) - len(trials),
+        "cues": _cues(trials, sources),
         "serve": f"legible-il study serve {cfg.output}",
     }
+
+
+def _cues(trials: list[dict[str, Any]], sources: list[_Source]) -> dict[str, float | None]:
+    """What simple rules about the objects' places would score on the trial clips: the
+    share of clips whose goal is the farther object (0.5 is chance), and the Eq. 3 score of a
+    participant who clicks the farther object as soon as each clip starts."""
+    from legible_il.eval.cues import farther_guess_score, scene_cues
+    from legible_il.task.viewpoint import Viewpoint
+
+    if not trials:
+        return {}
+    reaction = sources[0].observer.reaction_time if sources else 0.0
+    cues: dict[str, float | None] = dict(
+        scene_cues([(c["goal"], c["distractor"], Viewpoint.parse(c["watched"])) for c in trials])
+    )
+    cues["farther_object_score"] = farther_guess_score(
+        [c["goal"] for c in trials],
+        [c["distractor"] for c in trials],
+        [c["t_video"] for c in trials],
+        reaction,
+    )
+    return cues
 
 
 def _scene_summary(cfg: CreateConfig) -> dict[str, Any]:
@@ -317,6 +342,7 @@ def _render_all(
                     "path": np.round(clip.take(run["ee_path"]), 6).tolist(),
                     "automatic": {
                         "score": r.observer_score,
+                        "pace_fair_score": r.pace_fair_score,
                         "t_pause": r.t_pause,
                         "guess": GUESS_NAMES.get(r.guess),
                         "observer": s.observer.to_dict(),

@@ -46,16 +46,18 @@ def _section(title: str, g: dict[str, Any], who: str) -> list[str]:
         f"{_pct(g['correct_share'])}.",
         "",
         "| condition | n | score (mean ± sem) | right guesses | no pause | t_pause (s) | "
-        "automatic observer | its right guesses | its t_pause (s) | guess agreement | "
-        "between-participant sd |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "automatic observer | its pace-fair score | its right guesses | its t_pause (s) | "
+        "guess agreement | between-participant sd |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for c in g["conditions"]:
+        fair = c.get("automatic_pace_fair_score") or {"mean": None, "sem": None}
         lines.append(
             f"| {c['label']} | {c['n_participants']} | {_fmt(c['score'])} | "
             f"{_pct(c['correct_share'])} | {_pct(c['no_pause_share'])} | "
             f"{_fmt(c['t_pause_s'], 2)} | "
-            f"{_fmt(c['automatic_score'])} | {_pct(c['automatic_correct_share'])} | "
+            f"{_fmt(c['automatic_score'])} | {_fmt(fair)} | "
+            f"{_pct(c['automatic_correct_share'])} | "
             f"{_fmt(c['automatic_t_pause_s'], 2)} | {_pct(c['guess_agreement'])} | "
             f"{_num(c['between_participant_sd'])} |"
         )

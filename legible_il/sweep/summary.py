@@ -16,7 +16,7 @@ from legible_il.sweep.spec import SweepSpec
 __all__ = ["CRITERION", "rank_key", "write_summary"]
 
 CRITERION = (
-    "worst view's eval success (highest first), then the mean over views of the observer "
+    "worst view's eval success (highest first), then the mean over views of the pace-fair "
     "score over arrived episodes (highest first)"
 )
 
@@ -29,7 +29,7 @@ def _mean(values: list[float | None]) -> float | None:
 def rank_key(row: dict[str, Any]) -> tuple[float, float]:
     """The sort key of :data:`CRITERION` (negated, for an ascending sort; missing last)."""
     worst = row["eval_success_min"]
-    score = row["observer_score_arrived_mean"]
+    score = row["pace_fair_score_arrived_mean"]
     return (-(worst if worst is not None else -1.0), -(score if score is not None else -1.0))
 
 
@@ -37,6 +37,8 @@ def _row(record: dict[str, Any], views: list[str]) -> dict[str, Any]:
     ev = record["eval"]
     success = [ev["success"].get(v) for v in views]
     scores = [ev["observer_score_arrived"].get(v) for v in views]
+    # A trial recorded before the pace-fair score has none: it ranks last.
+    fair = [(ev.get("pace_fair_score_arrived") or {}).get(v) for v in views]
     return {
         "trial": record["trial"],
         "variant": record["variant"],
@@ -44,9 +46,11 @@ def _row(record: dict[str, Any], views: list[str]) -> dict[str, Any]:
         "settings": record["settings"],
         "training_success": {v: record["training"]["success"].get(v) for v in views},
         "eval_success": dict(zip(views, success, strict=True)),
+        "pace_fair_score_arrived": dict(zip(views, fair, strict=True)),
         "observer_score_arrived": dict(zip(views, scores, strict=True)),
         "cross_view_drop": ev["cross_view_drop"],
         "eval_success_min": min((s for s in success if s is not None), default=None),
+        "pace_fair_score_arrived_mean": _mean(fair),
         "observer_score_arrived_mean": _mean(scores),
         "wall_s": record["wall_s"],
         "run": record["run"],
@@ -67,12 +71,20 @@ def _variant_means(rows: list[dict[str, Any]], views: list[str]) -> list[dict[st
                 "settings": group[0]["settings"],
                 **{
                     key: {v: _mean([r[key][v] for r in group]) for v in views}
-                    for key in ("training_success", "eval_success", "observer_score_arrived")
+                    for key in (
+                        "training_success",
+                        "eval_success",
+                        "pace_fair_score_arrived",
+                        "observer_score_arrived",
+                    )
                 },
                 "cross_view_drop": {
                     k: _mean([r["cross_view_drop"].get(k) for r in group]) for k in drops
                 },
                 "eval_success_min": _mean([r["eval_success_min"] for r in group]),
+                "pace_fair_score_arrived_mean": _mean(
+                    [r["pace_fair_score_arrived_mean"] for r in group]
+                ),
                 "observer_score_arrived_mean": _mean(
                     [r["observer_score_arrived_mean"] for r in group]
                 ),
@@ -129,7 +141,8 @@ def _table(rows: list[dict[str, Any]], summary: dict[str, Any], per_seed: bool) 
         *varied,
         f"training success {vs}",
         f"eval success {vs}",
-        f"observer score (arrived) {vs}",
+        f"pace-fair score (arrived) {vs}",
+        f"Eq. 3 score (arrived) {vs}",
         *([f"cross-view drop {' / '.join(d.replace('->', '→') for d in drops)}"] if drops else []),
         "wall time",
     ]
@@ -141,6 +154,7 @@ def _table(rows: list[dict[str, Any]], summary: dict[str, Any], per_seed: bool) 
             *(str(r["settings"].get(k)) for k in varied),
             _views(r["training_success"], views, _pct),
             _views(r["eval_success"], views, _pct),
+            _views(r["pace_fair_score_arrived"], views, _num),
             _views(r["observer_score_arrived"], views, _num),
             *([" / ".join(_drop(r["cross_view_drop"].get(d)) for d in drops)] if drops else []),
             "n/a" if r["wall_s"] is None else f"{r['wall_s'] / 60:.1f} min",

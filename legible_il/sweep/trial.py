@@ -64,6 +64,9 @@ def run_trial(
         "eval": {
             "episodes": eval_spec.episodes,
             "success": {v: c["success_rate"] for v, c in matched.items()},
+            "pace_fair_score_arrived": {
+                v: c["pace_fair_score_arrived"]["mean"] for v, c in matched.items()
+            },
             "observer_score_arrived": {
                 v: c["observer_score_arrived"]["mean"] for v, c in matched.items()
             },

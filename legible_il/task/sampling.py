@@ -1,9 +1,26 @@
 """Seeded sampling of legible-reach scenes: a goal and a distractor on the table.
 
-Pure NumPy. A scene is *ambiguous* for a viewpoint when the straight path from the start to
-the goal passes within the distractor's radius beta_1 in that viewpoint's projection: a robot
-that just goes straight there looks, to that observer, as if it might be heading for the
-distractor. Those are the scenes where legible motion matters, and the default.
+Pure NumPy. Two samplers, by name (:attr:`TaskConfig.sampler`):
+
+- ``balanced`` (the default): a scene is *ambiguous* for a viewpoint when a straight reach
+  to the goal fools the observer for most of its length: watching it in that viewpoint's
+  image, the observer's posterior for the goal (the model of :mod:`legible_il.eval.legibility`
+  at ``ambiguity_beta``) stays under ``ambiguous_belief`` (0.6) until ``ambiguous_until``
+  (60%) of the path. The two objects' places are drawn so that the scene is ambiguous
+  whichever of them is the goal, and a fair coin picks the goal: so the goal is the nearer
+  object in half the scenes (the distractor then lies beyond it), and no rule that compares
+  the two places (farther, nearer, left, higher in the image, brighter in the render)
+  predicts the goal better than chance, in any view. 60% rather than 70%:
+  with the distractor between start and goal, a straight reach turns sure of the goal soon
+  after passing it, and only about 1 draw in 2,500 keeps the belief under 0.6 to 70% of the
+  path from the top (1 in 200,000 from the top and the side together), against 1 in 100 to
+  60% (1 in 200 for both);
+- ``between``: the earlier sampler, kept so that older scenes can be drawn again: ambiguous
+  when the straight path passes within the distractor's radius beta_1 (``ambiguity_radius``)
+  in the image, which puts the distractor on the way, so the goal is always the farther
+  object; a person who notices scores about 1 by clicking the far object at once.
+
+Ambiguous scenes are where legible motion matters, and the default (``ambiguous_only``).
 """
 
 from __future__ import annotations
@@ -11,7 +28,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -23,13 +40,17 @@ if TYPE_CHECKING:
     from legible_il.task.viewregion import ViewRegion
 
 __all__ = [
+    "SAMPLERS",
     "Region",
     "Scene",
     "TaskConfig",
+    "ambiguous_for",
     "episode_plan",
+    "goal_is_farther",
     "is_ambiguous",
     "sample_scene",
     "sample_scene_for_all",
+    "straight_belief",
 ]
 
 
@@ -72,8 +93,20 @@ class TaskConfig:
     """Farthest reach point from the shoulder axis (joint 2), m; the xArm6 reaches about 0.7."""
     ambiguous_only: bool = True
     """Sample only scenes that are ambiguous for the viewpoint (see module docstring)."""
+    sampler: Literal["balanced", "between"] = "balanced"
+    """``balanced``: a straight reach fools the observer for most of its length and the goal
+    is the nearer object half the time; ``between``: the earlier sampler, the distractor on
+    the way to a goal that is always the farther object (see module docstring)."""
+    ambiguous_belief: float = 0.6
+    """``balanced``: the straight reach's goal posterior stays under this ..."""
+    ambiguous_until: float = 0.6
+    """``balanced``: ... until this share of the straight path."""
+    ambiguity_beta: float = 20.0
+    """``balanced``: the observer's rationality for that test, per m (the default
+    observer's)."""
     ambiguity_radius: float = 0.08
-    """beta_1: the distractor region's radius in the image plane, m (the reward uses it too)."""
+    """beta_1: the distractor region's radius in the image plane, m (the reward uses it too;
+    the ``between`` sampler's ambiguity test)."""
     success_radius: float = 0.03
     """The end effector within this 3D distance of the goal's reach point is success, m."""
     start: tuple[float, float, float] = (0.207, 0.0, 0.112)
@@ -95,6 +128,12 @@ class TaskConfig:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise UserError(f"task.{name} = {value}: it must be a positive number of metres")
+        if self.sampler not in SAMPLERS:
+            raise UserError(f"task.sampler = {self.sampler!r}: use one of {', '.join(SAMPLERS)}")
+        for name in ("ambiguous_belief", "ambiguous_until"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and 0 < value <= 1):
+                raise UserError(f"task.{name} = {value}: it must lie in (0, 1]")
 
 
 @dataclass(frozen=True)
@@ -131,7 +170,62 @@ def is_ambiguous(
     return _segment_distance(d, s, g) < radius
 
 
+SAMPLERS = ("balanced", "between")
+"""The scene samplers, by name (see the module docstring)."""
+
 _SHOULDER = np.array([0.0, 0.0, 0.267])
+_BELIEF_SAMPLES = 15
+"""Points along the straight path at which the ambiguity test reads the posterior."""
+_BATCH = 512
+"""Candidate scenes drawn at once by the balanced sampler."""
+
+
+def straight_belief(
+    start: ArrayLike,
+    goals: ArrayLike,
+    distractors: ArrayLike,
+    viewpoint: Viewpoint,
+    until: float,
+    beta: float,
+) -> NDArray[np.float64]:
+    """The highest posterior for the goal that an observer at ``viewpoint`` reaches while a
+    straight reach from ``start`` covers the first ``until`` of its way to each goal, (B,).
+
+    The posterior of :mod:`legible_il.eval.legibility` (computed here too, since the task
+    sits below the observer's package): ``P(G | Q) ∝ exp(beta (|S - G| - |Q - G|))``, in
+    the image plane, for a goal and a distractor at equal prior.
+    """
+    s2 = viewpoint.project(np.asarray(start, dtype=float))
+    g2 = viewpoint.project(np.atleast_2d(np.asarray(goals, dtype=float)))
+    d2 = viewpoint.project(np.atleast_2d(np.asarray(distractors, dtype=float)))
+    u = np.linspace(0.0, until, _BELIEF_SAMPLES)
+    q = s2 + u[None, :, None] * (g2 - s2)[:, None, :]
+    to_goal = np.linalg.norm(q - g2[:, None], axis=2)
+    to_distractor = np.linalg.norm(q - d2[:, None], axis=2)
+    logit = beta * ((to_goal[:, :1] - to_goal) - (to_distractor[:, :1] - to_distractor))
+    return (1.0 / (1.0 + np.exp(-logit))).max(axis=1)
+
+
+def goal_is_farther(goal: ArrayLike, distractor: ArrayLike) -> NDArray[np.bool_]:
+    """Whether the goal stands farther from the robot's base than the distractor (on the
+    table: x and y), for (3,) or (B, 3) positions."""
+    g, d = np.asarray(goal, dtype=float), np.asarray(distractor, dtype=float)
+    return np.linalg.norm(g[..., :2], axis=-1) > np.linalg.norm(d[..., :2], axis=-1)
+
+
+def ambiguous_for(
+    cfg: TaskConfig, goal: ArrayLike, distractor: ArrayLike, viewpoint: Viewpoint
+) -> bool:
+    """Whether a scene is ambiguous for ``viewpoint`` by ``cfg.sampler``'s test; for the
+    balanced sampler, whichever of the two objects is the goal (so that choosing scenes for
+    other observers too keeps the coin's balance)."""
+    if cfg.sampler == "between":
+        return is_ambiguous(cfg.start, goal, distractor, viewpoint, cfg.ambiguity_radius)
+    return all(
+        straight_belief(cfg.start, g, d, viewpoint, cfg.ambiguous_until, cfg.ambiguity_beta)[0]
+        < cfg.ambiguous_belief
+        for g, d in ((goal, distractor), (distractor, goal))
+    )
 
 
 def episode_plan(
@@ -165,6 +259,8 @@ def sample_scene(
     cfg.validate()
     seed = rng if isinstance(rng, int) else None
     gen = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+    if cfg.sampler == "balanced":
+        return _sample_balanced(cfg, viewpoint, gen, seed)
     z = cfg.object_height
     for _ in range(cfg.max_tries):
         goal = np.append(cfg.goal_region.sample(gen), z)
@@ -195,6 +291,76 @@ def sample_scene(
     )
 
 
+def _region_draws(region: Region, n: int, z: float, gen: np.random.Generator) -> NDArray:
+    return np.stack([gen.uniform(*region.x, n), gen.uniform(*region.y, n), np.full(n, z)], axis=1)
+
+
+def _sample_balanced(
+    cfg: TaskConfig, viewpoint: Viewpoint, gen: np.random.Generator, seed: int | None
+) -> Scene:
+    """The balanced sampler: two object places that make an ambiguous scene whichever of
+    them is the goal, then a fair coin picks the goal. So every rule that compares the two
+    objects' places (farther, nearer, left, higher, brighter in the render) picks the goal
+    in half the scenes, in expectation, in every view.
+
+    A view that cannot hold such scenes (an observer at the horizon in front of or behind
+    the arm sees both objects level, one behind the other) gets the most ambiguous it can:
+    the share of the path the straight reach must stay unsure over is lowered in steps of
+    0.1 until a scene is found."""
+    first_is_goal = bool(gen.random() < 0.5)
+    until = cfg.ambiguous_until
+    while True:
+        pair = _ambiguous_pair(cfg, viewpoint, gen, until)
+        if pair is not None:
+            a, b = pair
+            goal, distractor = (a, b) if first_is_goal else (b, a)
+            return Scene(goal=goal, distractor=distractor, viewpoint=viewpoint, seed=seed)
+        if not cfg.ambiguous_only or until <= _LEAST_UNTIL + 1e-9:
+            break
+        until = max(_LEAST_UNTIL, round(until - 0.1, 6))
+    what = "an ambiguous scene" if cfg.ambiguous_only else "a scene"
+    raise UserError(
+        f"the sampling regions cannot hold {what} for viewpoint {viewpoint}: goal_region "
+        f"x={cfg.goal_region.x} y={cfg.goal_region.y}, distractor_region "
+        f"x={cfg.distractor_region.x} y={cfg.distractor_region.y} gave no pair of places "
+        f"min_separation={cfg.min_separation} m apart (also in the image plane) within "
+        f"max_reach={cfg.max_reach} m"
+        + (", ambiguous whichever is the goal," if cfg.ambiguous_only else "")
+        + f" in {cfg.max_tries} draws; widen the regions"
+    )
+
+
+_LEAST_UNTIL = 0.1
+"""The least share of the path over which a balanced scene keeps a straight reach unsure."""
+
+
+def _ambiguous_pair(
+    cfg: TaskConfig, viewpoint: Viewpoint, gen: np.random.Generator, until: float
+) -> tuple[NDArray, NDArray] | None:
+    """Two object places that keep every constraint, ambiguous (to ``until``) whichever is
+    the goal; None when ``cfg.max_tries`` draws hold none."""
+    z = cfg.object_height
+    for _ in range(max(1, cfg.max_tries // _BATCH)):
+        a = _region_draws(cfg.goal_region, _BATCH, z, gen)
+        b = _region_draws(cfg.distractor_region, _BATCH, z, gen)
+        reach = np.maximum(
+            np.linalg.norm(a - _SHOULDER, axis=1), np.linalg.norm(b - _SHOULDER, axis=1)
+        )
+        ok = reach <= cfg.max_reach
+        ok &= np.linalg.norm(a - b, axis=1) >= cfg.min_separation
+        ok &= np.linalg.norm(viewpoint.project(a - b), axis=1) >= cfg.min_separation
+        if cfg.ambiguous_only:
+            for goal, other in ((a, b), (b, a)):
+                belief = straight_belief(
+                    cfg.start, goal, other, viewpoint, until, cfg.ambiguity_beta
+                )
+                ok &= belief < cfg.ambiguous_belief
+        hits = np.flatnonzero(ok)
+        if len(hits):
+            return a[hits[0]], b[hits[0]]
+    return None
+
+
 def sample_scene_for_all(
     cfg: TaskConfig, viewpoints: Sequence[Viewpoint], rng: np.random.Generator | int | None = None
 ) -> Scene:
@@ -214,10 +380,7 @@ def sample_scene_for_all(
         )
         if apart and (
             not cfg.ambiguous_only
-            or all(
-                is_ambiguous(cfg.start, scene.goal, scene.distractor, v, cfg.ambiguity_radius)
-                for v in others
-            )
+            or all(ambiguous_for(cfg, scene.goal, scene.distractor, v) for v in others)
         ):
             return Scene(scene.goal, scene.distractor, first, seed)
     raise UserError(

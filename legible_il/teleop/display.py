@@ -126,11 +126,16 @@ def legibility(
     complete = r.clip.arrived and len(points) >= r.clip.n_samples
     if complete:
         verdict = (
-            f"arrived at {r.clip.time_to_goal:.1f} s; observer score **{r.observer_score:.2f}**"
-            f" over the {r.clip.t_video:.1f} s clip (Eq. 3; 1 = sure of the goal at once)"
+            f"arrived at {r.clip.time_to_goal:.1f} s; pace-fair score "
+            f"**{r.pace_fair_score:.2f}** (the path at the demonstrator's pace); observer "
+            f"score {r.observer_score:.2f} over the {r.clip.t_video:.1f} s clip (Eq. 3; "
+            "1 = sure of the goal at once)"
         )
     else:
-        verdict = f"score if the clip ended now **{r.observer_score:.2f}**"
+        verdict = (
+            f"score if the clip ended now: pace-fair **{r.pace_fair_score:.2f}**, "
+            f"Eq. 3 {r.observer_score:.2f}"
+        )
     return plot, f"P(goal) now **{r.posterior[-1]:.2f}**; {seen}; {verdict}"
 
 

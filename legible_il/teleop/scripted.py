@@ -13,7 +13,7 @@ anew from the arm's joints whenever that robot starts a scene.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -28,7 +28,7 @@ from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.planner import LegiblePath, PlannerConfig, plan_legible_path
 
-__all__ = ["ScriptedDemonstrator", "ScriptedDemonstratorConfig"]
+__all__ = ["BASELINES", "ScriptedDemonstrator", "ScriptedDemonstratorConfig", "baseline_config"]
 
 TELEOP_TYPE = "legible_il_scripted"
 
@@ -44,6 +44,34 @@ class ScriptedDemonstratorConfig(TeleoperatorConfig):
     """Legible path search and its constraints."""
     ik: IKConfig = field(default_factory=IKConfig)
     """IK weights and limits."""
+
+
+BASELINES = ("straight", "straight-fast")
+"""The controls every comparison has: a minimum-jerk straight reach at the demonstrator's
+pace (``straight``) and the same path at the arm's top flange speed (``straight-fast``)."""
+
+
+def baseline_config(name: str, control_hz: float = 30.0) -> ScriptedDemonstratorConfig:
+    """The demonstrator made into the straight-line control ``name`` (one of
+    :data:`BASELINES`): its planner with the bump amplitude fixed at 0 plays the straight
+    start-to-goal line with the same minimum-jerk timing; ``straight-fast`` peaks at the
+    speed the simulation lets a position servo's target move (the arm's 1 m/s times the
+    servo margin), its IK at the joints' own limit."""
+    from legible_il.robots.limits import XARM6_LIMITS
+
+    straight = PlannerConfig(amplitudes=(0.0,), skews=(1.0,))
+    if name == "straight":
+        return ScriptedDemonstratorConfig(control_hz=control_hz, planner=straight)
+    if name == "straight-fast":
+        limits = XARM6_LIMITS
+        return ScriptedDemonstratorConfig(
+            control_hz=control_hz,
+            planner=replace(
+                straight, max_speed=limits.tool_speed * limits.margin, min_duration=0.1
+            ),
+            ik=IKConfig(max_joint_speed=min(limits.joint_speed) * limits.margin),
+        )
+    raise ValueError(f"baseline {name!r}: use one of {', '.join(BASELINES)}")
 
 
 class ScriptedDemonstrator(Teleoperator):

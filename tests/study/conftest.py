@@ -3,6 +3,8 @@ a study made from it (160x120 clips), a running study server, headless Chromium,
 
 from __future__ import annotations
 
+import json
+
 import os
 import shutil
 from collections.abc import Callable, Iterator
@@ -23,7 +25,18 @@ def eval_demo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     from legible_il.eval.evaluate import EvalConfig, evaluate
 
     out = tmp_path_factory.mktemp("eval") / "demo"
-    evaluate(EvalConfig(output=out, demonstrator=True, episodes=3, cross_view=True, progress=False))
+    # The paper's scenes, the distractor on the way: every clip can be paused on, which the
+    # fit needs (in a balanced scene whose goal is the nearer object nobody is sure early).
+    evaluate(
+        EvalConfig(
+            output=out,
+            demonstrator=True,
+            episodes=3,
+            cross_view=True,
+            scenes="between",
+            progress=False,
+        )
+    )
     return out
 
 
@@ -34,9 +47,11 @@ def study_template(eval_demo: Path, tmp_path_factory: pytest.TempPathFactory) ->
     from legible_il.study.create import create_study
 
     out = tmp_path_factory.mktemp("studies") / "study"
-    create_study(
+    summary = create_study(
         CreateConfig(eval=(eval_demo,), output=out, width=160, height=120, seed=3, progress=False)
     )
+    # What create printed, for the tests of its summary (beside the folder, not in it).
+    (out.parent / "summary.json").write_text(json.dumps(summary))
     return out
 
 

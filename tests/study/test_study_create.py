@@ -166,3 +166,12 @@ def test_not_a_study_and_missing_clips_are_refused(study: Study, tmp_path):
     (study.root / STUDY_FILE).write_text('{"format": "something else"}')
     with pytest.raises(UserError, match="not a legible-il study"):
         load_study(study.root)
+
+
+def test_create_reports_what_clicking_the_farther_object_would_score(study_template: Path):
+    """The eval behind these clips drew the earlier scenes, whose goal is always the farther
+    object: a participant who clicked it at once would score about 0.9."""
+    summary = json.loads((study_template.parent / "summary.json").read_text())
+    cues = summary["cues"]
+    assert cues["goal_farther"] == 1.0
+    assert 0.8 < cues["farther_object_score"] < 1.0
