@@ -34,6 +34,13 @@ def test_help_imports_nothing_heavy():
     assert "render" in out.stdout
 
 
+def test_eval_help_names_the_straight_line_control_and_the_scenes():
+    out = run("eval", "--help")
+    assert out.returncode == 0
+    for option in ("--baseline", "straight-fast", "--scenes", "between"):
+        assert option in out.stdout
+
+
 @pytest.mark.parametrize("args", [["eval", "--help"], ["dataset", "info", "--help"]])
 def test_a_reader_that_leaves_the_pipe_gets_no_traceback(args):
     # `legible-il eval --help | head -5`: the reader's end is closed before the command

@@ -29,6 +29,7 @@ _COLUMNS = (
     "episode.viewpoint",
     "episode.source",
     "episode.success",
+    "observation.state",
 )
 
 
@@ -51,6 +52,7 @@ def dataset_summary(
 
     from legible_il.datasets.schema import Source
     from legible_il.eval.episode import score_episode
+    from legible_il.eval.motion import motion_stats
     from legible_il.eval.results import EpisodeScore, summarise
     from legible_il.task.viewpoint import Viewpoint
 
@@ -100,7 +102,10 @@ def dataset_summary(
                 dt,
                 observer,
             )
-            scores.setdefault(key, []).append(EpisodeScore.of(view, view, r))
+            motion = motion_stats(
+                cols["observation.ee_pos"][rows], cols["observation.state"][rows][:, :6], dt
+            )
+            scores.setdefault(key, []).append(EpisodeScore.of(view, view, r, motion))
     for key, v in per_view.items():
         v["success_rate"] = round(v.pop("successes") / v["episodes"], 4)
         if legibility:

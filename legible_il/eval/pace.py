@@ -78,15 +78,11 @@ def retime(
         ValueError: for a path of fewer than 2 samples or a non-positive ``dt``.
     """
     p = np.asarray(path, dtype=np.float64)
-    if p.ndim != 2 or p.shape[1] != 3 or len(p) < 2:
-        raise ValueError(f"a clip needs a (T, 3) path with T >= 2, got shape {p.shape}")
-    if not dt > 0:
-        raise ValueError(f"a clip needs a time step dt > 0, got {dt!r}")
     g = np.asarray(goal, dtype=np.float64)
-    near = np.flatnonzero(np.linalg.norm(p - g, axis=1) <= radius)
+    arrival = clip_of(p, g, dt, radius=radius, hold=hold).arrival  # validates the path
     # An arriving reach is timed as one movement to the goal itself, like the demonstrator's
     # plan, and then cut like any clip; what it did after arrival is not watched.
-    moving = np.concatenate([p[: int(near[0]) + 1], g[None]]) if len(near) else p
+    moving = p if arrival is None else np.concatenate([p[: arrival + 1], g[None]])
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(moving, axis=0), axis=1))])
     length = float(arc[-1])
     if len(moving) < 2 or length <= 1e-9:  # it never moved: the start, held
@@ -98,6 +94,6 @@ def retime(
     # first of them, which is where the arm stood.
     keep = np.concatenate([[True], np.diff(arc) > 0])
     out = np.stack([np.interp(s, arc[keep], moving[keep, d]) for d in range(3)], axis=1)
-    if len(near):
+    if arrival is not None:
         out = clip_of(out, g, pace.dt, radius=radius, hold=hold).take(out)
     return out
