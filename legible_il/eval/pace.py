@@ -35,7 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL, clip_of
 
-__all__ = ["DEFAULT_PACE", "Pace", "retime"]
+__all__ = ["DEFAULT_PACE", "Pace", "minimum_jerk", "retime"]
 
 
 @dataclass(frozen=True)
@@ -58,8 +58,11 @@ class Pace:
 DEFAULT_PACE = Pace()
 
 
-def _minimum_jerk(u: NDArray[np.floating]) -> NDArray[np.float64]:
-    return np.asarray(u**3 * (10.0 - 15.0 * u + 6.0 * u**2), dtype=np.float64)
+def minimum_jerk(n: int) -> NDArray[np.float64]:
+    """The share of the way covered at ``n`` evenly spaced moments of a minimum-jerk
+    movement, from 0 to 1."""
+    u = np.linspace(0.0, 1.0, n)
+    return u**3 * (10.0 - 15.0 * u + 6.0 * u**2)
 
 
 def retime(
@@ -89,7 +92,7 @@ def retime(
         n = max(2, round(pace.min_duration / pace.dt) + 1)
         return np.repeat(moving[:1], n, axis=0)
     n = max(2, round(pace.duration(length) / pace.dt) + 1)
-    s = length * _minimum_jerk(np.linspace(0.0, 1.0, n))
+    s = length * minimum_jerk(n)
     # The arc length is non-decreasing; repeated values (the arm still) interpolate to the
     # first of them, which is where the arm stood.
     keep = np.concatenate([[True], np.diff(arc) > 0])

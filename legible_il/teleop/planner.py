@@ -33,6 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from legible_il.eval.legibility import DEFAULT_BETA, dragan_legibility
+from legible_il.eval.pace import DEFAULT_PACE, minimum_jerk
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["LegiblePath", "PlannerConfig", "plan_legible_path"]
@@ -42,10 +43,11 @@ __all__ = ["LegiblePath", "PlannerConfig", "plan_legible_path"]
 class PlannerConfig:
     """Constraints and search space of the legible path."""
 
-    max_speed: float = 0.25
-    """Peak end-effector speed, m/s (the minimum-jerk profile peaks at 1.875x its mean)."""
-    min_duration: float = 1.5
-    """Shortest reach, s."""
+    max_speed: float = DEFAULT_PACE.peak_speed
+    """Peak end-effector speed, m/s (the minimum-jerk profile peaks at 1.875x its mean): the
+    reference pace every path is re-timed to for the pace-fair score, 0.25."""
+    min_duration: float = DEFAULT_PACE.min_duration
+    """Shortest reach, s (1.5)."""
     hold: float = 0.5
     """Time spent still at the goal at the end, s."""
     min_height: float = 0.045
@@ -112,11 +114,6 @@ def _bump_normal(
     sign = (1.0 if perp[1] >= 0 else -1.0) if on_line else -math.copysign(1.0, side)
     n2 = sign * perp
     return n2[0] * viewpoint.right + n2[1] * viewpoint.up
-
-
-def _min_jerk(n: int) -> NDArray[np.float64]:
-    tau = np.linspace(0.0, 1.0, n)
-    return 10 * tau**3 - 15 * tau**4 + 6 * tau**5
 
 
 def _resample(geo: NDArray, arc: NDArray, target: NDArray) -> NDArray[np.float64]:
@@ -189,7 +186,7 @@ def plan_legible_path(
 
     # Dragan legibility weighs normalised time, so candidates are compared on one sample
     # grid and only the winner is timed on the clock.
-    grid = _min_jerk(121)
+    grid = minimum_jerk(121)
     timed = _resample(geo, arc, grid[None, :] * length[:, None])
 
     goals = np.stack([goal, distractor])
@@ -221,7 +218,9 @@ def plan_legible_path(
 
     duration = max(cfg.min_duration, 1.875 * float(length[best]) / cfg.max_speed)
     n = max(2, round(duration * control_hz) + 1)
-    reach = _resample(geo[best : best + 1], arc[best : best + 1], _min_jerk(n)[None] * length[best])
+    reach = _resample(
+        geo[best : best + 1], arc[best : best + 1], minimum_jerk(n)[None] * length[best]
+    )
     hold = np.repeat(goal[None, :], max(0, round(cfg.hold * control_hz)), axis=0)
     return LegiblePath(
         positions=np.concatenate([reach[0], hold]),

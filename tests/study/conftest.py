@@ -4,7 +4,6 @@ a study made from it (160x120 clips), a running study server, headless Chromium,
 from __future__ import annotations
 
 import json
-
 import os
 import shutil
 from collections.abc import Callable, Iterator
