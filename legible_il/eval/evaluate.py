@@ -316,12 +316,12 @@ def _cues(
         mine = [r for r in runs if str(r.query) == str(view)]
         if not mine:
             continue
-        matched = {(s.query, s.observer): s for s in scores if s.query == s.observer == str(view)}
+        # Each run's clip as watched from its own view (one score per run and view).
         clips = [s.t_video for s in scores if s.query == s.observer == str(view)]
         cues: dict[str, float | None] = dict(
             scene_cues([(r.goal, r.distractor, view) for r in mine])
         )
-        if matched and len(clips) == len(mine):
+        if len(clips) == len(mine):
             cues["farther_object_score"] = farther_guess_score(
                 [r.goal for r in mine], [r.distractor for r in mine], clips, observer.reaction_time
             )

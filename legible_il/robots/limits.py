@@ -12,7 +12,8 @@ How each mover obeys them:
 - **the simulation, torque actuation**: each joint motor has a DC motor's linear torque-speed
   curve (``torque = command - effort_limit * speed / joint_speed``, within the effort
   limit): at full command a joint settles at its speed limit, the way back-EMF stops a real
-  drive; the tool's speed is held by the controller's supervision (:meth:`tool_damping`);
+  drive; the tool's speed is held by the drives' speed supervision
+  (``Simulation._supervise``);
 - **the simulation, position actuation**: servo targets move toward each command at no more
   than the joint and tool speeds (:meth:`ArmLimits.limit_step`), the way the xArm's servo
   mode follows a target, so the scripted demonstrator, BC rollouts and the panel obey them;
@@ -70,23 +71,13 @@ class ArmLimits:
         the (3, 6) position ``jacobian``) no faster than ``margin`` times the tool speed."""
         q0 = np.asarray(current, dtype=np.float64)
         step = np.asarray(wanted, dtype=np.float64) - q0
-        scale = 1.0
         joint = np.abs(step) / (self.margin * self.joint_speed_array * dt)
-        scale = min(scale, 1.0 / max(float(joint.max()), 1e-12))
+        scale = min(1.0, 1.0 / max(float(joint.max()), 1e-12))
         tool = float(np.linalg.norm(np.asarray(jacobian) @ step)) / (
             self.margin * self.tool_speed * dt
         )
         scale = min(scale, 1.0 / max(tool, 1e-12))
         return q0 + step * scale
-
-    def tool_damping(self, tool_velocity: ArrayLike) -> NDArray[np.float64]:
-        """The Cartesian velocity the controller's speed supervision brakes away, m/s: the
-        part of ``tool_velocity`` above the tool speed (zero below it)."""
-        v = np.asarray(tool_velocity, dtype=np.float64)
-        speed = float(np.linalg.norm(v))
-        if speed <= self.tool_speed:
-            return np.zeros(3)
-        return v * (1.0 - self.tool_speed / speed)
 
 
 XARM6_LIMITS = ArmLimits()
