@@ -270,5 +270,3 @@ def test_the_straight_line_control_loses_to_the_demonstrator_on_the_pace_fair_sc
 def test_the_baseline_is_refused_with_another_source(tmp_path):
     with pytest.raises(UserError, match="exactly one of"):
         evaluate(EvalConfig(output=tmp_path / "o", demonstrator=True, baseline="straight"))
-    with pytest.raises(UserError, match="--baseline: compare it on --viewpoints"):
-        evaluate(EvalConfig(output=tmp_path / "o", baseline="straight", viewpoint_grid=(45, 30)))

@@ -92,6 +92,50 @@ def test_grid_eval_writes_a_map_with_one_cell_per_view(trained_policy, tmp_path)
         )
 
 
+def test_the_straight_line_control_gets_a_map_beside_the_demonstrator(tmp_path):
+    """The control that should lose, on the grid: each view's row compares it with the
+    demonstrator on the very same scenes, from a saved map or run beside it."""
+    demo = evaluate(
+        EvalConfig(
+            output=tmp_path / "demo",
+            demonstrator=True,
+            viewpoint_grid=GRID,
+            episodes=2,
+            progress=False,
+        )
+    )
+    line = evaluate(
+        EvalConfig(
+            output=tmp_path / "line",
+            baseline="straight",
+            viewpoint_grid=GRID,
+            episodes=2,
+            reference=tmp_path / "demo",
+            progress=False,
+        )
+    )
+    assert line["source"] == {"kind": "baseline", "baseline": "straight"}
+    rows = line["grid"]["views"]
+    assert [(r["azimuth"], r["elevation"]) for r in rows] == VIEWS
+    for row, ref in zip(rows, demo["conditions"], strict=True):
+        assert row["reference"]["pace_fair_score_arrived"] == ref["pace_fair_score_arrived"]
+        assert row["paired"]["episodes"] == 2
+    pooled = line["generalisation"]["all"]  # a control has no training views
+    assert pooled["relative_score"] < 1.0  # the straight line is less legible than the plan
+    inline = evaluate(
+        EvalConfig(
+            output=tmp_path / "line2",
+            baseline="straight",
+            viewpoint_grid=GRID,
+            episodes=2,
+            progress=False,
+        )
+    )
+    assert inline["grid"]["views"] == rows
+    assert len((tmp_path / "line2" / "reference_runs.jsonl").read_text().splitlines()) == 10
+    assert (tmp_path / "line" / "viewmap.png").stat().st_size > 20_000
+
+
 def test_rl_runs_drawing_random_views_count_their_region_as_trained(tmp_path):
     from legible_il.rl.config import RLTrainConfig
     from legible_il.rl.train import _saved

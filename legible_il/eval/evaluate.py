@@ -229,8 +229,10 @@ def _grid_views(cfg: EvalConfig) -> list[Any]:
         )
     if cfg.dataset:
         raise UserError("--viewpoint-grid: give --policy or --demonstrator, not --dataset")
-    if cfg.reference is not None and not cfg.policy:
-        raise UserError("--reference: it is the demonstrator's map to compare a --policy with")
+    if cfg.reference is not None and not (cfg.policy or cfg.baseline):
+        raise UserError(
+            "--reference: it is the demonstrator's map to compare a --policy or --baseline with"
+        )
     if not (cfg.hold_out_radius >= 0 and math.isfinite(cfg.hold_out_radius)):
         raise UserError(f"--hold-out-radius {cfg.hold_out_radius}: it must be >= 0 degrees")
     try:
@@ -373,7 +375,9 @@ def _evaluate_sets(
                     observers=for_views,
                 )
             else:
-                paths = rollout_demonstrator(told, for_views if len(for_views) > 1 else None)
+                paths = rollout_demonstrator(
+                    told, for_views if len(for_views) > 1 else None, baseline=cfg.baseline
+                )
             return [
                 score_observers(p, s.goal, s.distractor, views, dt, observer)
                 for (p, _), s in zip(paths, scenes, strict=True)
@@ -396,11 +400,6 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         raise UserError(
             "give exactly one of --policy DIR, --dataset PATH, --demonstrator or --baseline "
             "straight|straight-fast"
-        )
-    if cfg.baseline and (cfg.viewpoint_grid is not None or cfg.observer_sets):
-        raise UserError(
-            "--baseline: compare it on --viewpoints (with --cross-view if you like); the grid "
-            "and observer sets take --policy or --demonstrator"
         )
     if cfg.episodes < 1:
         raise UserError(f"--episodes {cfg.episodes}: evaluate at least 1 episode")
@@ -450,8 +449,9 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
 
         dt = 1.0 / XArm6SimConfig().control_hz
         runs = []
-        # On a grid a policy is compared with the demonstrator on the very same scenes.
-        inline_reference = policy is not None and grid and cfg.reference is None
+        # On a grid a policy or the control is compared with the demonstrator on the very
+        # same scenes.
+        inline_reference = bool(policy or cfg.baseline) and grid and cfg.reference is None
         bar = tqdm(views, desc="rollouts", unit="viewpoint", disable=not cfg.progress)
         for query in bar:
             scenes = _scenes(cfg, query, views, cfg.episodes)

@@ -361,7 +361,9 @@ def write_viewmap(
         sm = plt.cm.ScalarMappable(cmap=cmap, norm=Normalize(lo, hi))
         fig.colorbar(sm, ax=ax, shrink=0.6, pad=0.12, orientation="horizontal")
     src = result["source"]
-    name = src.get("path") or src["kind"]
+    name = src.get("path") or (
+        f"the {src['baseline']} control" if "baseline" in src else src["kind"]
+    )
     marks = (
         f"outlined: within {grid['hold_out_radius']:g} deg of a training view; dots: training views"
         if training is not None
