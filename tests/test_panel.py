@@ -464,3 +464,68 @@ def test_record_stopped_by_sigterm_finalises_and_exits_cleanly(
     (data,) = sorted((dataset / "data").glob("*/*.parquet"))
     assert pq.read_table(data).num_rows >= 2  # finalised: the parquet footer is written
     assert not (tmp_path / ".demos.legible-il").exists()  # the work folder tidied away
+
+
+def test_page_writes_from_many_threads_under_load_run_on_viser_loop(
+    launch: Callable[[], Browser], panel: Panel, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """viser sets an asyncio.Event on the thread that queues an update, which is not
+    thread-safe; from the display thread it once ended a session ("deque mutated during
+    iteration"). Caused here: a watching tab, two CPU hogs, the display at full rate and
+    eight threads writing to the pages at once. Every update the panel's threads make must
+    be queued on viser's own event loop (viser's callback workers are viser's business),
+    and the session lives on."""
+    import asyncio
+    import subprocess
+    import sys
+    import threading
+
+    from viser.infra import _async_message_buffer as buffer
+
+    off_loop: list[tuple[str, str]] = []
+    real_push = buffer.AsyncMessageBuffer.push
+
+    def push(self: Any, message: Any) -> None:
+        try:
+            on_loop = asyncio.get_running_loop() is self.event_loop
+        except RuntimeError:
+            on_loop = False
+        name = threading.current_thread().name
+        if not on_loop and not name.startswith("ThreadPoolExecutor"):
+            off_loop.append((name, type(message).__name__))
+        real_push(self, message)
+
+    page = open_tab(launch(), panel)
+    monkeypatch.setattr(buffer.AsyncMessageBuffer, "push", push)
+    hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    failures: list[BaseException] = []
+
+    def hammer(k: int) -> None:
+        try:
+            for n in range(40):
+                panel.say(f"writer {k} at {n}")
+                panel.display.wake()
+                if n % 10 == 0:
+                    panel.submit(panel.new_scene)
+                panel.set_target(np.array([0.35 + 0.002 * n, 0.05 * (k % 3), 0.2]))
+                time.sleep(0.01)
+        except BaseException as err:
+            failures.append(err)
+
+    try:
+        panel.submit(panel.start_episode).result(TIMEOUT)
+        writers = [threading.Thread(target=hammer, args=(k,)) for k in range(8)]
+        for w in writers:
+            w.start()
+        for w in writers:
+            w.join(120)
+        panel.say("all writers done")
+        expect(page.get_by_text("all writers done")).to_be_visible(timeout=TIMEOUT * 1000)
+    finally:
+        for hog in hogs:
+            hog.kill()
+    assert not failures, failures
+    assert off_loop == [], sorted(set(off_loop))[:10]
+    assert panel.error is None and not panel.finished
+    assert panel.submit(panel.save_episode).result(TIMEOUT) == 0
+    assert panel.wait_until(lambda: panel.message.startswith("episode 0 saved"), 60)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -307,3 +308,91 @@ def test_record_exits_non_zero_when_its_recorder_process_dies(tmp_path: Path) ->
     assert proc.returncode == 2, err
     assert "legible-il record: the recorder process" in err and "killed (SIGKILL)" in err
     assert "legible-il: error: the recording stopped" in err and "Traceback" not in err
+
+
+def test_a_display_refresh_that_fails_is_told_and_the_session_goes_on(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """An exception inside a display refresh (caused: the overlay raises) is told on the
+    pages and on stderr; the display tries again, and the episode in progress is saved."""
+    import threading
+
+    from legible_il.teleop import display
+    from legible_il.teleop.panel_app import Panel
+
+    broken = threading.Event()
+    real_overlay = display.overlay
+
+    def overlay(*args, **kwargs):
+        if broken.is_set():
+            raise RuntimeError("boom in the overlay")
+        return real_overlay(*args, **kwargs)
+
+    monkeypatch.setattr(display, "overlay", overlay)
+    panel = Panel(
+        RecordConfig(
+            dataset=tmp_path / "demos", port=_free_port(), video=False, width=32, height=24
+        )
+    )
+    panel.start()
+    try:
+        panel.submit(panel.start_episode).result(20)
+        broken.set()
+        assert panel.wait_until(lambda: panel.display.failed_refreshes >= 3, 30)
+        assert "display refresh failed (RuntimeError: boom in the overlay)" in panel.status_text
+        assert not panel.finished and panel.error is None
+        broken.clear()
+        before = panel.display.failed_refreshes
+        assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= 5, 20)
+        assert panel.submit(panel.save_episode).result(20) == 0
+        assert panel.wait_until(lambda: panel.message.startswith("episode 0 saved"), 60)
+        assert panel.display.failed_refreshes <= before + 1  # it recovered
+        assert not panel.finished and panel.error is None
+    finally:
+        panel.stop()
+    info = json.loads((tmp_path / "demos" / "meta" / "info.json").read_text())
+    assert info["total_episodes"] == 1
+
+
+def test_a_session_that_ends_itself_exits_non_zero_saying_what_was_lost(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The control thread dies mid-episode (caused: its tick raises): `record` ends with one
+    line naming the unsaved episode it lost, exit 2, no traceback, the dataset finalised."""
+    import threading
+
+    from legible_il.cli import main
+    from legible_il.teleop.panel_app import Panel
+
+    real_start = Panel.start
+
+    def start(self: Panel) -> None:
+        real_start(self)
+
+        def break_it() -> None:
+            self.submit(self.start_episode).result(20)
+            self.wait_until(lambda: self.recorder.frames_in_episode >= 3, 20)
+            self.submit(self.save_episode).result(20)
+            self.wait_until(lambda: self.message.startswith("episode 0 saved"), 60)
+            self.submit(self.start_episode).result(20)
+            self.wait_until(lambda: self.recorder.frames_in_episode >= 5, 20)
+
+            def tick() -> None:
+                raise RuntimeError("a tick that fails")
+
+            self._tick = tick  # type: ignore[method-assign]
+
+        threading.Thread(target=break_it, daemon=True).start()
+
+    monkeypatch.setattr(Panel, "start", start)
+    argv = ["record", "--dataset", str(tmp_path / "d"), "--port", str(_free_port())]
+    code = main([*argv, "--no-video", "--width", "32", "--height", "24"])
+    err = capsys.readouterr().err
+    assert code == 2, err
+    line = next(x for x in err.splitlines() if x.startswith("legible-il: error:"))
+    assert "the panel stopped by itself" in line and "a tick that fails" in line
+    assert re.search(r"lost: the unsaved episode \(\d+ frames, [\d.]+ s\)", line), line
+    assert "Traceback" not in err
+    assert f"the saved episodes are in {tmp_path / 'd'}" in line
+    info = json.loads((tmp_path / "d" / "meta" / "info.json").read_text())
+    assert info["total_episodes"] == 1  # the saved one, finalised

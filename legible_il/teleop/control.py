@@ -149,9 +149,8 @@ class ControlLoop:
                         time.sleep(_MIN_PAUSE_S)
                     if pause < -self.dt:  # fell behind (a stall): restart the clock, never race
                         next_tick = time.perf_counter()
-        except BaseException as err:
+        except BaseException as err:  # handed over: the main thread says it in one line
             self._on_error(err)
-            raise
         finally:
             self._run_ops()  # answer anything still queued
             self._on_exit()

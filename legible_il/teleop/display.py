@@ -4,12 +4,17 @@ The control thread leaves a :class:`View` (a copy of the state) at the end of ea
 display thread draws every page from the latest one: the observer's view (with its own
 renderer and state, so it never reads the simulation mid-step), the path, the posterior and
 the legibility verdict. The status and the episode's state are plain text
-(:func:`status_text`, :func:`episode_text`), written by whichever thread changed them.
+(:func:`status_text`, :func:`episode_text`), worked out by whichever thread changed them.
+Every write to a page is handed to viser's event loop (:mod:`legible_il.teleop.ui`). A
+refresh that fails is told on the pages and the next one tries again: the display never ends
+a session (the recorder renders the saved video in its own process).
 """
 
 from __future__ import annotations
 
+import contextlib
 import re
+import sys
 import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -195,8 +200,10 @@ def show_status(pages: Sequence[Page], status: str, episode: str, dead: bool) ->
 
 class Display:
     """The display thread; the constructor only stores. ``frame`` gives the latest frame to
-    draw, ``after`` runs after each refresh (the status), ``on_error`` hears of the error
-    that ended the thread."""
+    draw, ``write`` runs a write to the pages (on viser's loop, waiting for it), ``after``
+    runs after each refresh (the status), ``on_error`` hears of the error that ended the
+    thread (only a first refresh that fails ends it: no renderer), ``on_problem`` of a later
+    refresh that failed."""
 
     def __init__(
         self,
@@ -207,6 +214,8 @@ class Display:
         frame: Callable[[], Frame],
         after: Callable[[], None],
         on_error: Callable[[BaseException], None],
+        write: Callable[[Callable[[], None]], None] = lambda fn: fn(),
+        on_problem: Callable[[str], None] = lambda text: None,
     ) -> None:
         self.size = size
         """(height, width) of the observer's view, pixels."""
@@ -216,6 +225,10 @@ class Display:
         self._frame = frame
         self._after = after
         self._on_error = on_error
+        self._write = write
+        self._on_problem = on_problem
+        self.failed_refreshes = 0
+        """Refreshes that raised (each told; the display went on)."""
         self.legibility_text = ""
         """The live legibility feedback, as every page shows it."""
         self.ready = threading.Event()
@@ -262,23 +275,29 @@ class Display:
                 self._wake.wait(DISPLAY_PERIOD_S)
                 self._wake.clear()
                 if not self._stop.is_set():
-                    self.refresh(sim)
-        except BaseException as err:
+                    self._refresh_or_tell(sim)
+        except BaseException as err:  # handed over: start() or the main thread says it
             self._on_error(err)
-            raise
         finally:
             sim.close()  # on the thread that made its EGL context
+
+    def _refresh_or_tell(self, sim: Simulation) -> None:
+        try:
+            self.refresh(sim)
+        except Exception as err:  # told, and the next refresh tries again
+            self.failed_refreshes += 1
+            text = f"display refresh failed ({type(err).__name__}: {err}); retrying"
+            if self.failed_refreshes == 1 or self.failed_refreshes % 50 == 0:
+                print(f"legible-il record: {text} [{self.failed_refreshes}]", file=sys.stderr)
+            with contextlib.suppress(Exception):  # the pages may be what fails; stderr has it
+                self._on_problem(text)
 
     def refresh(self, sim: Simulation) -> None:
         """One refresh of every page, from the latest frame."""
         frame = self._frame()
         view, pages = frame.view, frame.pages
         path = view.path[:]  # the control thread appends to it
-        if frame.show_joints:
-            degrees = [round(float(q) * 2) / 2 for q in np.degrees(view.qpos)]
-            for page in pages:
-                for slider, q in zip(page.joints, degrees, strict=True):
-                    slider.value = q
+        degrees = [round(float(q) * 2) / 2 for q in np.degrees(view.qpos)]
         height, width = self.size
         sim.reset(view.qpos, view.goal, view.distractor)
         image = sim.render(view.viewpoint, width, height)
@@ -288,10 +307,18 @@ class Display:
             plot, self.legibility_text = legibility(view, np.stack(path), self.dt, self.observer)
         elif not frame.recording:
             self.legibility_text = "Start an episode to see how legible it is."
-        for page in pages:
-            page.observer.image = image
-            if plot is not None:
-                page.posterior.data = plot
-            if page.legibility.content != self.legibility_text:
-                page.legibility.content = self.legibility_text
+        text = self.legibility_text
+
+        def write() -> None:
+            for page in pages:
+                if frame.show_joints:
+                    for slider, q in zip(page.joints, degrees, strict=True):
+                        slider.value = q
+                page.observer.image = image
+                if plot is not None:
+                    page.posterior.data = plot
+                if page.legibility.content != text:
+                    page.legibility.content = text
+
+        self._write(write)
         self._after()

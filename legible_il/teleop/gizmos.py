@@ -27,8 +27,13 @@ _DISTRACTOR_RGB = (150, 150, 160)
 DragCallback = Callable[[viser.TransformControlsEvent], None]
 
 
-def build_scene(server: viser.ViserServer, model: mujoco.MjModel) -> SceneMirror:
-    """Set up the 3D view (z up, the first camera) and mirror ``model``'s scene into it."""
+def build_scene(
+    server: viser.ViserServer,
+    model: mujoco.MjModel,
+    post: Callable[[Callable[[], None]], None] | None = None,
+) -> SceneMirror:
+    """Set up the 3D view (z up, the first camera) and mirror ``model``'s scene into it
+    (its updates written through ``post``)."""
     # A tab that closes while the display thread writes to its page: viser closes the
     # connection before it tells the panel, and warns of the (harmless) lost update.
     warnings.filterwarnings(
@@ -37,7 +42,8 @@ def build_scene(server: viser.ViserServer, model: mujoco.MjModel) -> SceneMirror
     server.scene.set_up_direction("+z")
     server.initial_camera.position = (1.3, -1.1, 0.9)
     server.initial_camera.look_at = (0.35, 0.0, 0.1)
-    return SceneMirror(server, model, colors={"goal": _GOAL_RGB, "distractor": _DISTRACTOR_RGB})
+    colors = {"goal": _GOAL_RGB, "distractor": _DISTRACTOR_RGB}
+    return SceneMirror(server, model, colors=colors, post=post)
 
 
 class Gizmos:

@@ -5,10 +5,13 @@ Only the geometry a person should see is sent: the arm's visual meshes (geom gro
 convex collision hulls in group 3 are skipped), and the table and objects as boxes and
 cylinders. The floor plane is left out (viser draws its own grid). Meshes are sent once; each
 update sends only the poses of the bodies that moved, grouped in ``server.atomic()`` so a
-browser never draws half of an update.
+browser never draws half of an update. A panel hands that write to viser's event loop
+(``post``: :class:`legible_il.teleop.ui.UiLoop`).
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -49,11 +52,14 @@ class SceneMirror:
         root: str = _ROOT,
         bodies: tuple[str, ...] | None = None,
         opacity: float | None = None,
+        post: Callable[[Callable[[], None]], None] | None = None,
     ) -> None:
         """``colors`` overrides the colour of bodies by name (the panel tells the operator
         which object is the goal, which the observer's render must not); ``bodies`` keeps only
-        those bodies and ``opacity`` makes them translucent (the real arm's commanded ghost)."""
+        those bodies and ``opacity`` makes them translucent (the real arm's commanded ghost);
+        ``post`` runs each update's write (by default at once, on the caller's thread)."""
         self.server = server
+        self._post = post
         self.model = model
         self.root = root
         self.opacity = opacity
@@ -123,9 +129,16 @@ class SceneMirror:
                 moved.append(body)
                 self._pos[body], self._quat[body] = pos.copy(), quat.copy()
         if moved:
-            with self.server.atomic():
-                for body in moved:
-                    frame = self.frames[body]
-                    frame.position = self._pos[body]
-                    frame.wxyz = self._quat[body]
+            poses = [(self.frames[b], self._pos[b], self._quat[b]) for b in moved]
+
+            def write() -> None:
+                with self.server.atomic():
+                    for frame, pos, quat in poses:
+                        frame.position = pos
+                        frame.wxyz = quat
+
+            if self._post is not None:
+                self._post(write)
+            else:
+                write()
         return len(moved)

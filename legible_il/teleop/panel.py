@@ -84,6 +84,12 @@ def record(cfg: RecordConfig) -> Path:
                 _serve(cfg, panel)
         except RecorderProcessError as err:  # told in the panel and above already
             raise UserError(f"the recording stopped: {err}") from None
+        except RuntimeError as err:  # the panel ended itself: say what it cost
+            cause = err.__cause__ or err
+            raise UserError(
+                f"the panel stopped by itself ({type(cause).__name__}: {cause}); lost: "
+                f"{panel.lost_on_failure}; the saved episodes are in {cfg.dataset}"
+            ) from None
         finally:
             panel.stop()
     return Path(cfg.dataset)

@@ -13,6 +13,8 @@ demonstrations through the durable recorder (in its own process).
 - :mod:`~legible_il.teleop.display`: the display thread, which redraws every page at 5 Hz
   from the latest snapshot (the observer's view with its own renderer, the path, the
   posterior, the verdict);
+- :mod:`~legible_il.teleop.ui`: viser's event loop, where every thread's page writes run
+  (``self.ui``);
 - :mod:`~legible_il.teleop.page` (one page per tab, so a watcher's controls are greyed
   out), :mod:`~legible_il.teleop.gizmos` (the 3D handles, one scene for all) and
   :mod:`~legible_il.teleop.events` (what their events do).
@@ -61,7 +63,8 @@ from legible_il.teleop.page import Page
 from legible_il.teleop.recording import Recording
 from legible_il.teleop.safety_panel import RealArm
 from legible_il.teleop.scenes import Scenes
-from legible_il.teleop.session import EpisodeSession, Tabs
+from legible_il.teleop.session import EpisodeSession, Phase, Tabs
+from legible_il.teleop.ui import Posted, UiLoop
 from legible_il.teleop.workspace import Workspace, clamp_target
 
 __all__ = ["Panel", "Workspace", "clamp_target"]
@@ -99,6 +102,8 @@ class Panel:
         self.episode_text = ""
         """The episode's state and the saved counts, as every page shows them."""
         self.error: BaseException | None = None
+        self.lost_on_failure = "no unsaved episode"
+        """What the failure that ended the session lost (see :meth:`lost`)."""
         self.session = EpisodeSession(cfg.episodes)
         self.tabs: Tabs[Page] = Tabs()
         self.scenes = Scenes(
@@ -109,6 +114,7 @@ class Panel:
             self.session,
             self.pages,
             self._say,
+            lambda write: self.ui.post(write),
         )
         # The tick is looked up at each call, so that a benchmark may wrap it.
         self.loop = ControlLoop(
@@ -122,6 +128,8 @@ class Panel:
             self._frame,
             self._refresh_status,
             self._failed,
+            write=lambda write: self.ui.run(write),
+            on_problem=self._say,
         )
         self.recording = Recording(self.session, self.scenes, self.task, self._say)
         self.events = PanelEvents(self)
@@ -138,9 +146,11 @@ class Panel:
         self.robot, self.real, self.recorder = parts.robot, parts.real, parts.recorder
         self.sim, self.ik = parts.sim, parts.ik
         self.access, self.server = parts.access, parts.server
-        self.mirror = build_scene(self.server, self.sim.model)
+        self.ui = UiLoop(self.server.get_event_loop())
+        self.mirror = build_scene(self.server, self.sim.model, self.ui.post)
         self.gizmos = Gizmos(self.server, self.events.on_target_drag, self.events.on_object_drag)
-        self._motion = Motion(self.ik, self.gizmos.target, self.workspace, self.dt, self._say)
+        target = Posted(self.gizmos.target, self.ui)
+        self._motion = Motion(self.ik, target, self.workspace, self.dt, self._say)
         self.scenes.bind(self.sim, self.gizmos, self.mirror)
         self.recording.bind(self.recorder, self.sim, self.real, self._home_now)
         self.step = Tick(
@@ -185,10 +195,10 @@ class Panel:
         deadline = None if timeout is None else time.monotonic() + timeout
         # Short waits so that Ctrl-C reaches the main thread promptly.
         while not self.session.wait_finished(0.2):
-            if self.error is not None:
-                raise RuntimeError("the control loop failed") from self.error
             if deadline is not None and time.monotonic() > deadline:
                 return False
+        if self.error is not None:  # it ended itself: not a finish
+            raise RuntimeError(f"the panel failed: {self.error!r}") from self.error
         if self.recorder.failure is not None:
             raise RecorderProcessError(self.recorder.failure)
         return True
@@ -212,9 +222,20 @@ class Panel:
                 self.server.stop()
 
     def _failed(self, err: BaseException) -> None:
-        """The control or the display thread died of ``err``: the session ends."""
+        """The control thread (or the display's first refresh) died of ``err``: the session
+        ends; :meth:`lost` says what it cost."""
+        if self.error is None:
+            self.lost_on_failure = self.lost()
         self.error = err
         self.session.stop()
+
+    def lost(self) -> str:
+        """What ending the session now would lose: the unsaved episode, if one is recording
+        (the saved ones are in the dataset)."""
+        if self.session.phase is not Phase.RECORDING or not hasattr(self, "recorder"):
+            return "no unsaved episode"
+        frames = self.recorder.frames_in_episode
+        return f"the unsaved episode ({frames} frames, {frames / self.cfg.fps:.1f} s)"
 
     # -- the control thread ----------------------------------------------------------------
 
@@ -383,10 +404,11 @@ class Panel:
 
     def _refresh_status(self) -> None:
         """Work out the status and the episode's state, and show them on every page."""
-        if not hasattr(self, "recorder"):  # before start()
+        if not hasattr(self, "ui"):  # before start()
             return
         real = self.real.status() if self.real is not None else None
-        self.status_text = _status_text(real, self.clamp_note, self.message, self.tabs.watchers)
+        status_text = _status_text(real, self.clamp_note, self.message, self.tabs.watchers)
+        self.status_text = status_text
         recorder, cfg = self.recorder, self.cfg
         self.episode_text = episode_text(
             self.viewpoint,
@@ -396,8 +418,8 @@ class Panel:
             len(self.session.writing),
             None if cfg.episodes is None else (self.saves_issued, cfg.episodes),
         )
-        dead = recorder.failure is not None
-        show_status(self.pages(), self.status_text, self.episode_text, dead)
+        dead, pages, episode = recorder.failure is not None, self.pages(), self.episode_text
+        self.ui.post(lambda: show_status(pages, status_text, episode, dead))
 
     # -- the parts' state, under the names the panel has always had (documented there) ----
 

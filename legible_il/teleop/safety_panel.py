@@ -38,6 +38,7 @@ from legible_il.teleop.ik import IKConfig
 from legible_il.teleop.mirror import SceneMirror
 from legible_il.teleop.motion import Motion
 from legible_il.teleop.page import ArmControls, Page
+from legible_il.teleop.ui import UiLoop
 
 if TYPE_CHECKING:
     from legible_il.robots.real import XArm6Real
@@ -62,6 +63,8 @@ class PanelHost(Protocol):
     def robot(self) -> Robot: ...
     @property
     def motion(self) -> Motion: ...
+    @property
+    def ui(self) -> UiLoop: ...
 
     def driven(self, op: Callable[[], Any]) -> Callable[[Any], None]: ...
     def say(self, text: str) -> None: ...
@@ -152,6 +155,7 @@ class RealArm:
             root="/ghost",
             bodies=_ARM_BODIES,
             opacity=0.35,
+            post=self.panel.ui.post,
         )
 
     def controls(self, gui: viser.GuiApi) -> ArmControls:
@@ -295,10 +299,15 @@ class RealArm:
                 "press Clear fault once the cause is fixed"
             )
             panel.say("**ARM STOPPED**; fix the cause, then press Clear fault")
-            for client in panel.server.get_clients().values():
-                client.add_notification(
-                    "Arm stopped", str(fault), color="red", with_close_button=True
-                )
+            clients = list(panel.server.get_clients().values())
+
+            def notify() -> None:
+                for client in clients:
+                    client.add_notification(
+                        "Arm stopped", str(fault), color="red", with_close_button=True
+                    )
+
+            panel.ui.post(notify)
         return True
 
     def state_text(self) -> str:
@@ -314,10 +323,14 @@ class RealArm:
         return "**SHADOW**: the ghost shows the command; nothing is sent"
 
     def _show_state(self) -> None:
-        text = self.state_text()
-        for page in self.panel.pages():
-            if page.arm is not None and page.arm.state.content != text:
-                page.arm.state.content = text
+        text, pages = self.state_text(), self.panel.pages()
+
+        def write() -> None:
+            for page in pages:
+                if page.arm is not None and page.arm.state.content != text:
+                    page.arm.state.content = text
+
+        self.panel.ui.post(write)
 
     def status(self) -> str:
         """The line the panel's status shows first."""

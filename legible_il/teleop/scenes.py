@@ -39,7 +39,9 @@ class Scenes:
         session: EpisodeSession,
         pages: Callable[[], Sequence[Page]],
         say: Callable[[str], None],
+        post: Callable[[Callable[[], None]], None] = lambda write: write(),
     ) -> None:
+        """``post`` runs the writes to the pages and handles (the panel's: on viser's loop)."""
         self.viewpoint = viewpoint
         self.random_views = False
         """Draw a fresh observer view (and a scene for it) for every episode."""
@@ -51,6 +53,7 @@ class Scenes:
         self._session = session
         self._pages = pages
         self._say = say
+        self._post = post
         self._index = 0
 
     def bind(self, sim: Simulation, gizmos: Gizmos, mirror: SceneMirror) -> None:
@@ -81,8 +84,13 @@ class Scenes:
     def show_viewpoint(self) -> None:
         """Put every page's viewpoint controls on the panel's viewpoint (after a change, or
         a refused one)."""
-        for page in self._pages():
-            page.show_viewpoint(self.viewpoint, self.random_views)
+        pages, vp, random = self._pages(), self.viewpoint, self.random_views
+
+        def write() -> None:
+            for page in pages:
+                page.show_viewpoint(vp, random)
+
+        self._post(write)
 
     # -- the objects -----------------------------------------------------------------------
 
@@ -138,9 +146,14 @@ class Scenes:
         """Put the objects there (the simulation, the handles, every page, the 3D view)."""
         sim = self._sim
         sim.set_objects(goal, distractor)
-        self._gizmos.place(sim.goal, sim.distractor)
-        for page in self._pages():
-            page.show_objects(sim.goal, sim.distractor)
+        g, d, gizmos, pages = sim.goal.copy(), sim.distractor.copy(), self._gizmos, self._pages()
+
+        def write() -> None:
+            gizmos.place(g, d)
+            for page in pages:
+                page.show_objects(g, d)
+
+        self._post(write)
         self._mirror.update(sim.data)
 
     def put_back(self) -> None:
