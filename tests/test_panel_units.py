@@ -275,6 +275,7 @@ def test_the_panel_says_saved_only_once_durable_and_stops_when_the_recorder_dies
         panel.submit(panel.start_episode).result(20)
         assert panel.wait_until(lambda: panel.recorder.frames_in_episode >= 3, 20)
         assert panel.submit(panel.save_episode).result(20) == 0
+        assert panel.recording.path == []  # the pages stop showing the saved episode
         assert "saved" not in panel.message  # handed over, not yet durable
         assert panel.wait_until(lambda: panel.message.startswith("episode 0 saved"), 60)
         assert not panel.saving
@@ -295,6 +296,20 @@ def test_the_panel_says_saved_only_once_durable_and_stops_when_the_recorder_dies
         panel.stop()
     info = json.loads((tmp_path / "demos" / "meta" / "info.json").read_text())
     assert info["total_episodes"] == 1
+
+    # Resumed in a new session, the panel goes on with the next scene of the sequence, not
+    # the first one again.
+    again = Panel(
+        RecordConfig(
+            dataset=tmp_path / "demos", port=_free_port(), video=False, width=32, height=24
+        )
+    )
+    again.start()
+    try:
+        second = np.random.SeedSequence([again.cfg.seed, 1]).generate_state(1, dtype=np.uint32)
+        assert again.scene_seed == int(second[0])
+    finally:
+        again.stop()
 
 
 def test_record_exits_non_zero_when_its_recorder_process_dies(tmp_path: Path) -> None:

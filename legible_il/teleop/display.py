@@ -35,6 +35,7 @@ __all__ = [
     "Display",
     "Frame",
     "View",
+    "blank_plot",
     "episode_text",
     "legibility",
     "show_status",
@@ -144,6 +145,11 @@ def legibility(
     return plot, f"P(goal) now **{r.posterior[-1]:.2f}**; {seen}; {verdict}"
 
 
+def blank_plot(threshold: float) -> tuple[NDArray[np.float64], ...]:
+    """The belief plot before an episode has a path (as a page starts)."""
+    return (np.zeros(1), np.full(1, 0.5), np.full(1, threshold))
+
+
 def status_text(real_arm: str | None, clamp_note: str | None, message: str, watchers: int) -> str:
     """The status every page shows (the real arm, a clamped target, the latest message)."""
     lines = [real_arm] if real_arm is not None else []
@@ -227,6 +233,7 @@ class Display:
         self._on_error = on_error
         self._write = write
         self._on_problem = on_problem
+        self._plotted = False  # a path's belief is on the pages (cleared when it ends)
         self.failed_refreshes = 0
         """Refreshes that raised (each told; the display went on)."""
         self.legibility_text = ""
@@ -305,8 +312,13 @@ class Display:
         plot = None
         if len(path) >= 2:
             plot, self.legibility_text = legibility(view, np.stack(path), self.dt, self.observer)
-        elif not frame.recording:
-            self.legibility_text = "Start an episode to see how legible it is."
+            self._plotted = True
+        else:
+            if self._plotted:  # the episode ended (saved or dropped): its belief goes too
+                plot = blank_plot(self.observer.threshold)
+                self._plotted = False
+            if not frame.recording:
+                self.legibility_text = "Start an episode to see how legible it is."
         text = self.legibility_text
 
         def write() -> None:

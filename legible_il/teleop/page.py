@@ -208,7 +208,7 @@ def build_page(
             np.zeros((*image_shape, 3), np.uint8), label="What the observer sees"
         )
         posterior = gui.add_uplot(
-            (np.zeros(1), np.full(1, 0.5), np.full(1, threshold)),
+            (np.zeros(1), np.full(1, 0.5), np.full(1, threshold)),  # display.blank_plot
             (
                 viser.uplot.Series(label="t (s)"),
                 viser.uplot.Series(label="P(goal)", stroke="green", width=2),

@@ -166,6 +166,7 @@ class Panel:
             self.real.build_ghost()
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
+        self.scenes.continue_from(self.recorder.num_episodes)
         self.scenes.draw()
         self._home_now()
         self._started = True

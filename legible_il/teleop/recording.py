@@ -96,6 +96,7 @@ class Recording:
         except BaseException:
             session.save_failed(still_recording=recorder.recording)
             raise
+        self.path = []  # the pages stop showing it: the next scene is drawn below
         # "saved" only once the recorder says the episode is durable (on_event).
         self._say(f"episode {index} is being written ({outcome})")
         if session.save_issued():  # the session's last

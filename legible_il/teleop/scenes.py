@@ -102,6 +102,11 @@ class Scenes:
         self.draw()
         self._say(f"new scene for the {self.viewpoint} observer (seed {self.scene_seed})")
 
+    def continue_from(self, index: int) -> None:
+        """Draw scene ``index`` of the session's sequence next: a resumed dataset with
+        ``index`` episodes goes on with new scenes, as ``generate`` does."""
+        self._index = index
+
     def draw(self) -> None:
         """The next scene of the session's sampler (and its view, with random views)."""
         seq = np.random.SeedSequence([self.seed, self._index])
