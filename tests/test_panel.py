@@ -277,6 +277,10 @@ def test_one_operator_disconnect_discards_and_out_of_reach_is_clamped(
         expect(button(watcher_page, label)).to_be_disabled(timeout=TIMEOUT * 1000)
         expect(button(driver_page, label)).to_be_enabled(timeout=TIMEOUT * 1000)
     expect(button(watcher_page, "Look from the observer")).to_be_enabled()
+    # Each tab is told which it is, and the driver what to do.
+    expect(driver_page.get_by_text("You drive.")).to_be_visible(timeout=TIMEOUT * 1000)
+    expect(driver_page.get_by_text("drag the handle on the flange", exact=False)).to_be_visible()
+    expect(watcher_page.get_by_text("You watch")).to_be_visible(timeout=TIMEOUT * 1000)
     # An input from it that arrives anyway (as from a tampered page) is refused.
     watcher_start = panel.page(watcher)
     assert watcher_start is not None
@@ -319,6 +323,7 @@ def test_one_operator_disconnect_discards_and_out_of_reach_is_clamped(
     assert not panel.recorder.root.exists()  # nothing was ever saved, nothing was written
     # The tab that took over now drives from its page.
     expect(button(watcher_page, "Start")).to_be_enabled(timeout=TIMEOUT * 1000)
+    expect(watcher_page.get_by_text("You drive.")).to_be_visible(timeout=TIMEOUT * 1000)
     click(watcher_page, "Start")
     assert panel.wait_until(lambda: panel.recorder.recording, TIMEOUT)
     watcher_page.close()
@@ -529,3 +534,55 @@ def test_page_writes_from_many_threads_under_load_run_on_viser_loop(
     assert panel.error is None and not panel.finished
     assert panel.submit(panel.save_episode).result(TIMEOUT) == 0
     assert panel.wait_until(lambda: panel.message.startswith("episode 0 saved"), 60)
+
+
+FAKE_GAMEPAD = """
+window.__padAxes = [0, 0, 0, 0];
+navigator.getGamepads = () => [{
+  id: "legible-il test pad", index: 0, connected: true, mapping: "standard",
+  axes: window.__padAxes, buttons: [], timestamp: performance.now(),
+}];
+"""
+
+
+def test_the_keyboard_and_a_gamepad_jog_the_flange(
+    launch: Callable[[], Browser], panel: Panel
+) -> None:
+    """Keys W/S, A/D, E/Q move the flange target 1 cm a press; a standard gamepad's left
+    stick moves it in the table's plane and its right stick up and down (the Gamepad API
+    stood in for by an init script, as no gamepad is plugged in here)."""
+    from legible_il.teleop.jog import JOG_STEP_M
+
+    page = cast(Any, launch()).new_page(viewport={"width": 800, "height": 600})
+    page.add_init_script(HIDE_CANVAS)
+    page.add_init_script(FAKE_GAMEPAD)
+    page.goto(panel.url, wait_until="commit")
+    button(page, "Start").wait_for(timeout=PAGE_TIMEOUT * 1000)
+    assert panel.wait_until(lambda: panel.driver is not None, TIMEOUT)
+    start = panel.motion.desired.copy()
+
+    def moved() -> np.ndarray:
+        return panel.motion.desired - start
+
+    for _ in range(3):
+        page.keyboard.press("w")
+    page.keyboard.press("e")
+    page.keyboard.press("a")
+    page.keyboard.press("d")  # and back
+    want = JOG_STEP_M * np.array([3, 0, 1])
+    assert panel.wait_until(lambda: np.allclose(moved(), want, atol=1e-9), TIMEOUT), moved()
+
+    # The left stick pushed forward: +x, faster the further; let go: it stops.
+    page.evaluate("window.__padAxes[1] = -1")
+    assert panel.wait_until(lambda: moved()[0] >= want[0] + 0.05, TIMEOUT), moved()
+    page.evaluate("window.__padAxes[1] = 0")
+    time.sleep(0.3)
+    held = moved().copy()
+    time.sleep(0.5)
+    np.testing.assert_allclose(moved(), held)
+    assert abs(held[1]) < 1e-9 and abs(held[2] - want[2]) < 1e-9  # only x moved
+    # The right stick pulled back: down; a stick at rest (inside the dead zone) does nothing.
+    page.evaluate("window.__padAxes[3] = 1; window.__padAxes[0] = 0.1")
+    assert panel.wait_until(lambda: moved()[2] <= want[2] - 0.03, TIMEOUT), moved()
+    page.evaluate("window.__padAxes[3] = 0")
+    assert abs(moved()[1]) < 1e-9

@@ -176,8 +176,14 @@ def panel_url(host: str, port: int, token: str) -> str:
     return f"http://{shown}:{port}/?token={token}"
 
 
-def serve_panel(host: str, port: int, guard: AccessGuard) -> viser.ViserServer:
-    """A viser server on ``host:port`` whose every request passes ``guard`` first.
+def serve_panel(
+    host: str,
+    port: int,
+    guard: AccessGuard,
+    page: Callable[[ProcessRequest | None], ProcessRequest] | None = None,
+) -> viser.ViserServer:
+    """A viser server on ``host:port`` whose every request passes ``guard`` first (and,
+    once passed, ``page``'s wrapping of viser's own handler, if given).
 
     viser builds its websockets server inside ``ViserServer()`` (which returns once it
     serves), through ``websockets.asyncio.server.serve``; that name is wrapped for the
@@ -189,7 +195,8 @@ def serve_panel(host: str, port: int, guard: AccessGuard) -> viser.ViserServer:
     original = ws_server.serve
 
     def serve(*args: Any, **kwargs: Any) -> Any:
-        kwargs["process_request"] = guard.wrap(kwargs.get("process_request"))
+        inner = kwargs.get("process_request")
+        kwargs["process_request"] = guard.wrap(page(inner) if page is not None else inner)
         return original(*args, **kwargs)
 
     with _SERVE_LOCK:

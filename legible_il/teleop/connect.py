@@ -18,6 +18,7 @@ from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.teleop.access import AccessGuard, new_token, serve_panel
 from legible_il.teleop.config import RecordConfig
 from legible_il.teleop.ik import IKConfig, IKFollower
+from legible_il.teleop.jog import with_gamepad
 from legible_il.teleop.safety_panel import PanelHost, RealArm, make_robot
 
 __all__ = ["Parts", "connect"]
@@ -68,7 +69,8 @@ def connect(
         # Every request needs the token of the printed URL, this machine's name as Host
         # and, from a browser, the panel's own page as Origin (legible_il.teleop.access).
         access = AccessGuard(new_token(), cfg.host)
-        server = serve_panel(cfg.host, cfg.port, access)
+        # The page gets the gamepad's jog (legible_il.teleop.jog).
+        server = serve_panel(cfg.host, cfg.port, access, page=with_gamepad)
     except BaseException:
         if robot.is_connected:
             robot.disconnect()

@@ -32,6 +32,8 @@ from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.page import Page
 
 __all__ = [
+    "DRIVER_HINT",
+    "WATCHER_HINT",
     "Display",
     "Frame",
     "View",
@@ -157,8 +159,15 @@ def status_text(real_arm: str | None, clamp_note: str | None, message: str, watc
         lines.append(f"**Target clamped**: {clamp_note}")
     if message:
         lines.append(message)
-    lines.append(f"{watchers} watching tab(s); the first tab to connect drives.")
+    lines.append(f"{watchers} other tab(s) watching.")
     return "  \n".join(lines)
+
+
+DRIVER_HINT = (
+    "**You drive.** Press Start, then drag the handle on the flange (or W/S, A/D, E/Q, "
+    "or a gamepad's sticks) to the goal; the right arrow saves, the left re-records."
+)
+WATCHER_HINT = "**You watch**: another tab drives; your controls are greyed out."
 
 
 def _task_label(task: str) -> str:
@@ -198,8 +207,9 @@ def show_status(pages: Sequence[Page], status: str, episode: str, dead: bool) ->
     for page in pages:
         if dead:
             page.start.disabled = page.save.disabled = page.rerecord.disabled = True
-        if page.status.content != status:
-            page.status.content = status
+        mine = f"{DRIVER_HINT if page.driving else WATCHER_HINT}  \n{status}"
+        if page.status.content != mine:
+            page.status.content = mine
         if page.episode.content != episode:
             page.episode.content = episode
 

@@ -20,6 +20,7 @@ from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.config import RecordConfig
 from legible_il.teleop.display import Display
 from legible_il.teleop.gizmos import Gizmos, look_from
+from legible_il.teleop.jog import JOG_KEYS, JOG_STEP_M
 from legible_il.teleop.motion import Motion
 from legible_il.teleop.page import RANDOM_CHOICE, ArmControls, Page, PageActions, build_page
 from legible_il.teleop.scenes import Scenes
@@ -70,6 +71,7 @@ class Host(Protocol):
     def stop_session(self) -> object: ...
     def new_scene(self) -> object: ...
     def home(self) -> object: ...
+    def nudge(self, step: Any) -> None: ...
 
 
 class PanelEvents(PageActions):
@@ -100,11 +102,21 @@ class PanelEvents(PageActions):
         return self.host.home()
 
     def hotkeys(self) -> tuple[tuple[str, str, Callable[[], Any]], ...]:
-        """The keyboard shortcuts of ``lerobot-record``."""
+        """The keyboard shortcuts of ``lerobot-record``, and the flange's jog keys."""
+        host = self.host
+        jogs = tuple(
+            (
+                f"Move the flange {what}",
+                key,
+                lambda d=direction: host.nudge(tuple(JOG_STEP_M * c for c in d)),
+            )
+            for key, what, direction in JOG_KEYS
+        )
         return (
-            ("Save episode", "arrowright", self.host.save_episode),
-            ("Re-record episode", "arrowleft", self.host.rerecord),
-            ("Stop recording (finalise the dataset)", "escape", self.host.stop_session),
+            ("Save episode", "arrowright", host.save_episode),
+            ("Re-record episode", "arrowleft", host.rerecord),
+            ("Stop recording (finalise the dataset)", "escape", host.stop_session),
+            *jogs,
         )
 
     # -- who drives ------------------------------------------------------------------------

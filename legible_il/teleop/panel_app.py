@@ -293,6 +293,11 @@ class Panel:
         """Move the flange target (clamped into the workspace; the arm follows at its pace)."""
         self.motion.set_target(np.asarray(position, dtype=float), snap=snap)
 
+    def nudge(self, step: ArrayLike) -> None:
+        """Move the flange target by ``step`` (m) from where it is wanted now: the keyboard's
+        and the gamepad's jog (clamped into the workspace like a drag)."""
+        self.motion.set_target(self.motion.desired + np.asarray(step, dtype=float), snap=True)
+
     def jog(self, joint: int, angle: float) -> None:
         """Move one joint to ``angle`` (rad, kept within its limits) at the IK's speed cap, then
         hold there; the flange target follows, so a drag afterwards starts from there."""
