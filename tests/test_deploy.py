@@ -156,6 +156,29 @@ def test_the_real_arm_needs_the_objects_positions(policy_dir):
         run_rollout(cfg, make_api=Fakes())
 
 
+@pytest.mark.parametrize(
+    ("goal", "distractor", "message"),
+    [
+        ((5.0, 5.0, 5.0), DISTRACTOR, "the goal .* out of reach"),
+        (GOAL, (0.45, 0.1, -0.2), "the distractor .* below the table"),
+        ((float("nan"),) * 3, DISTRACTOR, "the goal .* not a finite point"),
+        (GOAL, GOAL, "the goal and the distractor are 0.000 m apart: keep them at least 0.12"),
+    ],
+)
+def test_objects_no_scene_could_hold_are_refused_before_anything_moves(
+    policy_dir, goal, distractor, message
+):
+    for robot in ("sim", "xarm6"):
+        fakes = Fakes()
+        cfg = RolloutConfig(
+            policy=policy_dir, robot=robot, robot_ip="192.0.2.1", goal=goal,
+            distractor=distractor, yes=True,
+        )  # fmt: skip
+        with pytest.raises(UserError, match=f"--goal / --distractor: {message}"):
+            run_rollout(cfg, make_api=fakes)
+        assert fakes.made == []
+
+
 def test_confirmed_run_on_the_emulated_arm_is_recorded_as_a_policy_episode(
     policy_dir, tmp_path, emulator: EmulatedArm
 ):

@@ -50,11 +50,25 @@ def test_projection_is_batched():
 
 @pytest.mark.parametrize(
     ("text", "az", "el"),
-    [("top", -90, 90), ("SIDE", -90, 0), ("-45,30", -45, 30), ("0, 90", 0, 90)],
+    [
+        ("top", -90, 90),
+        ("SIDE", -90, 0),
+        ("-45,30", -45, 30),
+        ("0, 90", 0, 90),
+        # An azimuth is brought into [-180, 180) where it is parsed: one observer, one task.
+        ("400,45", 40, 45),
+        ("-400,45", -40, 45),
+        ("180,0", -180, 0),
+        ("270,0", -90, 0),
+        ("-360,10", 0, 10),
+    ],
 )
 def test_parse(text, az, el):
     vp = Viewpoint.parse(text)
-    assert (vp.azimuth, vp.elevation) == (az, el)
+    assert (vp.azimuth, vp.elevation) == pytest.approx((az, el), abs=1e-9)
+    assert vp == Viewpoint.parse(str(vp))  # the label names the same view
+    if text == "270,0":
+        assert vp.name == "side" and str(vp) == str(Viewpoint.side())
 
 
 @pytest.mark.parametrize(

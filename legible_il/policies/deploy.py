@@ -81,6 +81,11 @@ def validate(cfg: RolloutConfig) -> None:
         raise UserError("--episodes must be at least 1 and --max-seconds positive")
     if (cfg.goal is None) != (cfg.distractor is None):
         raise UserError("give both --goal and --distractor, or neither")
+    if cfg.goal is not None and cfg.distractor is not None:
+        from legible_il.task.sampling import TaskConfig, objects_refusal
+
+        if why := objects_refusal(cfg.goal, cfg.distractor, TaskConfig()):
+            raise UserError(f"--goal / --distractor: {why}")
     if cfg.robot == "xarm6":
         validate_real_arm(cfg.robot_ip, cfg.max_joint_speed, cfg.stream_hz)
         if not cfg.max_late > 0:

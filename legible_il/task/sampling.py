@@ -48,6 +48,7 @@ __all__ = [
     "episode_plan",
     "goal_is_farther",
     "is_ambiguous",
+    "objects_refusal",
     "sample_scene",
     "sample_scene_for_all",
     "straight_belief",
@@ -174,6 +175,36 @@ SAMPLERS = ("balanced", "between")
 """The scene samplers, by name (see the module docstring)."""
 
 _SHOULDER = np.array([0.0, 0.0, 0.267])
+
+
+def objects_refusal(goal: ArrayLike, distractor: ArrayLike, cfg: TaskConfig) -> str | None:
+    """Why a goal and a distractor given by hand cannot make a scene (None: they can): each
+    a finite point on or above the table within the arm's reach, the two at least as far
+    apart as the scene sampler keeps them."""
+    points = {
+        "goal": np.asarray(goal, dtype=float),
+        "distractor": np.asarray(distractor, dtype=float),
+    }
+    for name, p in points.items():
+        if p.shape != (3,) or not np.isfinite(p).all():
+            return f"the {name} {p.tolist()} is not a finite point X Y Z (m)"
+        if p[2] < 0:
+            return f"the {name} {p.tolist()} is below the table (z < 0)"
+        reach = float(np.linalg.norm(p - _SHOULDER))
+        if reach > cfg.max_reach:
+            return (
+                f"the {name} {p.tolist()} is {reach:.2f} m from the arm's shoulder, out of "
+                f"reach (at most {cfg.max_reach} m)"
+            )
+    gap = float(np.linalg.norm(points["goal"] - points["distractor"]))
+    if gap < cfg.min_separation:
+        return (
+            f"the goal and the distractor are {gap:.3f} m apart: keep them at least "
+            f"{cfg.min_separation} m apart, as every sampled scene is"
+        )
+    return None
+
+
 _BELIEF_SAMPLES = 15
 """Points along the straight path at which the ambiguity test reads the posterior."""
 _BATCH = 512

@@ -85,7 +85,9 @@ class Viewpoint:
 
     @classmethod
     def parse(cls, text: str) -> Viewpoint:
-        """Parse ``top``, ``side`` or ``AZ,EL`` (degrees), as written on the command line."""
+        """Parse ``top``, ``side`` or ``AZ,EL`` (degrees), as written on the command line; the
+        azimuth is brought into [-180, 180) here, once, so that ``400,45`` is ``40,45`` (the
+        same observer, the same task) and not a view of its own."""
         key = text.strip().lower()
         if key in NAMED_VIEWPOINTS:
             return NAMED_VIEWPOINTS[key]()
@@ -101,6 +103,9 @@ class Viewpoint:
             raise ViewpointError(
                 f"viewpoint {text!r}: 'AZ,EL' must be two numbers in degrees, for example '-45,30'"
             ) from None
+        if math.isfinite(az):
+            az = (az + 180.0) % 360.0 - 180.0
+            az = 0.0 if az == 0 else az  # -0.0 would print as "-0"
         return cls(azimuth=az, elevation=el)
 
     @classmethod
