@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import sys
+import threading
 from collections.abc import Sequence
 from typing import Annotated, Any
 
@@ -280,8 +282,20 @@ _RUNNERS = {
 }
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where Ctrl-C would be: every command finalises what it wrote on the
+    way out (a dataset, a run folder) as it does for Ctrl-C, instead of dying mid-write."""
+
+
+def _terminate(signum: int, frame: object) -> None:
+    raise Terminated
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Parse ``argv``, run the command, print its result as JSON; 2 on bad input."""
+    """Parse ``argv``, run the command, print its result as JSON; 2 on bad input; 130 after
+    Ctrl-C and 143 after SIGTERM, each said in one line."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _terminate)
     try:
         cfg = tyro.cli(
             Command,  # type: ignore[arg-type]
@@ -294,6 +308,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         except UserError as err:
             print(f"legible-il: error: {err}", file=sys.stderr)
             return 2
+        except Terminated:
+            print("legible-il: interrupted (SIGTERM); what was saved is kept", file=sys.stderr)
+            return 143
         except KeyboardInterrupt:
             print("legible-il: interrupted", file=sys.stderr)
             return 130

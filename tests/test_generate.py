@@ -195,3 +195,36 @@ def test_random_views_resume_the_same_sequence(tmp_path):
         for i in range(5)
     ]
     assert [(v.azimuth, v.elevation) for v in plan] == views
+
+
+@pytest.mark.parametrize(("sig", "code", "said"), [
+    (signal.SIGINT, 130, "legible-il: interrupted"),
+    (signal.SIGTERM, 143, "legible-il: interrupted (SIGTERM); what was saved is kept"),
+])  # fmt: skip
+def test_ctrl_c_and_sigterm_mid_run_finalise_the_dataset_and_say_so(tmp_path, sig, code, said):
+    """Both signals end generate alike: one line, the dataset finalised with every saved
+    episode, no work copy or lock left behind (SIGTERM used to kill it mid-write)."""
+    root = tmp_path / "demos"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "legible_il.cli", "generate", "--dataset", str(root),
+         "--episodes", "50", "--no-video", "--no-progress"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+        env={**os.environ, "MUJOCO_GL": "egl"},
+    )  # fmt: skip
+    try:
+        deadline = time.monotonic() + 120
+        while _total_episodes(root) < 2:
+            assert proc.poll() is None, proc.stderr.read() if proc.stderr else ""
+            assert time.monotonic() < deadline, "generate saved no episodes in time"
+            time.sleep(0.02)
+        saved = _total_episodes(root)
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == code, err
+    assert err.strip().splitlines()[-1] == said and "Traceback" not in err
+    ds = LeRobotDataset("local/demos", root=root)
+    assert ds.num_episodes >= saved
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["demos"]  # no work copy, no lock

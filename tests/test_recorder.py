@@ -392,3 +392,44 @@ def test_a_mount_point_is_refused_before_anything_is_written(small_filesystem):
     with pytest.raises(UserError, match=r"is a mount point.*record into a folder inside it"):
         Recorder(RecorderConfig(root=small_filesystem.path)).open()
     assert list(small_filesystem.path.iterdir()) == []
+
+
+def test_ctrl_c_while_a_background_save_runs_waits_for_it_then_closes_whole(tmp_path, monkeypatch):
+    """Caused: SIGINT reaches the main thread while it waits for a background save (the
+    save made slow). ``Thread.join`` would let the interrupt through at once, reporting the
+    writer finished while it still wrote, and closing then raced the save (an empty dataset
+    folder, or a process hung at exit). The interrupt is held until the save has ended."""
+    import threading
+    import time
+
+    root = tmp_path / "demos"
+    real_fsync_tree = durable.fsync_tree
+    ended: list[float] = []
+
+    def slow_fsync_tree(*args, **kwargs):
+        time.sleep(1.0)
+        real_fsync_tree(*args, **kwargs)
+        ended.append(time.monotonic())
+
+    rec = Recorder(RecorderConfig(root=root))
+    rec.open()
+    _record(rec, Viewpoint.top(), 10)  # one saved the usual way
+    monkeypatch.setattr(durable, "fsync_tree", slow_fsync_tree)
+    rec.start_episode(
+        EpisodeInfo(Viewpoint.side(), (0.5, 0.1, 0.05), (0.4, 0.0, 0.05), Source.SCRIPTED, 1)
+    )
+    for k in range(12):
+        obs = _obs(k / 30)
+        rec.add_frame(obs, {f"joint{i}.pos": obs[f"joint{i}.pos"] for i in range(1, 7)}, None)
+    rec.save_episode(True, wait=False)
+    main = threading.main_thread().ident
+    assert main is not None
+    threading.Timer(0.3, signal.pthread_kill, (main, signal.SIGINT)).start()
+    with pytest.raises(KeyboardInterrupt):
+        rec.wait()
+    interrupted = time.monotonic()
+    assert ended and ended[0] <= interrupted  # raised only once the save had ended
+    rec.close()
+    assert LeRobotDataset("local/demos", root=root).num_episodes == 2
+    assert find_faults(root) == []
+    assert not (tmp_path / ".demos.legible-il").exists()

@@ -166,6 +166,8 @@ class Recorder:
         # Video frames go straight to an encoder thread (no PNG round trip).
         self._streaming = cfg.image_size is not None
         self._writer: threading.Thread | None = None
+        self._writer_done = threading.Event()
+        """Set by the background writer as its save ends, however it ends."""
         self._writer_error: BaseException | None = None
 
     # -- life cycle --------------------------------------------------------------------
@@ -446,6 +448,7 @@ class Recorder:
         if wait:
             self._write(episode, success)
         else:
+            self._writer_done.clear()
             self._writer = threading.Thread(
                 target=self._write_in_background, args=(episode, success), daemon=True
             )
@@ -453,10 +456,26 @@ class Recorder:
         return index
 
     def wait(self) -> None:
-        """Wait until every saved episode is durable; re-raises a background write's error."""
+        """Wait until every saved episode is durable; re-raises a background write's error.
+
+        A Ctrl-C (or SIGTERM) while waiting is held until the save in flight has ended, then
+        raised: ``Thread.join`` interrupted by one may report the thread finished while it
+        still writes, and closing the dataset under a running save once left an empty
+        dataset folder, or a process hung at exit."""
+        interrupted: KeyboardInterrupt | None = None
         if self._writer is not None:
-            self._writer.join()
+            while not self._writer_done.is_set():
+                try:
+                    self._writer_done.wait()
+                except KeyboardInterrupt as err:  # the save finishes first
+                    interrupted = err
+            try:
+                self._writer.join()  # its save has ended: it only returns now
+            except KeyboardInterrupt as err:
+                interrupted = err
             self._writer = None
+        if interrupted is not None:
+            raise interrupted
         if self._writer_error is not None:
             err, self._writer_error = self._writer_error, None
             raise err
@@ -466,6 +485,8 @@ class Recorder:
             self._write(episode, success)
         except BaseException as err:  # handed to the caller by wait()
             self._writer_error = err
+        finally:
+            self._writer_done.set()
 
     def _write(self, episode: _Episode, success: bool) -> None:
         from lerobot.utils.utils import SuppressProgressBars
