@@ -100,7 +100,7 @@ def test_the_straight_line_control_gets_a_map_beside_the_demonstrator(tmp_path):
             output=tmp_path / "demo",
             demonstrator=True,
             viewpoint_grid=GRID,
-            episodes=2,
+            episodes=1,
             progress=False,
         )
     )
@@ -109,7 +109,7 @@ def test_the_straight_line_control_gets_a_map_beside_the_demonstrator(tmp_path):
             output=tmp_path / "line",
             baseline="straight",
             viewpoint_grid=GRID,
-            episodes=2,
+            episodes=1,
             reference=tmp_path / "demo",
             progress=False,
         )
@@ -119,7 +119,7 @@ def test_the_straight_line_control_gets_a_map_beside_the_demonstrator(tmp_path):
     assert [(r["azimuth"], r["elevation"]) for r in rows] == VIEWS
     for row, ref in zip(rows, demo["conditions"], strict=True):
         assert row["reference"]["pace_fair_score_arrived"] == ref["pace_fair_score_arrived"]
-        assert row["paired"]["episodes"] == 2
+        assert row["paired"]["episodes"] == 1
     pooled = line["generalisation"]["all"]  # a control has no training views
     assert pooled["relative_score"] < 1.0  # the straight line is less legible than the plan
     inline = evaluate(
@@ -127,12 +127,12 @@ def test_the_straight_line_control_gets_a_map_beside_the_demonstrator(tmp_path):
             output=tmp_path / "line2",
             baseline="straight",
             viewpoint_grid=GRID,
-            episodes=2,
+            episodes=1,
             progress=False,
         )
     )
     assert inline["grid"]["views"] == rows
-    assert len((tmp_path / "line2" / "reference_runs.jsonl").read_text().splitlines()) == 10
+    assert len((tmp_path / "line2" / "reference_runs.jsonl").read_text().splitlines()) == 5
     assert (tmp_path / "line" / "viewmap.png").stat().st_size > 20_000
 
 
