@@ -30,6 +30,7 @@ from legible_il.study.store import Store, StoreError
 __all__ = ["make_app"]
 
 STATE_CHANGING = {"POST", "PUT", "PATCH", "DELETE"}
+PROLIFIC_ID = r"^[A-Za-z0-9]*$"
 _CSP = (
     "default-src 'self'; media-src 'self' blob:; img-src 'self' data:; "
     "style-src 'self'; script-src 'self'; frame-ancestors 'none'; base-uri 'none'"
@@ -38,9 +39,10 @@ _CSP = (
 
 class NewParticipant(BaseModel):
     model_config = ConfigDict(extra="forbid")
-    prolific_pid: Annotated[str | None, Field(max_length=128)] = None
-    prolific_study_id: Annotated[str | None, Field(max_length=128)] = None
-    prolific_session_id: Annotated[str | None, Field(max_length=128)] = None
+    # Prolific's ids are 24 letters and digits; anything else (a formula, markup) is no id.
+    prolific_pid: Annotated[str | None, Field(max_length=64, pattern=PROLIFIC_ID)] = None
+    prolific_study_id: Annotated[str | None, Field(max_length=64, pattern=PROLIFIC_ID)] = None
+    prolific_session_id: Annotated[str | None, Field(max_length=64, pattern=PROLIFIC_ID)] = None
     simulated: bool = False
     simulator: dict[str, Annotated[float, Field(allow_inf_nan=False)]] | None = None
 

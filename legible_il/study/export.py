@@ -4,18 +4,24 @@ A row is an answer with its participant (anonymous id, Prolific ids, whether sim
 with which parameters, the Latin-square row) and its clip (condition, t_video, the automatic
 observer's score, pause and guess on it). Practice and interrupted answers are included and
 marked, so the report's numbers can be recomputed from the file alone.
+
+In CSV, a text cell that a spreadsheet would read as a formula (it begins with ``=``, ``+``,
+``-``, ``@``, a tab or a carriage return: OWASP's CSV-injection rule) gets a leading ``'``,
+which spreadsheets show as text; a plain number or a viewpoint such as ``-45,30`` is left as
+it is. Parquet keeps every value as given.
 """
 
 from __future__ import annotations
 
 import csv
+import re
 from pathlib import Path
 from typing import Any
 
 from legible_il.errors import UserError
 from legible_il.study.config import ExportConfig
 
-__all__ = ["COLUMNS", "export", "write_rows"]
+__all__ = ["COLUMNS", "export", "neutralised", "write_rows"]
 
 COLUMNS = [
     "participant",
@@ -51,6 +57,17 @@ COLUMNS = [
 ``goal``, ``distractor`` or empty."""
 
 
+_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+_PLAIN = re.compile(r"-?\d+(\.\d+)?(,-?\d+(\.\d+)?)?")  # a number, or AZ,EL
+
+
+def neutralised(value: Any) -> Any:
+    """``value`` as a CSV cell no spreadsheet runs as a formula."""
+    if isinstance(value, str) and value.startswith(_FORMULA_START) and not _PLAIN.fullmatch(value):
+        return "'" + value
+    return value
+
+
 def write_rows(rows: list[dict[str, Any]], output: Path) -> None:
     """Write the rows as CSV or Parquet, by the file's suffix."""
     suffix = output.suffix.lower()
@@ -58,7 +75,7 @@ def write_rows(rows: list[dict[str, Any]], output: Path) -> None:
         with output.open("w", newline="") as fh:
             writer = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
             writer.writeheader()
-            writer.writerows(rows)
+            writer.writerows({k: neutralised(v) for k, v in r.items()} for r in rows)
     elif suffix == ".parquet":
         import pyarrow as pa
         import pyarrow.parquet as pq

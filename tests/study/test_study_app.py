@@ -89,6 +89,19 @@ def test_foreign_origin_and_non_json_are_refused(app):
     assert server.store.progress()["answers"] == 0
 
 
+def test_prolific_ids_that_are_not_ids_are_refused_on_arrival(app):
+    server, http = app
+    url = f"{api(server)}/participants"
+    for bad in ('=HYPERLINK("http://evil.example","x")', "<b>x</b>", "a b", "x" * 65):
+        r = http.post(url, json={"prolific_pid": bad})
+        assert r.status_code == 422, bad
+    assert server.store.progress()["participants"] == 0
+    ok = http.post(
+        url, json={"prolific_pid": "5f1a2b3c4d5e6f7a8b9c0d1e", "prolific_study_id": "S1"}
+    )
+    assert ok.status_code == 200
+
+
 def test_bad_answers_get_4xx_json_and_change_nothing(app):
     server, http = app
     state = http.post(f"{api(server)}/participants", json={}).json()
