@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from legible_il.errors import UserError
+from legible_il.outputs import check_output_folder
 from legible_il.task.viewregion import DEFAULT_REGION
 
 if TYPE_CHECKING:
@@ -121,6 +122,7 @@ def _validate(cfg: GenerateConfig) -> tuple[list[Any], ViewRegion]:
 def generate(cfg: GenerateConfig) -> dict[str, Any]:
     """Record ``cfg.episodes`` demonstrations; returns a summary (path, counts, timings)."""
     viewpoints, region = _validate(cfg)
+    check_output_folder(cfg.dataset, "--dataset")
     from tqdm import tqdm
 
     from legible_il.datasets.recorder import Recorder, RecorderConfig

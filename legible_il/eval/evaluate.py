@@ -32,6 +32,7 @@ import numpy as np
 from legible_il.errors import UserError
 from legible_il.eval.results import EpisodeScore, Run, summarise, write_runs
 from legible_il.eval.rollouts import load_policy, rollout_demonstrator, rollout_policy
+from legible_il.outputs import check_output_folder
 from legible_il.task.viewregion import DEFAULT_REGION
 
 __all__ = ["EvalConfig", "evaluate"]
@@ -409,8 +410,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         raise UserError(f"--viewpoints: {err}") from None
     if not views:
         raise UserError("--viewpoints: give at least one viewpoint")
-    if cfg.output.exists() and not cfg.output.is_dir():
-        raise UserError(f"--output {cfg.output} is a file; give a folder for the evaluation")
+    check_output_folder(cfg.output, "--output")
     if cfg.output.is_dir() and any(cfg.output.iterdir()) and not cfg.overwrite:
         held = ", ".join(sorted(p.name for p in cfg.output.iterdir())[:4])
         raise UserError(

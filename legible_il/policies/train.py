@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from legible_il.errors import UserError
+from legible_il.outputs import check_output_folder
 
 __all__ = ["TrainConfig", "train"]
 
@@ -54,8 +55,7 @@ class TrainConfig:
 
 def _check_output(cfg: TrainConfig) -> None:
     out = cfg.output
-    if out.exists() and not out.is_dir():
-        raise UserError(f"--output {out} is a file; give a folder for the run")
+    check_output_folder(out, "--output")
     if out.is_dir() and any(out.iterdir()) and not cfg.overwrite:
         raise UserError(
             f"--output {out} already holds another run "

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from legible_il.errors import UserError
+from legible_il.outputs import check_output_folder
 from legible_il.rl.checkpoints import latest_checkpoint
 from legible_il.rl.config import RLTrainConfig, ShapingConfig
 
@@ -89,8 +90,7 @@ def _validate(cfg: RLTrainConfig) -> None:
             region.sample(np.random.default_rng(0))  # a region left empty fails here
     except ViewpointError as err:
         raise UserError(f"--view-region / --hold-out-grid: {err}") from None
-    if cfg.output.exists() and not cfg.output.is_dir():
-        raise UserError(f"--output {cfg.output} is a file; give a folder for the run")
+    check_output_folder(cfg.output, "--output")
     from legible_il.rl.algos import check_algo
 
     check_algo(cfg.algo)  # an unknown one, or a JAX one without JAX: refused before any work
