@@ -33,6 +33,7 @@ def test_a_multi_observer_score_is_the_per_observer_scores_it_is_made_of():
                 assert mine.to_dict() == alone.to_dict()
                 np.testing.assert_array_equal(mine.posterior, alone.posterior)
             assert multi.scores == tuple(r.observer_score for r in single)
+            assert multi.pace_fair_scores == tuple(r.pace_fair_score for r in single)
             assert multi.mean == pytest.approx(np.mean(multi.scores))
             assert multi.min == min(multi.scores)
             d = multi.to_dict()
@@ -84,8 +85,17 @@ def test_eval_reports_what_each_observer_gives_up(tmp_path):
             assert entry["given_up"] is None
         assert set(entry["for_another_observer_alone"]) == {"top", "side"} - {name}
     assert row["min"]["mean"] <= row["mean"]["mean"]
+    # The rows lead with the pace-fair score; Eq. 3 stands beside them, from the same clips.
+    assert row["score"] == "pace_fair"
+    eq3 = row["eq3"]
+    assert set(eq3["per_observer"]) == {"top", "side"}
+    assert eq3["min"]["mean"] <= eq3["mean"]["mean"]
+    fair_top = row["per_observer"]["top"]["for_the_set"]["mean"]
+    paper_top = eq3["per_observer"]["top"]["for_the_set"]["mean"]
+    assert fair_top is not None and paper_top is not None
     report = (tmp_path / "ev" / "report.md").read_text()
     assert "## Observers watching together" in report and "| top+side | 2 | 100% | side |" in report
+    assert f"{fair_top:.3f}" in report and f"({paper_top:.3f})" in report
 
 
 def test_a_policy_trained_on_observer_sets_is_told_one(trained_policy, tmp_path):

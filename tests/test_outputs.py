@@ -15,7 +15,7 @@ def test_paths_that_cannot_be_folders_are_refused(tmp_path):
     afile.write_text("x")
     check_output_folder(tmp_path / "new" / "deeper", "--output")  # can be made: fine
     check_output_folder(tmp_path, "--output")  # an existing folder: fine
-    with pytest.raises(UserError, match="--output .*FILE: it is a file"):
+    with pytest.raises(UserError, match=r"--output .*FILE: it is a file"):
         check_output_folder(afile, "--output")
     with pytest.raises(UserError, match="FILE is a file, so no folder can be made inside it"):
         check_output_folder(afile / "x" / "y", "--dataset")

@@ -3,14 +3,15 @@
 
 The multi-observer score of a motion is nothing but a set of single-observer scores: each
 observer watches the same clip (:func:`legible_il.eval.episode.score_episode`, unchanged) and
-gives its own Eq. 3 score; the set reports each of them, their mean and their minimum (the
-worst-served observer). Pure NumPy.
+gives its own pace-fair score and Eq. 3 score; the set reports each of them, their mean and
+their minimum (the worst-served observer), the pace-fair score first and Eq. 3 under
+``eq3``. Pure NumPy.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,6 +39,11 @@ class MultiObserverLegibility:
         return tuple(r.observer_score for r in self.per_observer)
 
     @property
+    def pace_fair_scores(self) -> tuple[float, ...]:
+        """Each observer's pace-fair score (the clip re-timed to the demonstrator's pace)."""
+        return tuple(r.pace_fair_score for r in self.per_observer)
+
+    @property
     def mean(self) -> float:
         return float(np.mean(self.scores))
 
@@ -49,6 +55,7 @@ class MultiObserverLegibility:
         return {
             "observers": [str(v) for v in self.viewpoints],
             "scores": list(self.scores),
+            "pace_fair_scores": list(self.pace_fair_scores),
             "mean": self.mean,
             "min": self.min,
             "per_observer": {
@@ -86,7 +93,8 @@ def set_rows(
     joint: list[MultiObserverLegibility],
     alone: dict[str, list[MultiObserverLegibility]],
 ) -> dict[str, Any]:
-    """One observer set's entry of eval.json.
+    """One observer set's entry of eval.json, on the pace-fair score (the same on Eq. 3
+    under ``eq3``).
 
     ``joint``: per scene, the motion produced for the whole set, scored by every observer;
     ``alone[str(v)]``: per scene (the same scenes), the motion produced for ``v`` alone,
@@ -95,13 +103,29 @@ def set_rows(
     alone that observer loses when the motion is made for the set instead.
     """
     arrived = [m.per_observer[0].clip.arrived for m in joint]
-    ok = [m for m, a in zip(joint, arrived, strict=True) if a]
+    return {
+        "observers": label,
+        "n": len(joint),
+        "success_rate": float(np.mean(arrived)) if arrived else 0.0,
+        "score": "pace_fair",
+        **_summary(views, joint, alone, lambda m: m.pace_fair_scores),
+        "eq3": _summary(views, joint, alone, lambda m: m.scores),
+    }
+
+
+def _summary(
+    views: Sequence[Viewpoint],
+    joint: list[MultiObserverLegibility],
+    alone: dict[str, list[MultiObserverLegibility]],
+    scores: Callable[[MultiObserverLegibility], tuple[float, ...]],
+) -> dict[str, Any]:
+    ok = [m for m in joint if m.per_observer[0].clip.arrived]
     per_observer = {}
     for i, v in enumerate(views):
-        own = [m.scores[i] for m in alone[str(v)] if m.per_observer[i].clip.arrived]
-        mine = [m.scores[i] for m in ok]
+        own = [scores(m)[i] for m in alone[str(v)] if m.per_observer[i].clip.arrived]
+        mine = [scores(m)[i] for m in ok]
         others = {
-            str(u): _stat([m.scores[i] for m in alone[str(u)] if m.per_observer[i].clip.arrived])
+            str(u): _stat([scores(m)[i] for m in alone[str(u)] if m.per_observer[i].clip.arrived])
             for u in views
             if str(u) != str(v)
         }
@@ -112,20 +136,19 @@ def set_rows(
             "for_another_observer_alone": others,
             "given_up": (b - a) / b if a is not None and b else None,
         }
-    alone_summary = {
-        str(u): {
-            "success_rate": float(np.mean([m.per_observer[0].clip.arrived for m in ms])),
-            "mean": _stat([m.mean for m in ms if m.per_observer[0].clip.arrived]),
-            "min": _stat([m.min for m in ms if m.per_observer[0].clip.arrived]),
-        }
-        for u, ms in alone.items()
+    arrived_alone = {
+        u: [m for m in ms if m.per_observer[0].clip.arrived] for u, ms in alone.items()
     }
     return {
-        "observers": label,
-        "n": len(joint),
-        "success_rate": float(np.mean(arrived)) if arrived else 0.0,
-        "mean": _stat([m.mean for m in ok]),
-        "min": _stat([m.min for m in ok]),
+        "mean": _stat([float(np.mean(scores(m))) for m in ok]),
+        "min": _stat([float(np.min(scores(m))) for m in ok]),
         "per_observer": per_observer,
-        "alone": alone_summary,
+        "alone": {
+            str(u): {
+                "success_rate": float(np.mean([m.per_observer[0].clip.arrived for m in alone[u]])),
+                "mean": _stat([float(np.mean(scores(m))) for m in ms]),
+                "min": _stat([float(np.min(scores(m))) for m in ms]),
+            }
+            for u, ms in arrived_alone.items()
+        },
     }

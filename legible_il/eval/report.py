@@ -164,23 +164,34 @@ def _set_lines(sets: list[dict[str, Any]]) -> list[str]:
         "",
         "## Observers watching together",
         "",
-        "On scenes ambiguous for every observer of a set: each observer's score (arrived) of "
-        "the motion made for the whole set, of the motion made for that observer alone, and "
-        "of the motion made for the other observer alone; 'gives up' is the relative loss "
-        "against the motion made for that observer alone. Mean and min: of the set's "
-        "observers' scores, per episode.",
+        "On scenes ambiguous for every observer of a set: each observer's pace-fair score "
+        "(arrived; Eq. 3 in brackets) of the motion made for the whole set, of the motion made "
+        "for that observer alone, and of the motion made for the other observer alone; 'gives "
+        "up' is the relative loss against the motion made for that observer alone. Mean and "
+        "min: of the set's observers' scores, per episode.",
         "",
         "| observers | n | success | watched from | for the set | for it alone | for the other "
         "alone | gives up | set's mean | set's min |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for row in sets:
+        eq3 = row.get("eq3", row)  # an eval.json from before the pace-fair sets: Eq. 3 only
+
+        def both(fair: dict[str, Any], paper: dict[str, Any]) -> str:
+            return f"{_fmt(fair)} ({_num(paper['mean'], '.3f')})"
+
         for name, e in row["per_observer"].items():
-            other = ", ".join(_fmt(v) for v in e["for_another_observer_alone"].values())
+            q = eq3["per_observer"][name]
+            other = ", ".join(
+                both(v, q["for_another_observer_alone"][k])
+                for k, v in e["for_another_observer_alone"].items()
+            )
             lines.append(
                 f"| {row['observers']} | {row['n']} | {row['success_rate']:.0%} | {name} | "
-                f"{_fmt(e['for_the_set'])} | {_fmt(e['for_this_observer_alone'])} | {other} | "
-                f"{_num(e['given_up'], '.1%')} | {_fmt(row['mean'])} | {_fmt(row['min'])} |"
+                f"{both(e['for_the_set'], q['for_the_set'])} | "
+                f"{both(e['for_this_observer_alone'], q['for_this_observer_alone'])} | {other} | "
+                f"{_num(e['given_up'], '.1%')} | {both(row['mean'], eq3['mean'])} | "
+                f"{both(row['min'], eq3['min'])} |"
             )
     return lines
 
