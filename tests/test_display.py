@@ -4,6 +4,7 @@ real render; the belief of an episode that ended (saved or dropped) is taken off
 from __future__ import annotations
 
 from types import SimpleNamespace
+from typing import Any
 
 import numpy as np
 
@@ -14,7 +15,8 @@ from legible_il.teleop.display import Display, Frame, View
 from legible_il.teleop.planner import plan_legible_path
 
 
-def fake_page() -> SimpleNamespace:
+def fake_page() -> Any:
+    """The four things a refresh writes on a page, as plain attributes."""
     return SimpleNamespace(
         joints=[SimpleNamespace(value=0.0) for _ in range(6)],
         observer=SimpleNamespace(image=None),
