@@ -545,6 +545,19 @@ navigator.getGamepads = () => [{
 """
 
 
+def still(read: Callable[[], np.ndarray], quiet: float = 1.0) -> np.ndarray:
+    """``read()`` once it has not changed for ``quiet`` seconds (within TIMEOUT)."""
+    deadline = time.monotonic() + TIMEOUT
+    value, since = read().copy(), time.monotonic()
+    while time.monotonic() - since < quiet:
+        assert time.monotonic() < deadline, f"still changing: {value}"
+        time.sleep(0.05)
+        now = read().copy()
+        if not np.array_equal(now, value):
+            value, since = now, time.monotonic()
+    return value
+
+
 def test_the_keyboard_and_a_gamepad_jog_the_flange(
     launch: Callable[[], Browser], panel: Panel
 ) -> None:
@@ -576,10 +589,7 @@ def test_the_keyboard_and_a_gamepad_jog_the_flange(
     page.evaluate("window.__padAxes[1] = -1")
     assert panel.wait_until(lambda: moved()[0] >= want[0] + 0.05, TIMEOUT), moved()
     page.evaluate("window.__padAxes[1] = 0")
-    time.sleep(0.3)
-    held = moved().copy()
-    time.sleep(0.5)
-    np.testing.assert_allclose(moved(), held)
+    held = still(moved)  # key presses already on their way may land first
     assert abs(held[1]) < 1e-9 and abs(held[2] - want[2]) < 1e-9  # only x moved
     # The right stick pulled back: down; a stick at rest (inside the dead zone) does nothing.
     page.evaluate("window.__padAxes[3] = 1; window.__padAxes[0] = 0.1")
