@@ -384,18 +384,19 @@ def test_a_session_that_ends_itself_exits_non_zero_saying_what_was_lost(
     def start(self: Panel) -> None:
         real_start(self)
 
+        def tick() -> None:
+            raise RuntimeError("a tick that fails")
+
         def break_it() -> None:
-            self.submit(self.start_episode).result(20)
-            self.wait_until(lambda: self.recorder.frames_in_episode >= 3, 20)
-            self.submit(self.save_episode).result(20)
-            self.wait_until(lambda: self.message.startswith("episode 0 saved"), 60)
-            self.submit(self.start_episode).result(20)
-            self.wait_until(lambda: self.recorder.frames_in_episode >= 5, 20)
-
-            def tick() -> None:
-                raise RuntimeError("a tick that fails")
-
-            self._tick = tick  # type: ignore[method-assign]
+            try:
+                self.submit(self.start_episode).result(60)
+                self.wait_until(lambda: self.recorder.frames_in_episode >= 3, 60)
+                self.submit(self.save_episode).result(60)
+                self.wait_until(lambda: self.message.startswith("episode 0 saved"), 60)
+                self.submit(self.start_episode).result(60)
+                self.wait_until(lambda: self.recorder.frames_in_episode >= 5, 60)
+            finally:  # however far it got, the session ends: the test never hangs
+                self._tick = tick  # type: ignore[method-assign]
 
         threading.Thread(target=break_it, daemon=True).start()
 

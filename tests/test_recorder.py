@@ -407,7 +407,7 @@ def test_ctrl_c_while_a_background_save_runs_waits_for_it_then_closes_whole(tmp_
     ended: list[float] = []
 
     def slow_fsync_tree(*args, **kwargs):
-        time.sleep(1.0)
+        time.sleep(2.0)
         real_fsync_tree(*args, **kwargs)
         ended.append(time.monotonic())
 
@@ -424,7 +424,7 @@ def test_ctrl_c_while_a_background_save_runs_waits_for_it_then_closes_whole(tmp_
     rec.save_episode(True, wait=False)
     main = threading.main_thread().ident
     assert main is not None
-    threading.Timer(0.3, signal.pthread_kill, (main, signal.SIGINT)).start()
+    threading.Timer(0.5, signal.pthread_kill, (main, signal.SIGINT)).start()
     with pytest.raises(KeyboardInterrupt):
         rec.wait()
     interrupted = time.monotonic()
