@@ -29,7 +29,8 @@ from legible_il.eval.observer import ObserverConfig
 from legible_il.robots.simulation import Simulation, SimulationConfig
 from legible_il.task.scene import SceneConfig
 from legible_il.task.viewpoint import Viewpoint
-from legible_il.teleop.page import Page
+from legible_il.teleop.jog import JOG_KEYS
+from legible_il.teleop.page import Page, blank_plot
 
 __all__ = [
     "DRIVER_HINT",
@@ -37,7 +38,6 @@ __all__ = [
     "Display",
     "Frame",
     "View",
-    "blank_plot",
     "episode_text",
     "legibility",
     "show_status",
@@ -147,11 +147,6 @@ def legibility(
     return plot, f"P(goal) now **{r.posterior[-1]:.2f}**; {seen}; {verdict}"
 
 
-def blank_plot(threshold: float) -> tuple[NDArray[np.float64], ...]:
-    """The belief plot before an episode has a path (as a page starts)."""
-    return (np.zeros(1), np.full(1, 0.5), np.full(1, threshold))
-
-
 def status_text(real_arm: str | None, clamp_note: str | None, message: str, watchers: int) -> str:
     """The status every page shows (the real arm, a clamped target, the latest message)."""
     lines = [real_arm] if real_arm is not None else []
@@ -163,8 +158,11 @@ def status_text(real_arm: str | None, clamp_note: str | None, message: str, watc
     return "  \n".join(lines)
 
 
+_KEY_PAIRS = ", ".join(  # the jog keys in their +/- pairs: W/S, A/D, E/Q
+    f"{a[0]}/{b[0]}" for a, b in zip(JOG_KEYS[::2], JOG_KEYS[1::2], strict=True)
+)
 DRIVER_HINT = (
-    "**You drive.** Press Start, then drag the handle on the flange (or W/S, A/D, E/Q, "
+    f"**You drive.** Press Start, then drag the handle on the flange (or {_KEY_PAIRS}, "
     "or a gamepad's sticks) to the goal; the right arrow saves, the left re-records."
 )
 WATCHER_HINT = "**You watch**: another tab drives; your controls are greyed out."

@@ -30,6 +30,7 @@ __all__ = [
     "Page",
     "PageActions",
     "ViewChoice",
+    "blank_plot",
     "build_page",
     "view_choice",
 ]
@@ -161,6 +162,12 @@ class Page:
         self.distractor_xy.value = (round(float(distractor[0]), 4), round(float(distractor[1]), 4))
 
 
+def blank_plot(threshold: float) -> tuple[NDArray[np.float64], ...]:
+    """The belief plot before an episode has a path: a page starts with it, and the display
+    puts it back once an episode ends."""
+    return (np.zeros(1), np.full(1, 0.5), np.full(1, threshold))
+
+
 def build_page(
     client: viser.ClientHandle,
     actions: PageActions,
@@ -208,7 +215,7 @@ def build_page(
             np.zeros((*image_shape, 3), np.uint8), label="What the observer sees"
         )
         posterior = gui.add_uplot(
-            (np.zeros(1), np.full(1, 0.5), np.full(1, threshold)),  # display.blank_plot
+            blank_plot(threshold),
             (
                 viser.uplot.Series(label="t (s)"),
                 viser.uplot.Series(label="P(goal)", stroke="green", width=2),
