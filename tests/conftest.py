@@ -53,8 +53,8 @@ class SmallFilesystem:
         self.path = path
         self._filler = path / "filler"
 
-    def fill(self) -> None:
-        """Take every byte left: the next write there fails with ENOSPC."""
+    def fill(self, leave: int = 0) -> None:
+        """Take every byte left but ``leave``: a write past them fails with ENOSPC."""
         import errno
 
         fd = os.open(self._filler, os.O_WRONLY | os.O_CREAT | os.O_APPEND)
@@ -65,6 +65,8 @@ class SmallFilesystem:
                         os.write(fd, b"\0" * size)
                 except OSError as err:
                     assert err.errno == errno.ENOSPC, err
+            if leave:
+                os.ftruncate(fd, os.fstat(fd).st_size - leave)
         finally:
             os.close(fd)
 

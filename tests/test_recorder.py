@@ -233,6 +233,43 @@ def test_a_full_disk_fails_one_save_and_the_next_records_once_space_is_back(smal
     assert [int(seeds[i]) for i in (59, 60, 85)] == [0, 8, 9]
 
 
+def test_a_disk_filling_up_under_the_video_encoder_is_told_as_a_full_disk(small_filesystem):
+    """Caused: room left for the episode's data but not its video. LeRobot's encoder thread
+    hands its ENOSPC on as a RuntimeError with the message only, which was raised as it
+    came (a traceback from ``generate``, exit 1); it is the same full disk as any other."""
+    fs = small_filesystem
+    root = fs.path / "demos"
+    rng = np.random.default_rng(0)  # noise: a video too big for what is left
+    with Recorder(RecorderConfig(root=root, image_size=(240, 320))) as rec:
+
+        def record(seed: int) -> int:
+            rec.start_episode(
+                EpisodeInfo(
+                    Viewpoint.top(), (0.5, 0.1, 0.05), (0.4, 0.0, 0.05), Source.SCRIPTED, seed
+                )
+            )
+            for k in range(30):
+                obs = _obs(k / 30)
+                action = {f"joint{i}.pos": obs[f"joint{i}.pos"] for i in range(1, 7)}
+                rec.add_frame(obs, action, rng.integers(0, 255, (240, 320, 3), dtype=np.uint8))
+            return rec.save_episode(True)
+
+        assert record(0) == 0
+        before = _digest(root)
+        fs.fill(leave=64 << 10)
+        with pytest.raises(
+            SaveError,
+            match=r"episode 1 was not saved: No space left on device \(.*\.mp4\)\. The dataset "
+            r".* keeps the 1 episode\(s\) saved before, intact; free some space",
+        ):
+            record(1)
+        assert rec.num_episodes == 1 and _digest(root) == before and find_faults(root) == []
+        fs.free()
+        assert record(2) == 1
+    assert find_faults(root) == []
+    assert LeRobotDataset("local/demos", root=root).num_episodes == 2
+
+
 def test_resuming_a_merged_dataset_never_rewrites_its_files(tmp_path):
     """aggregate_datasets writes 100 MB shards: resumed as they are, LeRobot would reopen
     (truncate) the shard of the previous episode, which the dataset folder shares."""

@@ -122,6 +122,28 @@ def _is_dataset(path: Path) -> bool:
     return (path / "meta" / "info.json").is_file()
 
 
+_ERRNO_IN_TEXT = re.compile(r"\[errno (\d+)\] ([^:\]]+?)(?:: '([^']*)')?\s*$", re.IGNORECASE)
+
+
+def os_error_in(err: BaseException) -> OSError | None:
+    """The operating-system failure behind ``err``, if there is one: ``err`` itself, its
+    cause or context, or the text of one. LeRobot's video encoder thread passes its
+    ``OSError`` on as a ``RuntimeError`` holding only the message ("Encoder thread for ...
+    failed: [Errno 28] No space left on device: '...mp4'"), so a full disk would otherwise
+    read as a crash."""
+    seen: set[int] = set()
+    current: BaseException | None = err
+    while current is not None and id(current) not in seen:
+        seen.add(id(current))
+        if isinstance(current, OSError):
+            return current
+        match = _ERRNO_IN_TEXT.search(str(current))
+        if match is not None:
+            return OSError(int(match.group(1)), match.group(2).strip(), match.group(3))
+        current = current.__cause__ or current.__context__
+    return None
+
+
 def _abandon(ds: LeRobotDataset) -> None:
     """Stop a LeRobot writer left mid-save, so that nothing it holds (an encoder thread, a
     buffered metadata row, an open parquet file) is ever written later, not even by its
@@ -510,15 +532,16 @@ class Recorder:
         except BaseException as err:
             published = False
             self._fail(err)
-            if not isinstance(err, OSError):
+            cause = os_error_in(err)
+            if cause is None:
                 raise
             raise SaveError(
-                f"episode {index} was not saved: {err.strerror or err}"
-                f"{f' ({err.filename})' if err.filename else ''}. The dataset {self.root} "
+                f"episode {index} was not saved: {cause.strerror or cause}"
+                f"{f' ({cause.filename})' if cause.filename else ''}. The dataset {self.root} "
                 f"keeps the {self._published} episode(s) saved before, intact; "
                 + (
                     "free some space and record again"
-                    if err.errno in (28, 122)  # ENOSPC, EDQUOT
+                    if cause.errno in (28, 122)  # ENOSPC, EDQUOT
                     else "fix the cause and record again"
                 )
             ) from err
