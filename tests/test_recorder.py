@@ -342,6 +342,26 @@ def test_a_second_writer_is_refused_naming_the_first(tmp_path):
         assert rec.num_episodes == 2
 
 
+def test_a_symlink_to_a_dataset_is_the_dataset_for_its_lock_and_its_episodes(tmp_path):
+    """Caused: through a symlink the lock was another file (a second writer was let in and
+    the two diverged), and a save replaced the link with a folder of its own."""
+    real, link = tmp_path / "realdata", tmp_path / "linkdata"
+    with Recorder(RecorderConfig(root=real)) as rec:
+        _record(rec, Viewpoint.top(), 10)
+    link.symlink_to(real.name)
+    with Recorder(RecorderConfig(root=real)) as first:
+        with pytest.raises(UserError, match=r"being recorded by another writer"):
+            Recorder(RecorderConfig(root=link)).open()
+        _record(first, Viewpoint.side(), 10)
+    with Recorder(RecorderConfig(root=link)) as rec:
+        assert rec.num_episodes == 2
+        _record(rec, Viewpoint.top(), 12)
+    assert link.is_symlink() and link.resolve() == real.resolve()
+    assert find_faults(real) == []
+    assert LeRobotDataset("local/realdata", root=real).num_episodes == 3
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["linkdata", "realdata"]
+
+
 def _no_exchange(a, b):
     raise OSError(errno.EINVAL, "RENAME_EXCHANGE is not supported here", str(b))
 

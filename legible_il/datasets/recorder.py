@@ -170,7 +170,10 @@ class Recorder:
 
     def __init__(self, cfg: RecorderConfig) -> None:
         self.cfg = cfg
-        self.root = Path(cfg.root)
+        # The folder a symlink points at, and the lock and scratch beside it: through a
+        # link the lock would be another file (two writers at once), and publishing would
+        # swap the link itself for a folder (the dataset split in two).
+        self.root = Path(os.path.realpath(cfg.root))
         self.repo_id = cfg.repo_id or f"local/{self.root.name}"
         self.features = dataset_features(cfg.image_size, cfg.observers)
         self._hidden = self.root.parent / f".{self.root.name}.legible-il"
