@@ -225,3 +225,36 @@ def test_a_template_outside_the_dataset_is_refused_by_the_recorder_too(three_wit
 def test_not_a_dataset(tmp_path):
     faults = find_faults(tmp_path)
     assert [(f.kind, f.where) for f in faults] == [("info", "meta/info.json")]
+
+
+def test_validating_while_a_recorder_writes_reads_one_version(tmp_path):
+    """Caused: ``generate`` publishes an episode by swapping the dataset folder; validation
+    read info.json and the data files at different moments, so a sound dataset being written
+    was reported broken ("N rows, info.json says M frames") in most runs."""
+    import time
+
+    root = tmp_path / "demos"
+    command = ["generate", "--dataset", str(root), "--episodes", "400", "--no-video"]
+    writer = subprocess.Popen(
+        [sys.executable, "-m", "legible_il.cli", *command, "--no-progress"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 120
+        while not (root / "meta" / "info.json").exists():
+            assert writer.poll() is None, writer.communicate()[1]
+            assert time.monotonic() < deadline, "generate saved nothing in 120 s"
+            time.sleep(0.05)
+        seen: set[int] = set()
+        runs = 0
+        while len(seen) < 6 and time.monotonic() < deadline:
+            faults = find_faults(root)
+            assert faults == [], faults
+            runs += 1
+            seen.add(json.loads((root / "meta" / "info.json").read_text())["total_episodes"])
+        assert len(seen) >= 6, f"{runs} validations saw only {sorted(seen)}"
+    finally:
+        writer.terminate()
+        writer.wait(timeout=60)

@@ -27,6 +27,7 @@ xArm6 and ``--robot.auto_scene=true``: everything the robot observes in
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Annotated, Any
@@ -275,8 +276,50 @@ def _check_lerobot_record_features(feats: dict[str, Any], faults: list[Fault]) -
         )
 
 
+_READ_ATTEMPTS = 20
+
+
 def find_faults(root: Path) -> list[Fault]:
-    """Every fault of the dataset at ``root`` (empty when it is sound)."""
+    """Every fault of the dataset at ``root`` (empty when it is sound), read from one
+    version of it.
+
+    A recorder publishes each episode by swapping a new dataset folder in at ``root``, so a
+    read of info.json and then the data files may straddle a swap. The folder read is held
+    open while it is read (its inode number cannot be reused then), and the read counts only
+    if ``root`` is still that folder afterwards; otherwise it is read again."""
+    for _ in range(_READ_ATTEMPTS):
+        try:
+            fd = os.open(root, os.O_RDONLY | os.O_DIRECTORY)
+        except OSError:  # gone, or not a folder: reported as it is
+            return _find_faults_once(root)
+        try:
+            try:
+                faults = _find_faults_once(root)
+            except Exception:
+                if _still(fd, root):
+                    raise
+                continue
+            if _still(fd, root):
+                return faults
+        finally:
+            os.close(fd)
+    raise UserError(
+        f"{root} was replaced {_READ_ATTEMPTS} times while it was being checked: a recorder "
+        "is saving into it; check it again once the recording has stopped"
+    )
+
+
+def _still(fd: int, root: Path) -> bool:
+    """Whether ``root`` is still the folder open at ``fd``."""
+    try:
+        now = os.stat(root)
+    except OSError:
+        return False
+    held = os.fstat(fd)
+    return (now.st_dev, now.st_ino) == (held.st_dev, held.st_ino)
+
+
+def _find_faults_once(root: Path) -> list[Fault]:
     faults: list[Fault] = []
     info = _check_info(root, faults)
     if info is None:
