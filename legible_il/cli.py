@@ -43,6 +43,18 @@ from legible_il.teleop.panel import RecordConfig
 __all__ = ["main"]
 
 
+def json_safe(value: Any) -> Any:
+    """``value`` with every NaN or infinity made null: what is printed is JSON (Python's
+    ``NaN`` is not), so that ``jq`` and every other reader can take it."""
+    if isinstance(value, float):
+        return value if value == value and value not in (float("inf"), float("-inf")) else None
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [json_safe(v) for v in value]
+    return value
+
+
 def _render(cfg: RenderConfig) -> dict[str, Any]:
     from legible_il.render import render
 
@@ -315,7 +327,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             print("legible-il: interrupted", file=sys.stderr)
             return 130
         if result is not None:
-            print(json.dumps(result, indent=2))
+            print(json.dumps(json_safe(result), indent=2, allow_nan=False))
             sys.stdout.flush()
     except BrokenPipeError:
         # The reader left (`legible-il eval --help | head`): not an error of ours. Point

@@ -151,3 +151,11 @@ def test_eval_prints_pure_json_and_never_overwrites_results_unasked(tmp_path):
 
     evaluate(replace(cfg, overwrite=True))
     assert (tmp_path / "ev" / "eval.json").read_bytes() != before  # seed 5: another table
+
+
+def test_printed_results_are_json_even_when_a_number_is_not_finite():
+    from legible_il.cli import json_safe
+
+    result = {"final_val_loss": float("nan"), "curve": [1.5, float("inf")], "n": 3}
+    text = json.dumps(json_safe(result), allow_nan=False)
+    assert json.loads(text) == {"final_val_loss": None, "curve": [1.5, None], "n": 3}

@@ -144,3 +144,27 @@ def test_joint_noise_adds_jittered_copies_of_the_training_frames(demos_60, tmp_p
     assert noisy["final_train_loss"] != plain["final_train_loss"]
     with pytest.raises(UserError, match="--joint-noise -1"):
         train(TrainConfig(dataset=str(demos_60), output=tmp_path / "bad", joint_noise=-1))
+
+
+@pytest.mark.parametrize("held_out", [False, True], ids=["training-episode", "held-out-episode"])
+def test_a_dataset_holding_nan_is_refused_before_training(
+    demos_60, trained_policy, tmp_path, held_out
+):
+    """Caused: NaN in a held-out frame gave exit 0 and ``"final_val_loss": NaN`` (not JSON);
+    in a training frame, advice to lower the learning rate."""
+    import shutil
+
+    from conftest import put_nan
+
+    held = trained_policy[1]["val_episodes"]  # the same seed holds out the same episodes
+    episode = held[0] if held_out else next(e for e in range(60) if e not in held)
+    root = tmp_path / "demos"
+    shutil.copytree(demos_60, root)
+    put_nan(root, "action", episode, 2)
+    with pytest.raises(
+        UserError,
+        match=rf"--dataset {root}: action: 1 frame\(s\) hold NaN or infinite values, in "
+        rf"episode\(s\) {episode} \(first: episode {episode}, frame 2\).*dataset validate",
+    ):
+        train(TrainConfig(dataset=str(root), output=tmp_path / "bc", steps=5, progress=False))
+    assert not (tmp_path / "bc").exists()

@@ -81,6 +81,22 @@ def _corrupt_scene(root: Path) -> str:
     return "episode 1"
 
 
+def _corrupt_nan_action(root: Path) -> str:
+    def nan(v):  # a NaN that passed unseen into training and scoring
+        v[3, 0] = np.nan
+
+    _rewrite_column(root, "action", nan)
+    return "data"
+
+
+def _corrupt_infinite_state(root: Path) -> str:
+    def inf(v):
+        v[-1, 2] = np.inf
+
+    _rewrite_column(root, "observation.state", inf)
+    return "data"
+
+
 CORRUPTIONS = [
     (_corrupt_truncate, "data-file"),
     (_corrupt_missing_video, "video-missing"),
@@ -90,6 +106,8 @@ CORRUPTIONS = [
     (_corrupt_schema, "schema"),
     (_corrupt_environment_state, "environment-state"),
     (_corrupt_scene, "scene"),
+    (_corrupt_nan_action, "values"),
+    (_corrupt_infinite_state, "values"),
 ]
 
 
@@ -109,7 +127,9 @@ def test_sound_datasets_have_no_faults(three_with_video, demos_60):
     assert validate(ValidateConfig(dataset=demos_60))["ok"] is True
 
 
-@pytest.mark.parametrize(("corrupt", "kind"), CORRUPTIONS, ids=[k for _, k in CORRUPTIONS])
+@pytest.mark.parametrize(
+    ("corrupt", "kind"), CORRUPTIONS, ids=[c.__name__[9:] for c, _ in CORRUPTIONS]
+)
 def test_each_corruption_is_named_and_exits_non_zero(three_with_video, tmp_path, corrupt, kind):
     root = tmp_path / "ds"
     shutil.copytree(three_with_video, root)
@@ -129,6 +149,17 @@ def test_each_corruption_is_named_and_exits_non_zero(three_with_video, tmp_path,
     assert not report["ok"] and {"kind": kind, "where": where} in [
         {"kind": f["kind"], "where": f["where"]} for f in report["faults"]
     ]
+
+
+def test_non_finite_values_name_the_feature_and_the_episode(three_with_video, tmp_path):
+    root = tmp_path / "ds"
+    shutil.copytree(three_with_video, root)
+    _corrupt_nan_action(root)
+    (fault,) = [f for f in find_faults(root) if f.kind == "values"]
+    assert fault.message == (
+        "action: 1 frame(s) hold NaN or infinite values, in episode(s) 1 "
+        "(first: episode 1, frame 3)"
+    )
 
 
 def test_gap_names_the_missing_episode(three_with_video, tmp_path):

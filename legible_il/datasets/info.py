@@ -50,6 +50,7 @@ def dataset_summary(
     """
     import pyarrow.parquet as pq
 
+    from legible_il.datasets.finite import refuse_non_finite
     from legible_il.datasets.schema import Source
     from legible_il.eval.episode import score_episode
     from legible_il.eval.motion import motion_stats
@@ -73,6 +74,7 @@ def dataset_summary(
     n = table.num_rows
     ep = np.asarray(table.column("episode_index").to_numpy(), dtype=np.int64)
     cols = {c: _flat(table, c, n) for c in _COLUMNS[1:]}
+    refuse_non_finite(root, cols, ep, "dataset")
     fps = float(info["fps"])
     per_view: dict[str, dict[str, Any]] = {}
     per_source: dict[str, dict[str, int]] = {}

@@ -110,7 +110,7 @@ class Fault:
 
     kind: str
     """Which check failed: info, schema, paths, data-file, episodes-file, episode-index,
-    dataset-index, frame-index, index, row-count, video-missing, video-unreadable,
+    dataset-index, frame-index, index, row-count, values, video-missing, video-unreadable,
     video-frames, video-timestamps, stats, tasks."""
     where: str
     """The file (relative to the dataset) or episode concerned."""
@@ -363,6 +363,7 @@ def _find_faults_once(root: Path) -> list[Fault]:
             if episodes is not None:
                 _check_rows_in_ranges(data, episodes, faults)
             _check_scenes(data, dataset_layout(info["features"]), faults)
+            _check_finite(data, info, faults)
 
     if episodes is not None:
         for key, spec in info["features"].items():
@@ -509,6 +510,21 @@ def _check_rows(
         faults.append(
             Fault("tasks", "data", f"task_index outside 0..{int(n_tasks) - 1} (info.json)")
         )
+
+
+def _check_finite(data: Any, info: dict[str, Any], faults: list[Fault]) -> None:
+    """No NaN or infinity in a float feature: one would train, score and average as NaN."""
+    from legible_il.datasets.finite import non_finite
+
+    names = [
+        name
+        for name, spec in info["features"].items()
+        if str(spec.get("dtype", "")).startswith("float") and name in data.column_names
+    ]
+    episodes = np.asarray(data.column("episode_index").to_numpy(), dtype=np.int64)
+    found = non_finite({name: _columns(data, name) for name in names}, episodes)
+    for name, where in found.items():
+        faults.append(Fault("values", "data", f"{name}: {where}"))
 
 
 def _columns(data: Any, name: str) -> np.ndarray:

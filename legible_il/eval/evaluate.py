@@ -161,6 +161,7 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
 def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
     import pyarrow.parquet as pq
 
+    from legible_il.datasets.finite import refuse_non_finite
     from legible_il.hub.resolve import resolve_dataset
     from legible_il.task.viewpoint import Viewpoint
 
@@ -187,6 +188,7 @@ def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
         ).reshape(len(ep), -1)
         for c in cols[1:]
     }
+    refuse_non_finite(root, arr, ep, "--dataset")
     try:
         fps = float(json.loads((root / "meta" / "info.json").read_text())["fps"])
     except (OSError, ValueError, KeyError, TypeError) as err:

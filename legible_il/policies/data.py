@@ -49,6 +49,7 @@ def load_demonstrations(source: str | Path, keys: tuple[str, ...]) -> Demonstrat
     """Read ``keys`` of the dataset at ``source`` (a local LeRobotDataset folder)."""
     import pyarrow.parquet as pq
 
+    from legible_il.datasets.finite import refuse_non_finite
     from legible_il.datasets.schema import dataset_features
 
     root = Path(source)
@@ -74,6 +75,7 @@ def load_demonstrations(source: str | Path, keys: tuple[str, ...]) -> Demonstrat
         raise UserError(f"--dataset {source} holds no frames")
     columns = {k: _column(table, k) for k in keys}
     episode = np.asarray(table.column("episode_index").to_numpy(), dtype=np.int64)
+    refuse_non_finite(root, columns, episode, "--dataset")
     all_stats = meta.stats or {}
     stats = {k: {s: np.asarray(v) for s, v in all_stats[k].items()} for k in keys if k in all_stats}
     return Demonstrations(
