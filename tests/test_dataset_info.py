@@ -60,7 +60,7 @@ def test_a_folder_that_is_no_dataset(tmp_path):
 def test_a_dataset_holding_nan_is_refused_naming_where(demos_with_nan):
     with pytest.raises(
         UserError,
-        match=r"observation\.state: 1 frame\(s\) hold NaN or infinite values, in episode\(s\) 5 "
-        r"\(first: episode 5, frame 3\)",
+        match=r"is broken: values in .*/data: observation\.state: 1 frame\(s\) hold NaN or "
+        r"infinite values, in episode\(s\) 5 \(first: episode 5, frame 3\)",
     ):
         dataset_info(InfoConfig(dataset=str(demos_with_nan)))

@@ -163,8 +163,9 @@ def test_a_dataset_holding_nan_is_refused_before_training(
     put_nan(root, "action", episode, 2)
     with pytest.raises(
         UserError,
-        match=rf"--dataset {root}: action: 1 frame\(s\) hold NaN or infinite values, in "
-        rf"episode\(s\) {episode} \(first: episode {episode}, frame 2\).*dataset validate",
+        match=rf"--dataset {root} is broken: values in {root}/data: action: 1 frame\(s\) hold "
+        rf"NaN or infinite values, in episode\(s\) {episode} \(first: episode {episode}, "
+        rf"frame 2\); legible-il dataset validate {root} lists every fault",
     ):
         train(TrainConfig(dataset=str(root), output=tmp_path / "bc", steps=5, progress=False))
     assert not (tmp_path / "bc").exists()

@@ -97,6 +97,25 @@ def _corrupt_infinite_state(root: Path) -> str:
     return "data"
 
 
+def _corrupt_truncate_episodes(root: Path) -> str:
+    path = root / "meta" / "episodes" / "chunk-000" / "file-001.parquet"
+    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+    return "meta/episodes/chunk-000/file-001.parquet"
+
+
+def _corrupt_half_stats(root: Path) -> str:
+    path = root / "meta" / "stats.json"
+    path.write_text(path.read_text()[: len(path.read_text()) // 2])
+    return "meta/stats.json"
+
+
+def _corrupt_totals(root: Path) -> str:
+    info = json.loads((root / "meta" / "info.json").read_text())
+    info["total_frames"] += 7
+    (root / "meta" / "info.json").write_text(json.dumps(info))
+    return "data"
+
+
 CORRUPTIONS = [
     (_corrupt_truncate, "data-file"),
     (_corrupt_missing_video, "video-missing"),
@@ -108,6 +127,9 @@ CORRUPTIONS = [
     (_corrupt_scene, "scene"),
     (_corrupt_nan_action, "values"),
     (_corrupt_infinite_state, "values"),
+    (_corrupt_truncate_episodes, "episodes-file"),
+    (_corrupt_half_stats, "stats"),
+    (_corrupt_totals, "row-count"),
 ]
 
 
@@ -149,6 +171,33 @@ def test_each_corruption_is_named_and_exits_non_zero(three_with_video, tmp_path,
     assert not report["ok"] and {"kind": kind, "where": where} in [
         {"kind": f["kind"], "where": f["where"]} for f in report["faults"]
     ]
+
+
+@pytest.mark.parametrize(
+    ("corrupt", "kind"), CORRUPTIONS, ids=[c.__name__[9:] for c, _ in CORRUPTIONS]
+)
+def test_every_command_that_reads_a_dataset_refuses_a_broken_one_in_one_line(
+    three_with_video, tmp_path, corrupt, kind
+):
+    """Caused: truncated parquet files and a half stats.json gave tracebacks in train, info
+    and eval --dataset; a deleted video, wrong totals and broken stats passed silently."""
+    from legible_il.errors import UserError
+    from legible_il.eval.evaluate import EvalConfig, evaluate
+    from legible_il.hub.info import InfoConfig, dataset_info
+    from legible_il.policies.train import TrainConfig, train
+
+    root = tmp_path / "ds"
+    shutil.copytree(three_with_video, root)
+    corrupt(root)
+    said = rf"is broken: .*; legible-il dataset validate {root} lists every fault"
+    out = tmp_path / "out"
+    with pytest.raises(UserError, match=said):
+        train(TrainConfig(dataset=str(root), output=out, steps=5, val_episodes=1, progress=False))
+    with pytest.raises(UserError, match=said):
+        dataset_info(InfoConfig(dataset=str(root)))
+    with pytest.raises(UserError, match=said):
+        evaluate(EvalConfig(dataset=str(root), output=out, episodes=1, progress=False))
+    assert not out.exists()
 
 
 def test_non_finite_values_name_the_feature_and_the_episode(three_with_video, tmp_path):

@@ -1,21 +1,18 @@
 """Non-finite values (NaN, infinity) in a dataset's numeric columns, found before they are used.
 
 A NaN in one frame trains a network to NaN, scores an episode as NaN (which JSON cannot
-hold) and passes unseen through any mean. ``dataset validate`` reports it as a fault; ``train``,
-``eval --dataset`` and ``dataset info`` refuse the dataset with the same words before they
-start. Light: numpy only.
+hold) and passes unseen through any mean. ``dataset validate`` reports it as a fault, and so
+``train``, ``eval --dataset`` and ``dataset info`` refuse the dataset before they start
+(:func:`legible_il.datasets.validate.require_sound`). Light: numpy only.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from pathlib import Path
 
 import numpy as np
 
-from legible_il.errors import UserError
-
-__all__ = ["non_finite", "refuse_non_finite"]
+__all__ = ["non_finite"]
 
 
 def non_finite(columns: Mapping[str, np.ndarray], episode_index: np.ndarray) -> dict[str, str]:
@@ -42,20 +39,3 @@ def non_finite(columns: Mapping[str, np.ndarray], episode_index: np.ndarray) -> 
             f"(first: episode {first_episode}, frame {frame})"
         )
     return found
-
-
-def refuse_non_finite(
-    root: Path, columns: Mapping[str, np.ndarray], episode_index: np.ndarray, option: str
-) -> None:
-    """Raise a UserError naming every column of the dataset at ``root`` (given as ``option``)
-    that holds non-finite values; nothing when all are finite."""
-    found = non_finite(columns, episode_index)
-    if not found:
-        return
-    lines = "; ".join(f"{name}: {where}" for name, where in found.items())
-    raise UserError(
-        f"{option} {root}: {lines}. The dataset's data files (under {root / 'data'}) are "
-        f"broken there: see every fault with legible-il dataset validate {root}, then record "
-        "those episodes again or remove them (lerobot-edit-dataset --operation.type "
-        "delete_episodes)"
-    )

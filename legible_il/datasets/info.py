@@ -50,8 +50,8 @@ def dataset_summary(
     """
     import pyarrow.parquet as pq
 
-    from legible_il.datasets.finite import refuse_non_finite
     from legible_il.datasets.schema import Source
+    from legible_il.datasets.validate import require_sound
     from legible_il.eval.episode import score_episode
     from legible_il.eval.motion import motion_stats
     from legible_il.eval.results import EpisodeScore, summarise
@@ -62,6 +62,7 @@ def dataset_summary(
         raise UserError(f"{root}: does not exist; give a dataset folder or a Hub repo id")
     if not info_path.is_file():
         raise UserError(f"{root}: not a LeRobot dataset (no meta/info.json)")
+    require_sound(root, "dataset")
     info = json.loads(info_path.read_text())
     files = sorted((root / "data").glob("*/*.parquet"))
     try:
@@ -74,7 +75,6 @@ def dataset_summary(
     n = table.num_rows
     ep = np.asarray(table.column("episode_index").to_numpy(), dtype=np.int64)
     cols = {c: _flat(table, c, n) for c in _COLUMNS[1:]}
-    refuse_non_finite(root, cols, ep, "dataset")
     fps = float(info["fps"])
     per_view: dict[str, dict[str, Any]] = {}
     per_source: dict[str, dict[str, int]] = {}

@@ -46,6 +46,7 @@ __all__ = [
     "dataset_layout",
     "find_faults",
     "lerobot_record_state_names",
+    "require_sound",
     "template_faults",
     "validate",
 ]
@@ -306,6 +307,24 @@ def find_faults(root: Path) -> list[Fault]:
     raise UserError(
         f"{root} was replaced {_READ_ATTEMPTS} times while it was being checked: a recorder "
         "is saving into it; check it again once the recording has stopped"
+    )
+
+
+def require_sound(root: Path, option: str) -> None:
+    """Refuse the dataset at ``root`` (given as ``option``, e.g. ``--dataset``) with one line
+    if it has a fault: every command that reads a dataset checks what ``validate`` checks
+    first, so that a broken file is named instead of failing deep inside (a pyarrow
+    traceback) or passing silently (a deleted video, wrong totals, NaN)."""
+    # An older layout is sound, only older: migrating is advice here, not a refusal.
+    faults = [f for f in find_faults(root) if f.kind != "migrate"]
+    if not faults:
+        return
+    first = faults[0]
+    place = root / first.where if (root / first.where).exists() else first.where
+    more = f" (and {len(faults) - 1} more fault(s))" if len(faults) > 1 else ""
+    raise UserError(
+        f"{option} {root} is broken: {first.kind} in {place}: {first.message}{more}; "
+        f"legible-il dataset validate {root} lists every fault"
     )
 
 

@@ -161,13 +161,14 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
 def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
     import pyarrow.parquet as pq
 
-    from legible_il.datasets.finite import refuse_non_finite
+    from legible_il.datasets.validate import require_sound
     from legible_il.hub.resolve import resolve_dataset
     from legible_il.task.viewpoint import Viewpoint
 
     root = resolve_dataset(cfg.dataset or "", progress=cfg.progress)
     if not (root / "meta" / "info.json").is_file():
         raise UserError(f"--dataset {cfg.dataset}: not a LeRobot dataset (no meta/info.json)")
+    require_sound(root, "--dataset")
     cols = [
         "episode_index",
         "observation.ee_pos",
@@ -188,7 +189,6 @@ def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
         ).reshape(len(ep), -1)
         for c in cols[1:]
     }
-    refuse_non_finite(root, arr, ep, "--dataset")
     try:
         fps = float(json.loads((root / "meta" / "info.json").read_text())["fps"])
     except (OSError, ValueError, KeyError, TypeError) as err:

@@ -6,6 +6,7 @@ dataset's parquet files with pyarrow into arrays, and training batches from memo
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -49,8 +50,8 @@ def load_demonstrations(source: str | Path, keys: tuple[str, ...]) -> Demonstrat
     """Read ``keys`` of the dataset at ``source`` (a local LeRobotDataset folder)."""
     import pyarrow.parquet as pq
 
-    from legible_il.datasets.finite import refuse_non_finite
     from legible_il.datasets.schema import dataset_features
+    from legible_il.datasets.validate import require_sound
 
     root = Path(source)
     if not (root / "meta" / "info.json").is_file():
@@ -59,23 +60,27 @@ def load_demonstrations(source: str | Path, keys: tuple[str, ...]) -> Demonstrat
             f"--dataset {source}: {what}; give the folder of a dataset recorded with "
             "legible-il generate or legible-il record"
         )
-    from lerobot.datasets.dataset_metadata import LeRobotDatasetMetadata
-
-    meta = LeRobotDatasetMetadata(f"local/{root.name}", root=root)
-    missing = [k for k in keys if k not in meta.features]
+    try:
+        features = dict(json.loads((root / "meta" / "info.json").read_text())["features"])
+    except (OSError, ValueError, KeyError, TypeError):
+        features = {}  # an unreadable info.json is named by the checks below
+    missing = [k for k in keys if features and k not in features]
     if missing:
         raise UserError(
             f"--dataset {source} lacks the features the policy needs: {', '.join(missing)} "
-            f"(it has {', '.join(sorted(k for k in meta.features if '.' in k))}); record it "
+            f"(it has {', '.join(sorted(k for k in features if '.' in k))}); record it "
             f"with legible-il, whose schema is {', '.join(k for k in dataset_features())}"
         )
+    require_sound(root, "--dataset")  # before LeRobot reads it: a broken file, named
+    from lerobot.datasets.dataset_metadata import LeRobotDatasetMetadata
+
+    meta = LeRobotDatasetMetadata(f"local/{root.name}", root=root)
     files = sorted((root / "data").glob("*/*.parquet"))
     table = pq.read_table(files, columns=[*keys, "episode_index"]) if files else None
     if table is None or table.num_rows == 0:
         raise UserError(f"--dataset {source} holds no frames")
     columns = {k: _column(table, k) for k in keys}
     episode = np.asarray(table.column("episode_index").to_numpy(), dtype=np.int64)
-    refuse_non_finite(root, columns, episode, "--dataset")
     all_stats = meta.stats or {}
     stats = {k: {s: np.asarray(v) for s, v in all_stats[k].items()} for k in keys if k in all_stats}
     return Demonstrations(
