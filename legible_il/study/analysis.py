@@ -84,7 +84,10 @@ def analysed_rows(rows: list[dict[str, Any]], simulated: bool) -> list[dict[str,
     return [
         r
         for r in rows
-        if not r["practice"] and not r["interrupted"] and bool(r["simulated"]) == simulated
+        if not r["practice"]
+        and not r["interrupted"]
+        and not r["too_soon"]
+        and bool(r["simulated"]) == simulated
     ]
 
 
@@ -219,5 +222,6 @@ def analyse(
     out["excluded"] = {
         "practice": sum(1 for r in rows if r["practice"]),
         "interrupted": sum(1 for r in rows if r["interrupted"] and not r["practice"]),
+        "too_soon": sum(1 for r in rows if r["too_soon"] and not r["practice"]),
     }
     return out

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import secrets
 from collections.abc import Awaitable, Callable
 from importlib import resources
@@ -301,11 +300,27 @@ def _results_html(study: Study, progress: dict[str, Any], analysed: dict[str, An
             )
         rows.append("</table>")
     body = "".join(rows) or "<p>No answers yet.</p>"
-    stats = json.dumps(progress)
+    excluded = analysed.get("excluded", {})
+    counts = (
+        ("participants (people)", progress["participants"]),
+        ("simulated participants", progress["simulated_participants"]),
+        ("finished the study", progress["completed"]),
+        ("answers", progress["answers"]),
+        ("interrupted clips (not analysed)", excluded.get("interrupted", 0)),
+        (
+            "answers sooner than the clip could be watched (not analysed)",
+            excluded.get("too_soon", 0),
+        ),
+    )
+    stats = (
+        "<table class='counts'>"
+        + "".join(f"<tr><th>{_html(name)}</th><td>{int(n)}</td></tr>" for name, n in counts)
+        + "</table>"
+    )
     return (
         "<!doctype html><html lang='en'><head><meta charset='utf-8'><title>Results: "
         f"{_html(study.title)}</title><link rel='stylesheet' href='/static/study.css'></head>"
-        f"<body class='results'><main><h1>Results</h1><p>{_html(stats)}</p>{body}"
+        f"<body class='results'><main><h1>Results</h1>{stats}{body}"
         "<p><a href='responses.csv'>Download every answer (CSV)</a> · "
         "<a href='summary.json'>summary.json</a></p><p>The full report with its plot: "
         "<code>legible-il study report STUDY</code>.</p></main></body></html>"

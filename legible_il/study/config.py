@@ -107,6 +107,8 @@ class ReportConfig:
     """The answers database (default: the study folder's SQLite)."""
     bootstrap: int = 2000
     """Bootstrap resamples of the clips for the rank correlation's confidence interval."""
+    completed_only: bool = False
+    """Leave out the participants who did not finish the study (all their answers)."""
 
 
 @dataclass(frozen=True)
@@ -133,6 +135,8 @@ class FitConfig:
     """The answers database (default: the study folder's SQLite)."""
     simulated: bool = False
     """Fit the simulated participants instead of the people (never both together)."""
+    completed_only: bool = False
+    """Leave out the participants who did not finish the study (all their answers)."""
     bootstrap: int = 100
     """Bootstrap resamples of the participants for the uncertainty (0: none); each is a
     refit (a few tenths of a second on a free core)."""

@@ -37,6 +37,7 @@ COLUMNS = [
     "clip",
     "practice",
     "interrupted",
+    "too_soon",
     "condition",
     "source",
     "told",
@@ -51,10 +52,14 @@ COLUMNS = [
     "auto_score",
     "auto_t_pause",
     "auto_guess",
+    "elapsed_s",
     "answered_at",
 ]
 """The columns, in order. ``t_pause`` is empty where the clip ended unpaused; ``guess`` is
-``goal``, ``distractor`` or empty."""
+``goal``, ``distractor`` or empty; ``correct`` and ``score`` are empty for an interrupted
+clip (it was not answered). ``elapsed_s`` is the time from the clip's start to the answer by
+the server's clock; ``too_soon`` marks an answer that came back sooner than its pause (or the
+clip, for "not sure") lasts, which cannot have been watched and is never analysed."""
 
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
@@ -88,6 +93,7 @@ def write_rows(rows: list[dict[str, Any]], output: Path) -> None:
             "completed": pa.bool_(),
             "practice": pa.bool_(),
             "interrupted": pa.bool_(),
+            "too_soon": pa.bool_(),
             "correct": pa.bool_(),
             **{
                 k: pa.float64()
@@ -99,6 +105,7 @@ def write_rows(rows: list[dict[str, Any]], output: Path) -> None:
                     "click_y",
                     "auto_score",
                     "auto_t_pause",
+                    "elapsed_s",
                     "answered_at",
                 )
             },

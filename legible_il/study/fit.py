@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from collections.abc import Sequence
 from typing import Any
 
@@ -133,9 +134,30 @@ def fit_answers(
     return {"observer": best, "log_likelihood": ll, "estimates": estimates}
 
 
+MIN_PARTICIPANTS = 5
+MIN_PAUSED_ANSWERS = 30
+"""Below these the three parameters are not pinned down: 2 people and 9 answers fitted a
+beta of 486 and a reaction time of 1.57 s. 30 paused answers is 10 per parameter."""
+
+
+def fit_warnings(participants: int, answers: int, paused: int) -> list[str]:
+    """What makes a fit under-determined, each said with the counts it rests on."""
+    out = []
+    if participants < MIN_PARTICIPANTS or paused < MIN_PAUSED_ANSWERS:
+        out.append(
+            f"the fit rests on {participants} participant(s), {answers} answer(s) and "
+            f"{paused} paused answer(s), fewer than {MIN_PARTICIPANTS} participants and "
+            f"{MIN_PAUSED_ANSWERS} paused answers (10 per parameter): its beta, threshold "
+            "and reaction time are under-determined; see the bootstrap's spread in "
+            "fit.estimates, and collect more answers before using it"
+        )
+    return out
+
+
 def fit(cfg: FitConfig) -> dict[str, Any]:
     """Fit the study's people (or simulated participants); write ``cfg.output``."""
     from legible_il.eval.observer import ObserverConfig
+    from legible_il.study.analysis import analysed_rows
     from legible_il.study.folder import load_study
     from legible_il.study.model import answers_of, clip_evidence
     from legible_il.study.store import Store
@@ -150,15 +172,13 @@ def fit(cfg: FitConfig) -> dict[str, Any]:
     with Store(study, cfg.database, create=False) as store:
         rows = store.rows()
     who = "simulated participants" if cfg.simulated else "people"
-    mine = [r for r in rows if bool(r["simulated"]) == cfg.simulated]
+    if cfg.completed_only:
+        rows = [r for r in rows if r["completed"]]
+    mine = analysed_rows(rows, cfg.simulated)  # as the report: no interrupted, no too-soon
     index = {c.id: i for i, c in enumerate(study.trials)}
     evidence = [clip_evidence(c) for c in study.trials]
     answers = answers_of(mine, index)
-    participants = [
-        r["participant"]
-        for r in mine
-        if r["clip"] in index and not r["practice"] and not r["interrupted"]
-    ]
+    participants = [r["participant"] for r in mine if r["clip"] in index]
     if not answers:
         other = [r for r in rows if bool(r["simulated"]) != cfg.simulated and not r["practice"]]
         hint = (
@@ -186,6 +206,9 @@ def fit(cfg: FitConfig) -> dict[str, Any]:
         reaction_time=round(best.reaction_time, 6),
     ).validate()
     paused = [a for a in answers if a.t_pause is not None]
+    warnings = fit_warnings(len(set(participants)), len(answers), len(paused))
+    for warning in warnings:
+        print(f"legible-il: warning: {warning}", file=sys.stderr)
     out = {
         "observer": observer.to_dict(),
         "fit": {
@@ -200,6 +223,7 @@ def fit(cfg: FitConfig) -> dict[str, Any]:
             f"uncertainty from {cfg.bootstrap} bootstrap resamples of the participants",
             "log_likelihood": result["log_likelihood"],
             "estimates": result["estimates"],
+            "warnings": warnings,
         },
     }
     cfg.output.write_text(json.dumps(out, indent=2, allow_nan=False) + "\n")

@@ -98,7 +98,14 @@ def write_report(study: Any, results: dict[str, Any], path: Path) -> None:
         "same clips (the parameters of each eval folder). Excluded: "
         f"{results['excluded']['practice']} practice answers, "
         f"{results['excluded']['interrupted']} interrupted clips (the page was reloaded or "
-        "left while a clip played).",
+        f"left while a clip played), {results['excluded']['too_soon']} answers that came back "
+        "sooner than the clip could be watched (by the server's clock)"
+        + (
+            f", and the {results['excluded']['unfinished_participants']} participants who did "
+            "not finish (--completed-only)."
+            if results["excluded"].get("unfinished_participants")
+            else "."
+        ),
         "",
     ]
     if results.get("people"):
@@ -116,8 +123,21 @@ def write_report(study: Any, results: dict[str, Any], path: Path) -> None:
 
 
 def write_plot(results: dict[str, Any], path: Path) -> None:
+    """scores.png: :func:`plot_scores` saved."""
+    import matplotlib.pyplot as plt
+
+    fig = plot_scores(results)
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def plot_scores(results: dict[str, Any]) -> Any:
     """Bars per condition, as the paper's Fig. 3: people (mean ± sem over participants),
-    simulated participants when there are any, and the automatic observer on the same clips."""
+    simulated participants when there are any, and the automatic observer on the same clips.
+
+    A mean of 0 with answers is drawn as a thick line on the axis and labelled "0" (a bar of
+    height 0 is invisible, and looks like no answers); each bar's n is written above its
+    error bar, dark on white; the axis reaches above the highest error bar."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -142,42 +162,43 @@ def write_plot(results: dict[str, Any], path: Path) -> None:
     width = 0.8 / (len(groups) + 1)
     fig, ax = plt.subplots(figsize=(max(5.0, 1.6 * len(keys) + 1.5), 4.2), dpi=110)
     x = np.arange(len(keys))
+    tops: list[float] = [1.0]
+    label_box = {"facecolor": "white", "edgecolor": "none", "pad": 0.5, "alpha": 0.85}
+
+    def bars(offset: float, means: list[float | None], sems: list[float], ns, **style: Any):
+        heights = [m or 0.0 for m in means]
+        drawn = ax.bar(x + offset, heights, width, yerr=sems, capsize=3, **style)
+        colour = drawn.patches[0].get_facecolor() if drawn.patches else "k"
+        for bar, mean, sem, n in zip(drawn, means, sems, ns, strict=True):
+            centre = bar.get_x() + bar.get_width() / 2
+            top = (mean or 0.0) + sem
+            tops.append(top)
+            if mean is not None and mean == 0.0 and (n is None or n > 0):
+                ax.hlines(0.0, bar.get_x(), bar.get_x() + bar.get_width(), colors=[colour], lw=4)
+                ax.text(centre, 0.015, "0", ha="center", va="bottom", fontsize=7)
+                top = 0.05
+            if n is not None:
+                ax.text(
+                    centre, top + 0.02, f"n={n}", ha="center", va="bottom", fontsize=7,
+                    color="0.1", bbox=label_box,
+                )  # fmt: skip
+
     for k, (name, label, style) in enumerate(groups):
         by_key = {c["key"]: c for c in results[name]["conditions"]}
-        means = [by_key[key]["score"]["mean"] or 0.0 if key in by_key else 0.0 for key in keys]
-        sems = [by_key[key]["score"]["sem"] or 0.0 if key in by_key else 0.0 for key in keys]
-        bars = ax.bar(
-            x + (k - len(groups) / 2) * width,
-            means,
-            width,
-            yerr=sems,
-            capsize=3,
-            label=label,
-            **style,
-        )
-        for bar, key in zip(bars, keys, strict=True):
-            n = by_key[key]["n_participants"] if key in by_key else 0
-            ax.text(
-                bar.get_x() + bar.get_width() / 2,
-                0.01,
-                f"n={n}",
-                ha="center",
-                va="bottom",
-                fontsize=7,
-            )
-    auto = [c["automatic_score"]["mean"] or 0.0 for c in conditions]
-    auto_sem = [c["automatic_score"]["sem"] or 0.0 for c in conditions]
-    ax.bar(
-        x + (len(groups) - len(groups) / 2) * width,
-        auto,
-        width,
-        yerr=auto_sem,
-        capsize=3,
+        means = [by_key[key]["score"]["mean"] if key in by_key else None for key in keys]
+        sems = [(by_key[key]["score"]["sem"] or 0.0) if key in by_key else 0.0 for key in keys]
+        ns = [by_key[key]["n_participants"] if key in by_key else 0 for key in keys]
+        bars((k - len(groups) / 2) * width, means, sems, ns, label=label, **style)
+    bars(
+        (len(groups) - len(groups) / 2) * width,
+        [c["automatic_score"]["mean"] for c in conditions],
+        [c["automatic_score"]["sem"] or 0.0 for c in conditions],
+        [None] * len(conditions),
         color="tab:orange",
         label="automatic observer (same clips)",
     )
     ax.set_xticks(x, labels, fontsize=8)
-    ax.set_ylim(0, 1)
+    ax.set_ylim(0, max(tops) + 0.12)  # room for the n labels above the highest error bar
     ax.set_ylabel("legibility score (Eq. 3)")
     only_simulated = [name for name, _, _ in groups] == ["simulated"]
     ax.set_title(
@@ -188,8 +209,7 @@ def write_plot(results: dict[str, Any], path: Path) -> None:
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    return fig
 
 
 def report(cfg: ReportConfig) -> dict[str, Any]:
@@ -203,7 +223,12 @@ def report(cfg: ReportConfig) -> dict[str, Any]:
     study = load_study(cfg.study, check_videos=False)
     with Store(study, cfg.database, create=False) as store:
         rows = store.rows()
+    left_out = 0
+    if cfg.completed_only:
+        left_out = len({r["participant"] for r in rows if not r["completed"]})
+        rows = [r for r in rows if r["completed"]]
     results = analyse(study, rows, bootstrap=cfg.bootstrap)
+    results["excluded"]["unfinished_participants"] = left_out
     results = {"study": study.id, "title": study.title, **results}
     root = Path(cfg.study)
     (root / "results.json").write_text(json.dumps(results, indent=2, allow_nan=False) + "\n")

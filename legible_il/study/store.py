@@ -90,6 +90,8 @@ class Participant(Base):
     order_json: Mapped[str] = mapped_column(Text, default="[]")
     started_position: Mapped[int | None] = mapped_column(Integer, nullable=True)
     """Position of the clip whose video was started and not yet answered."""
+    started_at: Mapped[float | None] = mapped_column(Float, nullable=True)
+    """When that clip's start reached the server, by the server's clock (time.time())."""
     completed_at: Mapped[float | None] = mapped_column(Float, nullable=True)
 
 
@@ -115,6 +117,11 @@ class Answer(Base):
     score: Mapped[float] = mapped_column(Float)
     interrupted: Mapped[bool] = mapped_column(Boolean, default=False)
     """The page was left or reloaded while the clip played: not shown again, not analysed."""
+    elapsed: Mapped[float | None] = mapped_column(Float, nullable=True)
+    """Seconds from the clip's start to its answer, by the server's clock."""
+    too_soon: Mapped[bool | None] = mapped_column(Boolean, nullable=True)
+    """The answer came back sooner than its pause (or, for "not sure", the clip) lasts: it
+    cannot have been watched. Kept and exported, never analysed."""
     answered_at: Mapped[float] = mapped_column(Float)
 
 
@@ -184,6 +191,26 @@ class _Now:
     answered: int
 
 
+def _add_missing_columns(engine: Engine) -> None:
+    """Bring a database made by an earlier legible-il up to the tables here: ``create_all``
+    makes missing tables but never adds a column to one that exists. Every column added
+    since is nullable, so the rows already there keep their values and read as unknown."""
+    have = inspect(engine)
+    for table in Base.metadata.sorted_tables:
+        if not have.has_table(table.name):
+            continue
+        present = {c["name"] for c in have.get_columns(table.name)}
+        for column in table.columns:
+            if column.name in present:
+                continue
+            assert column.nullable, f"{table.name}.{column.name} must be nullable to be added"
+            kind = column.type.compile(dialect=engine.dialect)
+            with engine.begin() as conn:
+                conn.exec_driver_sql(
+                    f'ALTER TABLE "{table.name}" ADD COLUMN "{column.name}" {kind}'
+                )
+
+
 class Store:
     """The answers of one study in one database. ``connect()`` opens it; ``close()`` ends."""
 
@@ -238,6 +265,7 @@ class Store:
         try:
             if self.create:
                 Base.metadata.create_all(engine)
+                _add_missing_columns(engine)
             elif not inspect(engine).has_table(Answer.__tablename__):
                 raise UserError(
                     f"--database {shown} holds no study answers (no {Answer.__tablename__} "
@@ -411,6 +439,7 @@ class Store:
             now = self._now(s, row)
             self._current(now, clip_id)
             row.started_position = now.answered
+            row.started_at = time.time()
             return self._state(row, now)
 
     def _current(self, now: _Now, clip_id: str) -> None:
@@ -446,9 +475,13 @@ class Store:
             clip = self.study.clip(clip_id)
             assert clip is not None
             guess: str | None = None
+            if row.started_position != now.answered:
+                raise StoreError(
+                    409,
+                    f"clip {clip_id!r} was never started: an answer is taken only for a clip "
+                    "whose start the server recorded (press Play first)",
+                )
             if interrupted:
-                if row.started_position != now.answered:
-                    raise StoreError(422, "only a clip that started playing can be interrupted")
                 if t_pause is not None or letter is not None:
                     raise StoreError(422, "an interrupted clip has no pause and no choice")
             elif t_pause is not None:
@@ -467,6 +500,12 @@ class Store:
             elif letter is not None:
                 raise StoreError(422, "a clip that ended without a pause is answered 'not sure'")
             score = eq3_score(t_pause, guess, clip.t_video)
+            answered_at = time.time()
+            elapsed = None if row.started_at is None else answered_at - row.started_at
+            watched = clip.duration if t_pause is None else t_pause  # what it must have lasted
+            too_soon = (
+                not interrupted and elapsed is not None and elapsed + PAUSE_TOLERANCE < watched
+            )
             s.add(
                 Answer(
                     participant_number=row.number,
@@ -481,10 +520,13 @@ class Store:
                     correct=guess == "goal" and t_pause is not None,
                     score=score,
                     interrupted=interrupted,
-                    answered_at=time.time(),
+                    elapsed=elapsed,
+                    too_soon=too_soon,
+                    answered_at=answered_at,
                 )
             )
             row.started_position = None
+            row.started_at = None
             now.answered += 1
             if now.answered >= len(now.order):
                 row.completed_at = time.time()
@@ -525,6 +567,7 @@ class Store:
                     "clip": a.clip_id,
                     "practice": bool(a.practice),
                     "interrupted": bool(a.interrupted),
+                    "too_soon": bool(a.too_soon),
                     "condition": clip.condition if clip else "",
                     "source": clip.source if clip else "",
                     "told": clip.told if clip else "",
@@ -532,13 +575,15 @@ class Store:
                     "t_video": clip.t_video if clip else None,
                     "t_pause": a.t_pause,
                     "guess": a.guess or "",
-                    "correct": bool(a.correct),
-                    "score": a.score,
+                    # An interrupted clip was not answered: no score, not right or wrong.
+                    "correct": None if a.interrupted else bool(a.correct),
+                    "score": None if a.interrupted else a.score,
                     "click_x": a.click_x,
                     "click_y": a.click_y,
                     "auto_score": auto.get("score"),
                     "auto_t_pause": auto.get("t_pause"),
                     "auto_guess": auto.get("guess") or "",
+                    "elapsed_s": a.elapsed,
                     "answered_at": a.answered_at,
                 }
             )

@@ -107,6 +107,10 @@ def test_bad_answers_get_4xx_json_and_change_nothing(app):
     state = http.post(f"{api(server)}/participants", json={}).json()
     pid, clip = state["participant"], state["clip"]
     answers = f"{api(server)}/participants/{pid}/answers"
+    unstarted = http.post(answers, json={"clip": clip["id"], "t_pause": 1.0, "letter": "A"})
+    assert unstarted.status_code == 409 and "never started" in unstarted.json()["error"]
+    started = http.post(f"{api(server)}/participants/{pid}/start", json={"clip": clip["id"]})
+    assert started.status_code == 200 and started.json()["clip"]["started"]
     bad = [
         ({"clip": clip["id"], "t_pause": clip["duration"] + 5, "letter": "A"}, 422),
         ({"clip": clip["id"], "t_pause": "soon", "letter": "A"}, 422),
@@ -138,12 +142,17 @@ def test_results_side(app):
     state = http.post(f"{api(server)}/participants", json={}).json()
     pid = state["participant"]
     while not state["done"]:
-        state = http.post(
+        clip = state["clip"]["id"]
+        http.post(f"{api(server)}/participants/{pid}/start", json={"clip": clip})
+        state = http.post(  # a pause within the server's tolerance of its start
             f"{api(server)}/participants/{pid}/answers",
-            json={"clip": state["clip"]["id"], "t_pause": 0.5, "letter": "B"},
+            json={"clip": clip, "t_pause": 0.05, "letter": "B"},
         ).json()
     page = http.get(f"/r/{server.results_token}/")
     assert page.status_code == 200 and "People" in page.text
+    # The counts as a table, not raw JSON.
+    assert "<tr><th>finished the study</th><td>1</td></tr>" in page.text
+    assert "{&quot;" not in page.text and '{"participants"' not in page.text
     rows = list(
         csv.DictReader(io.StringIO(http.get(f"/r/{server.results_token}/responses.csv").text))
     )

@@ -205,6 +205,10 @@ def test_reload_resumes_and_a_clip_is_never_replayed(study, serve, browser):
     page.reload()
     after = wait_new_clip(page, clip)
     assert after and after != clip
+    phase(page, "ready")  # and it says why this clip was skipped
+    assert "is skipped: a video is shown only once" in (
+        page.locator("#prompt").text_content() or ""
+    )
     rows = server.store.rows()
     assert len(rows) == 3 and rows[-1]["clip"] == clip and rows[-1]["interrupted"]
     # A closed tab loses nothing: a new tab of the same browser profile resumes there.

@@ -97,6 +97,7 @@ def test_fit_recovers_the_simulated_observer(piloted, tmp_path):
         assert lo < hi and se > 0
         assert lo - 2 * se <= est[name]["value"] <= hi + 2 * se
     # The file is the observer config every --observer reads.
+    assert result["fit"]["warnings"] == []  # 10 participants, 80 answers: pinned down
     observer = load_observer(out)
     assert observer.to_dict() == pytest.approx(
         {k: est[k]["value"] for k in ("beta", "threshold", "reaction_time")}, rel=1e-5
@@ -120,6 +121,11 @@ def test_report_numbers_recomputed_from_the_export(piloted, tmp_path):
     export(ExportConfig(study=root, output=tmp_path / "responses.csv"))
     rows = _read_csv(tmp_path / "responses.csv")
     assert len(rows) == 90 and all(r["simulated"] == "True" for r in rows)
+    # The page starts each clip before it plays: by the server's clock no answer came back
+    # sooner than its pause, and each took at least that long.
+    assert all(r["too_soon"] == "False" for r in rows)
+    for r in rows:
+        assert float(r["elapsed_s"]) + 0.1 >= float(r["t_pause"] or r["t_video"])
     assert all(json.loads(r["simulator"])["beta"] == TRUE["beta"] for r in rows)
     trials = [r for r in rows if r["practice"] == "False" and r["interrupted"] == "False"]
     groups = results["simulated"]
@@ -178,3 +184,42 @@ def test_simulate_refuses_a_wrong_url(study_template: Path):
         simulate(
             SimulateConfig(study=study_template, url="http://127.0.0.1:9/s/abc/", participants=1)
         )
+
+
+def test_completed_only_leaves_out_who_did_not_finish(piloted, tmp_path):
+    """Caused: report and fit took in participants who left half-way, with no way out."""
+    import shutil
+
+    from legible_il.study.folder import load_study
+    from legible_il.study.store import Store
+
+    root = tmp_path / "study"
+    shutil.copytree(piloted[0], root)
+    with Store(load_study(root, check_videos=False)) as store:
+        pid = store.create_participant(simulated=True)["participant"]
+        for _ in range(3):  # the practice clip and two trials, then gone
+            clip = store.state(pid)["clip"]["id"]
+            store.start(pid, clip)
+            store.answer(pid, clip, t_pause=0.05, letter="A")
+    everyone = fit(FitConfig(study=root, output=tmp_path / "a.json", simulated=True, bootstrap=0))
+    finished = fit(
+        FitConfig(
+            study=root, output=tmp_path / "b.json", simulated=True, bootstrap=0, completed_only=True
+        )
+    )
+    assert (everyone["fit"]["participants"], everyone["fit"]["answers"]) == (11, 82)
+    assert (finished["fit"]["participants"], finished["fit"]["answers"]) == (10, 80)
+    summary = report(ReportConfig(study=root, bootstrap=0, completed_only=True))
+    assert summary["simulated"]["participants"] == 10
+    results = json.loads((root / "results.json").read_text())
+    assert results["excluded"]["unfinished_participants"] == 1
+    assert "1 participants who did not finish" in (root / "report.md").read_text()
+
+
+def test_an_under_determined_fit_is_said_with_its_counts():
+    from legible_il.study.fit import fit_warnings
+
+    (warning,) = fit_warnings(participants=2, answers=9, paused=9)
+    assert "2 participant(s), 9 answer(s) and 9 paused answer(s)" in warning
+    assert "under-determined" in warning
+    assert fit_warnings(participants=10, answers=80, paused=60) == []

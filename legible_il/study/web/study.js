@@ -17,6 +17,7 @@
   let info = null;
   let state = null;
   let clip = null;
+  let skipped = false; // the clip before was interrupted by a reload: say so once
   let phase = "idle"; // loading, ready, starting, playing, choosing, ended, sending
   let tPause = null;
   let blobUrl = null;
@@ -145,6 +146,7 @@
         letter: null,
         interrupted: true,
       });
+      skipped = true;
       return next();
     }
     show("trial");
@@ -161,9 +163,14 @@
       : `Video ${clip.number} of ${clip.of}`;
     $("progress").textContent = label;
     stage.dataset.clip = clip.id;
-    say(wasPractice && !clip.practice
+    const note = skipped
+      ? "The video you were watching when the page was reloaded (or left) is skipped: " +
+        "a video is shown only once. "
+      : "";
+    skipped = false;
+    say(note + (wasPractice && !clip.practice
       ? "The practice is over: from now on every video counts. Loading…"
-      : "Loading the video…");
+      : "Loading the video…"));
     wasPractice = clip.practice;
     const res = await fetch(base + clip.video, { cache: "force-cache" });
     if (!res.ok) throw new ApiError(res.status, "the video could not be loaded");
@@ -181,8 +188,8 @@
     await ready;
     setPhase("ready");
     $("play").disabled = false;
-    say("Press Play (or the space bar) to start. Pause as soon as you are confident which " +
-      "object the robot is reaching for.");
+    say(note + "Press Play (or the space bar) to start. Pause as soon as you are confident " +
+      "which object the robot is reaching for.");
   }
 
   async function play() {
