@@ -201,6 +201,17 @@ def test_random_view_per_episode_draws_a_view_and_a_scene_for_it(tmp_path: Path)
         assert second != first and panel.random_views
         panel.submit(lambda: panel.set_viewpoint(Viewpoint.side())).result(10)
         assert not panel.random_views and panel.viewpoint == Viewpoint.side()
+        # The objects' labels stand apart in the side view's image (they overlapped there).
+        side = Viewpoint.side()
+
+        def apart() -> float:
+            g, d = (
+                np.asarray(lbl.position)
+                for lbl in (panel.gizmos.goal_label, panel.gizmos.distractor_label)
+            )
+            return float(side.up @ g - side.up @ d)
+
+        assert panel.wait_until(lambda: apart() >= 0.09, 10), apart()
     finally:
         panel.stop()
     import pyarrow.parquet as pq

@@ -46,6 +46,11 @@ def build_scene(
     return SceneMirror(server, model, colors=colors, post=post)
 
 
+LABEL_OFFSET = 0.05
+"""m from an object to its label, up (the goal) or down (the distractor) in the observer's
+image."""
+
+
 class Gizmos:
     """The flange target's and the objects' handles, built in ``server``'s scene."""
 
@@ -68,13 +73,25 @@ class Gizmos:
             handle.on_update(on_object)
             handles.append(handle)
         self.goal, self.distractor = handles
-        server.scene.add_label("/goal_handle/label", "goal", position=(0, 0, 0.04))
-        server.scene.add_label("/distractor_handle/label", "distractor", position=(0, 0, 0.04))
+        self.goal_label = server.scene.add_label(
+            "/goal_handle/label", "goal", position=(0, 0, LABEL_OFFSET)
+        )
+        self.distractor_label = server.scene.add_label(
+            "/distractor_handle/label", "distractor", position=(0, 0, -LABEL_OFFSET)
+        )
 
     def place(self, goal: NDArray[np.float64], distractor: NDArray[np.float64]) -> None:
         """Put the objects' handles on the objects."""
         self.goal.position = goal
         self.distractor.position = distractor
+
+    def face(self, up: NDArray[np.float64]) -> None:
+        """Set the objects' labels apart in the image whose upward direction is ``up``: the
+        goal's above it, the distractor's below. From the side the two objects often stand
+        one behind the other, and labels at the same height covered each other."""
+        offset = LABEL_OFFSET * np.asarray(up, dtype=float)
+        self.goal_label.position = offset
+        self.distractor_label.position = -offset
 
 
 def look_from(client: viser.ClientHandle, vp: Viewpoint, scene: SceneConfig) -> None:

@@ -84,9 +84,10 @@ class Scenes:
     def show_viewpoint(self) -> None:
         """Put every page's viewpoint controls on the panel's viewpoint (after a change, or
         a refused one)."""
-        pages, vp, random = self._pages(), self.viewpoint, self.random_views
+        pages, vp, random, gizmos = self._pages(), self.viewpoint, self.random_views, self._gizmos
 
         def write() -> None:
+            gizmos.face(vp.up)
             for page in pages:
                 page.show_viewpoint(vp, random)
 
@@ -152,9 +153,11 @@ class Scenes:
         sim = self._sim
         sim.set_objects(goal, distractor)
         g, d, gizmos, pages = sim.goal.copy(), sim.distractor.copy(), self._gizmos, self._pages()
+        up = self.viewpoint.up
 
         def write() -> None:
             gizmos.place(g, d)
+            gizmos.face(up)
             for page in pages:
                 page.show_objects(g, d)
 
