@@ -65,3 +65,26 @@ def test_a_saved_episode_leaves_the_pages_and_the_next_scene_is_shown():
     assert page.posterior.data is blank  # not sent again every refresh
     assert len(writes) == 3  # each refresh wrote its pages through the one write
     sim.close()
+
+
+def test_a_save_in_flight_says_how_long_it_has_been_written() -> None:
+    """The panel showed nothing while a save was written (a silent wait of seconds)."""
+    import re
+    import time
+
+    from legible_il.task.viewpoint import Viewpoint
+    from legible_il.teleop.display import episode_text
+    from legible_il.teleop.session import EpisodeSession
+
+    session = EpisodeSession()
+    assert session.writing_for() is None
+    session.started()
+    session.save_begins(reached=True)
+    session.save_issued()
+    time.sleep(0.2)
+    since = session.writing_for()
+    assert since is not None and since >= 0.2
+    text = episode_text(Viewpoint.top(), None, 30, {}, len(session.writing), None, since)
+    assert re.search(r"\*\*saving\*\*: 1 being written, 0\.\d s so far", text), text
+    session.answered()
+    assert session.writing_for() is None

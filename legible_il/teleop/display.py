@@ -181,9 +181,11 @@ def episode_text(
     per_task: dict[str, int],
     writing: int,
     session: tuple[int, int] | None,
+    writing_for: float | None = None,
 ) -> str:
     """The episode's state (``frames`` recorded, None when not recording), the episodes saved
-    per viewpoint, those being written and the session's progress (saved, wanted)."""
+    per viewpoint, those being written (the oldest for ``writing_for`` s) and the session's
+    progress (saved, wanted)."""
     counts = ", ".join(f"{_task_label(task)}: {n}" for task, n in sorted(per_task.items()))
     if frames is not None:
         state = (
@@ -193,7 +195,8 @@ def episode_text(
         state = f"Not recording (observer: {viewpoint})"
     text = f"{state}  \nSaved per viewpoint: {counts or 'none yet'}"
     if writing > 0:
-        text += f" ({writing} being written)"
+        since = f", {writing_for:.1f} s so far" if writing_for is not None else ""
+        text += f" (**saving**: {writing} being written{since})"
     if session is not None:
         text += f"  \nSession: {session[0]} of {session[1]}"
     return text

@@ -69,6 +69,9 @@ from legible_il.teleop.workspace import Workspace, clamp_target
 
 __all__ = ["Panel", "Workspace", "clamp_target"]
 
+STATUS_DURING_SAVE_S = 0.5
+"""How often the status (the save's time so far) is refreshed while a save is written."""
+
 _View = View  # the name the tests know
 _SWITCH_INTERVAL_S = 0.001
 _DISPLAY_START_S = 120.0  # the first render, on a loaded machine
@@ -96,6 +99,8 @@ class Panel:
         self.dt = 1.0 / cfg.fps
         self.task = TaskConfig()
         self.message = ""
+        self._status_at = 0.0
+        """When the status was last worked out (time.monotonic())."""
         """The latest thing the panel told the operator."""
         self.status_text = ""
         """The status every page shows (the real arm, a clamped target, the latest message)."""
@@ -258,6 +263,9 @@ class Panel:
 
     def _tick(self) -> None:
         self.step()
+        # While a save is written the status says how long it has taken, twice a second.
+        if self.session.saving and time.monotonic() - self._status_at >= STATUS_DURING_SAVE_S:
+            self._refresh_status()
 
     def _snapshot(self) -> None:
         self.step.snapshot()
@@ -423,7 +431,9 @@ class Panel:
             recorder.episodes_per_task,
             len(self.session.writing),
             None if cfg.episodes is None else (self.saves_issued, cfg.episodes),
+            self.session.writing_for(),
         )
+        self._status_at = time.monotonic()
         dead, pages, episode = recorder.failure is not None, self.pages(), self.episode_text
         self.ui.post(lambda: show_status(pages, status_text, episode, dead))
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import enum
 import threading
+import time
 from collections import deque
 from collections.abc import Callable
 from typing import Protocol
@@ -48,6 +49,8 @@ class EpisodeSession:
         """Episodes handed to the recorder in this session."""
         self.writing: deque[str] = deque()
         """The outcome of each save not yet answered, oldest first."""
+        self._handed: deque[float] = deque()
+        """When each of those was handed over (time.monotonic())."""
         self._finished = threading.Event()
 
     @property
@@ -58,6 +61,10 @@ class EpisodeSession:
     def saving(self) -> bool:
         """Whether an episode handed to the recorder is still being written."""
         return bool(self.writing)
+
+    def writing_for(self) -> float | None:
+        """Seconds since the oldest save still being written was handed over (None: none)."""
+        return time.monotonic() - self._handed[0] if self._handed else None
 
     @property
     def finished(self) -> bool:
@@ -106,11 +113,13 @@ class EpisodeSession:
             raise RuntimeError(f"no episode to save ({self.phase.value})")
         outcome = "reached the goal" if reached else "did not reach the goal, recorded as a failure"
         self.writing.append(outcome)
+        self._handed.append(time.monotonic())
         return outcome
 
     def save_failed(self, still_recording: bool) -> None:
         """The recorder refused the save handed over (it raised)."""
         self.writing.pop()
+        self._handed.pop()
         if self.phase is Phase.RECORDING and not still_recording:
             self.phase = Phase.IDLE
 
@@ -138,6 +147,8 @@ class EpisodeSession:
 
     def answered(self) -> str:
         """A save was answered (saved or not); the outcome it was handed over with."""
+        if self._handed:
+            self._handed.popleft()
         return self.writing.popleft() if self.writing else ""
 
     def died(self, failure: str) -> None:
@@ -145,6 +156,7 @@ class EpisodeSession:
         self.phase = Phase.DEAD
         self.failure = failure
         self.writing.clear()
+        self._handed.clear()
         self._finished.set()
 
 
