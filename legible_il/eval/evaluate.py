@@ -63,6 +63,10 @@ class EvalConfig:
     """Episodes per query viewpoint (for a dataset: at most this many per viewpoint)."""
     cross_view: bool = False
     """Also score every motion from every other viewpoint (the paper's Mix ablation)."""
+    adaptation: bool = True
+    """With --cross-view: also roll each scene out told every other viewpoint, and report
+    how far apart the paths told different viewpoints are on the same scenes (eval.json
+    `adaptation`; 0 for a source that ignores the viewpoint)."""
     video: bool = False
     """Write an mp4 per condition of its first episode, from the observer's camera."""
     seed: int = 2024
@@ -298,6 +302,33 @@ def _reference_episodes(folder: Path) -> list[tuple[str, str, bool, float]]:
     ]
 
 
+def _adaptation(
+    told: dict[Any, tuple[list[Any], list[np.ndarray]]], roll: Any, progress: bool
+) -> list[dict[str, Any]]:
+    """Each pair of viewpoints: every scene of either, rolled out told the other too, and
+    the paths told each compared (:mod:`legible_il.eval.adaptation`)."""
+    from dataclasses import replace
+
+    from tqdm import tqdm
+
+    from legible_il.eval.adaptation import adaptation
+
+    views = list(told)
+    out = []
+    pairs = [(a, b) for i, a in enumerate(views) for b in views[i + 1 :]]
+    for first, second in tqdm(pairs, desc="adaptation", unit="pair", disable=not progress):
+        matched: list[tuple[np.ndarray, np.ndarray]] = []
+        for query, other in ((first, second), (second, first)):
+            scenes, paths = told[query]
+            again = [p for p, _ in roll([replace(s, viewpoint=other) for s in scenes])]
+            matched += [
+                (mine, theirs) if query == first else (theirs, mine)
+                for mine, theirs in zip(paths, again, strict=True)
+            ]
+        out.append(adaptation(matched, first, second))
+    return out
+
+
 def _conditions(scores: list[EpisodeScore], views: list[Any], cross: bool) -> list[dict]:
     conditions = []
     for q in views:
@@ -431,9 +462,12 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     grid = cfg.viewpoint_grid is not None
     reference = _read_reference(cfg, views) if cfg.reference is not None else None
     reference_runs: list[Run] = []
+    told: dict[Any, tuple[list[Any], list[np.ndarray]]] = {}
+    """Per query viewpoint, its scenes and the flange paths told it."""
     t0 = time.perf_counter()
     scores: list[EpisodeScore] = []
     policy = None
+    roller: Any = None  # rolls scenes out with the source (none for a dataset)
     if cfg.dataset:
         episodes = _dataset_episodes(cfg, views)
         if not episodes:
@@ -454,20 +488,21 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         # On a grid a policy or the control is compared with the demonstrator on the very
         # same scenes.
         inline_reference = bool(policy or cfg.baseline) and grid and cfg.reference is None
+
+        def roll(scenes: list[Any]) -> list[tuple[np.ndarray, np.ndarray]]:
+            if policy is not None:
+                return rollout_policy(
+                    policy, scenes, name=str(cfg.policy), batch=cfg.batch,
+                    max_seconds=cfg.max_seconds,
+                )  # fmt: skip
+            return rollout_demonstrator(scenes, baseline=cfg.baseline)
+
+        roller = roll
         bar = tqdm(views, desc="rollouts", unit="viewpoint", disable=not cfg.progress)
         for query in bar:
             scenes = _scenes(cfg, query, views, cfg.episodes)
-            paths = (
-                rollout_policy(
-                    policy,
-                    scenes,
-                    name=str(cfg.policy),
-                    batch=cfg.batch,
-                    max_seconds=cfg.max_seconds,
-                )
-                if policy is not None
-                else rollout_demonstrator(scenes, baseline=cfg.baseline)
-            )
+            paths = roll(scenes)
+            told[query] = (scenes, [p for p, _ in paths])
             runs += [
                 Run(query, p, q, s.goal, s.distractor, dt=dt, origin=f"scene seed {s.seed}")
                 for (p, q), s in zip(paths, scenes, strict=True)
@@ -512,6 +547,8 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         "conditions": conditions,
     }
     result["cues"] = _cues(runs, scores, views, observer)
+    if cfg.cross_view and cfg.adaptation and roller is not None and not grid and len(told) >= 2:
+        result["adaptation"] = _adaptation(told, roller, cfg.progress)
     training = None
     if grid:
         from legible_il.eval.viewmap import (

@@ -145,6 +145,29 @@ def write_report(result: dict[str, Any], path: Path) -> None:
                 f"{_num(d['pace_fair_drop'], '.0%')}{note} | "
                 f"{d['matched']:.3f} | {d['mismatched']:.3f} | {_num(d['drop'], '.0%')}{note} |"
             )
+    if result.get("adaptation"):
+        lines += [
+            "",
+            "## Adaptation: how much the motion depends on the viewpoint told",
+            "",
+            "On the same scenes (each view's, rolled out told the other view too), the mean "
+            "distance between the flange paths told each viewpoint, compared at the same "
+            "fractions of their length (pace does not count): in 3D and in each viewpoint's "
+            "image plane, mean ± sem over scenes. A source that ignores the viewpoint scores 0.",
+            "",
+            "| told | scenes | 3D distance (cm) | image distance (cm) |",
+            "| --- | --- | --- | --- |",
+        ]
+        for a in result["adaptation"]:
+            d3 = a["path_distance_m"]
+            image = ", ".join(
+                f"{view} {100 * st['mean']:.2f} ± {100 * st['sem']:.2f}"
+                for view, st in a["image_distance_m"].items()
+            )
+            lines.append(
+                f"| {' vs '.join(a['told'])} | {a['scenes']} | "
+                f"{100 * d3['mean']:.2f} ± {100 * d3['sem']:.2f} | {image} |"
+            )
     if "grid" in result:
         lines += _grid_lines(result)
     if result.get("observer_sets"):
