@@ -92,11 +92,9 @@ def test_actuation_comes_from_the_policy_class_and_a_disagreeing_config_is_refus
     for kind, (module, name) in POLICY_CLASSES.items():  # the light table agrees with the class
         cls = getattr(importlib.import_module(module), name)
         assert cls.actuation == POLICY_ACTUATION[kind]
-    # A SAC policy (torques in N m) is refused on the real arm: it takes joint positions.
+    # A SAC policy whose config.json claims position actuation is refused: N m are no radians
+    # (a true torque policy is simulated and its joint path streamed: test_replay.py).
     fakes = Fakes()
-    with pytest.raises(UserError, match="servo mode"):
-        run_rollout(real(sac, yes=True), make_api=fakes)
-    # ...and so is one whose config.json claims position actuation: N m are no radians.
     relabelled = saved(tmp_path, "sac_says_position", "legible_sac", actuation="position")
     with pytest.raises(UserError, match=r"'actuation' field says 'position'.*joint torques"):
         run_rollout(real(relabelled, yes=True), make_api=fakes)

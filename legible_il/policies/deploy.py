@@ -95,12 +95,7 @@ def validate(cfg: RolloutConfig) -> None:
                 "--robot xarm6 needs --goal X Y Z and --distractor X Y Z: where the physical "
                 "objects stand, in metres from the arm's base"
             )
-    actuation = policy_actuation(cfg.policy)
-    if actuation != "position" and cfg.robot == "xarm6":
-        raise UserError(
-            f"{cfg.policy}: a {actuation}-action policy cannot run on the real xArm6, which "
-            "legible-il drives in servo mode (joint position targets); run it with --robot sim"
-        )
+    policy_actuation(cfg.policy)  # a config that disagrees with its class is refused
 
 
 def confirm(
@@ -146,6 +141,8 @@ def run_rollout(
     if cfg.robot == "xarm6":
         confirm(cfg, ask, interactive, source=hub_source(cfg.policy))
 
+    import math
+
     import numpy as np
 
     from legible_il.datasets.schema import EpisodeInfo, Source, as_point
@@ -159,6 +156,9 @@ def run_rollout(
     except Exception as err:  # a broken or mismatched checkpoint: one line, before any motion
         first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
         raise UserError(f"--policy {cfg.policy}: cannot load it ({first})") from None
+    # The real arm takes joint positions: a torque policy's motion is simulated first and
+    # its joint path streamed, at a pace within --max-joint-speed (policies/replay.py).
+    streamed = cfg.robot == "xarm6" and policy_actuation(cfg.policy) == "torque"
     robot = _make_robot(cfg, make_api)
     recorder = None
     if cfg.dataset is not None:
@@ -193,13 +193,34 @@ def run_rollout(
             if recorder is not None:
                 recorder.start_episode(info)
                 on_step = recorder.add_frame
+            run: dict[str, Any]
             try:
-                result = rollout(policy, robot, scene, cfg.max_seconds, on_step=on_step)
+                if streamed:
+                    from legible_il.policies.replay import stream_policy
+
+                    done = stream_policy(
+                        policy, robot, scene, math.radians(cfg.max_joint_speed),
+                        cfg.max_seconds, seed=cfg.seed, on_step=on_step,
+                    )  # fmt: skip
+                    run = {
+                        "success": done.success,
+                        "steps_to_goal": done.steps_to_goal,
+                        "streamed": {
+                            "reached_in_simulation": done.sim_success,
+                            "simulated_s": round(done.simulated_s, 3),
+                            "streamed_s": round(done.streamed_s, 3),
+                            "slowdown": round(done.slowdown, 3),
+                            "limited_periods": done.limited,
+                        },
+                    }
+                else:
+                    result = rollout(policy, robot, scene, cfg.max_seconds, on_step=on_step)
+                    run = {"success": result.success, "steps_to_goal": result.steps_to_goal}
             except stopped as err:
                 raise UserError(f"{err}; the run was abandoned (nothing more was sent)") from None
             if recorder is not None:
-                recorder.save_episode(success=result.success)
-            runs.append({"success": result.success, "steps_to_goal": result.steps_to_goal})
+                recorder.save_episode(success=run["success"])
+            runs.append(run)
     finally:
         if robot.is_connected:
             robot.disconnect()

@@ -130,6 +130,7 @@ _CALLS: dict[str, Callable[..., Any]] = {
     "commanded": lambda arm: arm.commanded,
     "streamed": lambda arm: arm.streamed,
     "safety_note": lambda arm: arm.safety_note,
+    "limited_periods": lambda arm: arm.limited_periods,
     "enable_motion": ArmStream.enable_motion,
     "disable_motion": ArmStream.disable_motion,
     "clear_fault": ArmStream.clear_fault,
@@ -331,6 +332,10 @@ class ArmProcess:
     @property
     def safety_note(self) -> str | None:
         return self._state("safety_note")
+
+    @property
+    def limited_periods(self) -> int:
+        return int(self._state("limited_periods"))
 
     @property
     def joint_limits(self) -> NDArray[np.float64]:

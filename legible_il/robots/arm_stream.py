@@ -114,6 +114,8 @@ class ArmStream:
         self._sent = np.zeros(6)
         self.safety_note: str | None = None
         """Why the latest streamed target differed from the wanted one, if it did."""
+        self.limited_periods = 0
+        """Stream periods whose target the safety layer changed (clamped, slowed, cut short)."""
         self.periods: deque[float] = deque(maxlen=100_000)
         """Measured stream periods, s (for jitter figures)."""
         self.priority_note: str | None = None
@@ -490,6 +492,8 @@ class ArmStream:
             q, note = self.safety.limit(wanted, self._sent, period)
             self._sent = q
         self.safety_note = note
+        if note is not None:
+            self.limited_periods += 1
         code = api.set_servo_angle_j([float(v) for v in q], is_radian=True)
         if code != 0:
             self._trip(self._fault_from_code(code, "set_servo_angle_j"))

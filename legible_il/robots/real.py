@@ -253,6 +253,12 @@ class XArm6Real(Robot):
         return None if self.stream is None else self.stream.safety_note
 
     @property
+    def limited_periods(self) -> int:
+        """Stream periods so far whose target the safety layer changed (0: every command
+        went out as it was asked)."""
+        return 0 if self.stream is None else self.stream.limited_periods
+
+    @property
     def priority_note(self) -> str | None:
         """Why the stream runs at normal priority, if it was asked for real-time and refused."""
         return None if self.stream is None else self.stream.priority_note
