@@ -35,7 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL, clip_of
 
-__all__ = ["DEFAULT_PACE", "Pace", "minimum_jerk", "retime"]
+__all__ = ["DEFAULT_PACE", "Pace", "minimum_jerk", "retime", "retime_with"]
 
 
 @dataclass(frozen=True)
@@ -80,23 +80,52 @@ def retime(
     Raises:
         ValueError: for a path of fewer than 2 samples or a non-positive ``dt``.
     """
+    return retime_with(path, None, goal, dt, pace, radius=radius, hold=hold)[0]
+
+
+def retime_with(
+    path: ArrayLike,
+    carried: ArrayLike | None,
+    goal: ArrayLike,
+    dt: float,
+    pace: Pace = DEFAULT_PACE,
+    *,
+    radius: float = ARRIVAL_RADIUS,
+    hold: float = HOLD_AFTER_ARRIVAL,
+) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
+    """:func:`retime`, and ``carried`` (T, K) values recorded with the path (the joint
+    angles, for rendering the re-timed clip) moved along with it: interpolated at the same
+    points of the path. Past arrival, where the re-timed path runs on to the goal's reach
+    point, they are the last recorded values (where the arm ended up)."""
     p = np.asarray(path, dtype=np.float64)
     g = np.asarray(goal, dtype=np.float64)
+    c = None if carried is None else np.asarray(carried, dtype=np.float64).reshape(len(p), -1)
     arrival = clip_of(p, g, dt, radius=radius, hold=hold).arrival  # validates the path
     # An arriving reach is timed as one movement to the goal itself, like the demonstrator's
     # plan, and then cut like any clip; what it did after arrival is not watched.
     moving = p if arrival is None else np.concatenate([p[: arrival + 1], g[None]])
+    along = c if c is None or arrival is None else np.concatenate([c[: arrival + 1], c[-1:]])
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(moving, axis=0), axis=1))])
     length = float(arc[-1])
     if len(moving) < 2 or length <= 1e-9:  # it never moved: the start, held
         n = max(2, round(pace.min_duration / pace.dt) + 1)
-        return np.repeat(moving[:1], n, axis=0)
+        return (
+            np.repeat(moving[:1], n, axis=0),
+            None if along is None else np.repeat(along[:1], n, axis=0),
+        )
     n = max(2, round(pace.duration(length) / pace.dt) + 1)
     s = length * minimum_jerk(n)
     # The arc length is non-decreasing; repeated values (the arm still) interpolate to the
     # first of them, which is where the arm stood.
     keep = np.concatenate([[True], np.diff(arc) > 0])
-    out = np.stack([np.interp(s, arc[keep], moving[keep, d]) for d in range(3)], axis=1)
+
+    def at(values: NDArray[np.float64]) -> NDArray[np.float64]:
+        cols = values[keep]
+        return np.stack([np.interp(s, arc[keep], cols[:, d]) for d in range(cols.shape[1])], 1)
+
+    out, out_carried = at(moving), None if along is None else at(along)
     if arrival is not None:
-        out = clip_of(out, g, pace.dt, radius=radius, hold=hold).take(out)
-    return out
+        cut = clip_of(out, g, pace.dt, radius=radius, hold=hold)
+        out = cut.take(out)
+        out_carried = None if out_carried is None else cut.take(out_carried)
+    return out, out_carried

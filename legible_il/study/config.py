@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 import tyro
 
@@ -34,6 +34,11 @@ class CreateConfig:
     """Clips per condition (source, told viewpoint, watched viewpoint)."""
     practice: int = 1
     """Practice clips shown first (not scored), from episodes not used as trials."""
+    pace: Literal["shared", "recorded"] = "shared"
+    """shared: every clip re-timed along its own path to one pace, the scripted
+    demonstrator's (what the pace-fair score watches), so that people judge the way the arm
+    went and not how fast it went (an RL policy's 0.4 s reach is then as long as a
+    demonstration's); recorded: each clip as its source moved."""
     seed: int = 0
     """Seed of the clip choice and of the on-screen object letters."""
     width: int = 640

@@ -280,6 +280,7 @@ def _render_all(
 
     from legible_il.eval.clip import clip_of
     from legible_il.eval.episode import GUESS_NAMES, score_episode
+    from legible_il.eval.pace import DEFAULT_PACE, retime_with
     from legible_il.robots.simulation import Simulation, SimulationConfig
     from legible_il.study.clips import object_boxes, render_clip, study_scene
     from legible_il.task.viewpoint import Viewpoint, ViewpointError
@@ -298,14 +299,17 @@ def _render_all(
             except ViewpointError as err:
                 raise UserError(f"{s.folder / 'runs.jsonl'} line {ri + 1}: {err}") from None
             dt = float(run["dt"])
-            clip = clip_of(run["ee_path"], run["goal"], dt)
-            r = score_episode(run["ee_path"], run["goal"], run["distractor"], view, dt, s.observer)
+            ee_path, qpos = np.asarray(run["ee_path"]), np.asarray(run["qpos"])
+            if cfg.pace == "shared":  # the path as it moves at the one reference pace
+                ee_path, moved = retime_with(ee_path, qpos, run["goal"], dt)
+                assert moved is not None
+                qpos, dt = moved, DEFAULT_PACE.dt
+            clip = clip_of(ee_path, run["goal"], dt)
+            r = score_episode(ee_path, run["goal"], run["distractor"], view, dt, s.observer)
             clip_id = f"{int(rng.integers(2**48)):012x}"
             file = f"clips/{clip_id}.mp4"
             sim.set_objects(run["goal"], run["distractor"])
-            frames = render_clip(
-                sim, clip.take(run["qpos"]), view, dt, out / file, cfg.width, cfg.height
-            )
+            frames = render_clip(sim, clip.take(qpos), view, dt, out / file, cfg.width, cfg.height)
             assert frames == clip.n_samples
             first = ["goal", "distractor"][int(rng.integers(2))]
             letters = {"A": first, "B": "distractor" if first == "goal" else "goal"}
@@ -339,7 +343,8 @@ def _render_all(
                         cfg.width,
                         cfg.height,
                     ),
-                    "path": np.round(clip.take(run["ee_path"]), 6).tolist(),
+                    "pace": cfg.pace,
+                    "path": np.round(clip.take(ee_path), 6).tolist(),
                     "automatic": {
                         "score": r.observer_score,
                         "pace_fair_score": r.pace_fair_score,

@@ -32,6 +32,7 @@ def eval_demo(tmp_path_factory: pytest.TempPathFactory) -> Path:
             demonstrator=True,
             episodes=3,
             cross_view=True,
+            adaptation=False,
             scenes="between",
             progress=False,
         )
@@ -41,13 +42,23 @@ def eval_demo(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture(scope="session")
 def study_template(eval_demo: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A study of 4 conditions x 2 clips and 1 practice clip, 160x120 videos."""
+    """A study of 4 conditions x 2 clips and 1 practice clip, 160x120 videos, each clip at
+    its recorded pace (the tests compare them with eval's own clips; the shared pace, the
+    default, has a test of its own)."""
     from legible_il.study.config import CreateConfig
     from legible_il.study.create import create_study
 
     out = tmp_path_factory.mktemp("studies") / "study"
     summary = create_study(
-        CreateConfig(eval=(eval_demo,), output=out, width=160, height=120, seed=3, progress=False)
+        CreateConfig(
+            eval=(eval_demo,),
+            output=out,
+            width=160,
+            height=120,
+            seed=3,
+            pace="recorded",
+            progress=False,
+        )
     )
     # What create printed, for the tests of its summary (beside the folder, not in it).
     (out.parent / "summary.json").write_text(json.dumps(summary))

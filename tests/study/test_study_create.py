@@ -58,6 +58,26 @@ def test_clips_are_the_eval_clips_and_the_automatic_observer_answers_them(study,
     assert all((c.run, c.watched) not in trial_views for c in study.practice)
 
 
+def test_at_the_shared_pace_each_clip_is_the_one_the_pace_fair_score_watches(eval_demo, tmp_path):
+    """The default: every clip re-timed along its own path to the demonstrator's pace, so a
+    source that rushes is shown (and scored by people) at the pace everyone is shown."""
+    from legible_il.eval.pace import DEFAULT_PACE, retime
+
+    out = tmp_path / "shared"
+    create_study(CreateConfig(eval=(eval_demo,), output=out, width=96, height=64, progress=False))
+    shared = load_study(out)
+    runs = read_runs(eval_demo / "runs.jsonl")
+    for clip in shared.clips:
+        run = runs[clip.run]
+        path = retime(run["ee_path"], run["goal"], run["dt"])
+        assert clip.dt == pytest.approx(DEFAULT_PACE.dt) and clip.frames == len(path)
+        assert np.allclose(clip.path, path, atol=1e-6)
+        assert len(decoded(shared.video(clip))) == clip.frames
+        # What people are shown is what the pace-fair score's observer watched.
+        scored = run["scores"][clip.watched]
+        assert clip.automatic["score"] == pytest.approx(scored["pace_fair_score"], abs=1e-6)
+
+
 def test_frames_are_plain_renders_and_the_objects_look_alike(study, eval_demo):
     runs = read_runs(eval_demo / "runs.jsonl")
     sim = Simulation.build(SimulationConfig(scene=study_scene()))
