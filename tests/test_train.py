@@ -154,7 +154,7 @@ def test_a_dataset_holding_nan_is_refused_before_training(
     in a training frame, advice to lower the learning rate."""
     import shutil
 
-    from conftest import put_nan
+    from corrupt import put_nan
 
     held = trained_policy[1]["val_episodes"]  # the same seed holds out the same episodes
     episode = held[0] if held_out else next(e for e in range(60) if e not in held)

@@ -211,6 +211,7 @@ def run_rollout(
                             "streamed_s": round(done.streamed_s, 3),
                             "slowdown": round(done.slowdown, 3),
                             "limited_periods": done.limited,
+                            "limited_after_a_late_period": done.limited_late,
                         },
                     }
                 else:

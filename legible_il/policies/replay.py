@@ -43,6 +43,9 @@ class Streamed:
     """streamed_s over simulated_s: 1 when the simulated pace is within the arm's limit."""
     limited: int
     """Stream periods whose target the safety layer changed while the path was streamed."""
+    limited_late: int
+    """Those of them that followed a late stream period (a loaded host held the stream up:
+    the step it would have taken was capped to one period's); the rest were asked for."""
     sim_success: bool
     """The policy reached the goal in the simulation."""
 
@@ -109,6 +112,7 @@ def stream_policy(
     robot.reset()
     robot.set_scene(scene.goal, scene.distractor)
     before = int(getattr(robot, "limited_periods", 0))
+    before_late = int(getattr(robot, "late_limited_periods", 0))
     radius = TaskConfig().success_radius
     reached: int | None = None
     obs = robot.get_observation()
@@ -122,6 +126,7 @@ def stream_policy(
         if reached is None and success(ee, scene.goal, radius):
             reached = step + 1
     limited = int(getattr(robot, "limited_periods", 0)) - before
+    limited_late = int(getattr(robot, "late_limited_periods", 0)) - before_late
     return Streamed(
         success=reached is not None,
         steps_to_goal=reached,
@@ -129,6 +134,7 @@ def stream_policy(
         streamed_s=(len(targets) - 1) * dt,
         slowdown=slowdown,
         limited=limited,
+        limited_late=limited_late,
         sim_success=sim_success,
     )
 

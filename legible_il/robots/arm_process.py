@@ -131,6 +131,7 @@ _CALLS: dict[str, Callable[..., Any]] = {
     "streamed": lambda arm: arm.streamed,
     "safety_note": lambda arm: arm.safety_note,
     "limited_periods": lambda arm: arm.limited_periods,
+    "late_limited_periods": lambda arm: arm.late_limited_periods,
     "enable_motion": ArmStream.enable_motion,
     "disable_motion": ArmStream.disable_motion,
     "clear_fault": ArmStream.clear_fault,
@@ -336,6 +337,10 @@ class ArmProcess:
     @property
     def limited_periods(self) -> int:
         return int(self._state("limited_periods"))
+
+    @property
+    def late_limited_periods(self) -> int:
+        return int(self._state("late_limited_periods"))
 
     @property
     def joint_limits(self) -> NDArray[np.float64]:

@@ -53,6 +53,9 @@ __all__ = [
     "StreamSettings",
 ]
 
+LATE_PERIOD = 1.05
+"""A stream period this many times its nominal length or longer counts as late."""
+
 # SDK device types whose joints follow this model (XCONF.Robot.Type); XARM6_X8 has joint 3
 # mirrored (its range is (-0.19, 3.93) rad), so a target of this model would go the other way.
 _MATCHING_TYPES = (1, 6, 61305)
@@ -116,6 +119,12 @@ class ArmStream:
         """Why the latest streamed target differed from the wanted one, if it did."""
         self.limited_periods = 0
         """Stream periods whose target the safety layer changed (clamped, slowed, cut short)."""
+        self.late_limited_periods = 0
+        """Those of them that came after the stream itself ran late, or while it caught up on
+        one: the target had moved on by more than one period's worth, and the step is capped
+        at one period's (safe)."""
+        self._elapsed = 0.0
+        self._behind = False
         self.periods: deque[float] = deque(maxlen=100_000)
         """Measured stream periods, s (for jitter figures)."""
         self.priority_note: str | None = None
@@ -421,6 +430,7 @@ class ArmStream:
             now = time.perf_counter()
             if last is not None:
                 self.periods.append(now - last)
+                self._elapsed = now - last
             last = now
             try:
                 self._cycle(now, period)
@@ -494,6 +504,13 @@ class ArmStream:
         self.safety_note = note
         if note is not None:
             self.limited_periods += 1
+            # Late, or still catching up on a late one: the step it was asked for is more
+            # than one period's worth because the stream, not the caller, fell behind.
+            self._behind = self._behind or self._elapsed > LATE_PERIOD * period
+            if self._behind:
+                self.late_limited_periods += 1
+        else:
+            self._behind = False
         code = api.set_servo_angle_j([float(v) for v in q], is_radian=True)
         if code != 0:
             self._trip(self._fault_from_code(code, "set_servo_angle_j"))

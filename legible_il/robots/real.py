@@ -259,6 +259,12 @@ class XArm6Real(Robot):
         return 0 if self.stream is None else self.stream.limited_periods
 
     @property
+    def late_limited_periods(self) -> int:
+        """Those of :attr:`limited_periods` that followed a late stream period (the host
+        held the stream thread up): the target had moved on, and the step was capped."""
+        return 0 if self.stream is None else self.stream.late_limited_periods
+
+    @property
     def priority_note(self) -> str | None:
         """Why the stream runs at normal priority, if it was asked for real-time and refused."""
         return None if self.stream is None else self.stream.priority_note
