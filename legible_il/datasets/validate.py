@@ -120,16 +120,29 @@ class Fault:
 
 def _read_parquet(root: Path, pattern: str, kind: str, faults: list[Fault]) -> Any:
     """All the files matching ``pattern`` as one table; a fault for each unreadable file."""
+    from concurrent.futures import ThreadPoolExecutor
+
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    tables = []
-    for path in sorted(root.glob(pattern)):
-        rel = str(path.relative_to(root))
+    def read(path: Path) -> Any:
         try:
-            tables.append(pq.read_table(path))
+            return pq.read_table(path)
         except (pa.ArrowInvalid, OSError) as err:
-            faults.append(Fault(kind, rel, f"unreadable, truncated or corrupt ({err})"))
+            return err
+
+    paths = sorted(root.glob(pattern))
+    # pyarrow reads without the interpreter lock: a few files at once take a third of the
+    # time of one after the other (every train, eval --dataset and info runs this first).
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        read_back = list(pool.map(read, paths))
+    tables = []
+    for path, table in zip(paths, read_back, strict=True):
+        if isinstance(table, BaseException):
+            rel = str(path.relative_to(root))
+            faults.append(Fault(kind, rel, f"unreadable, truncated or corrupt ({table})"))
+        else:
+            tables.append(table)
     if not tables:
         return None
     try:
