@@ -270,6 +270,35 @@ def test_a_disk_filling_up_under_the_video_encoder_is_told_as_a_full_disk(small_
     assert LeRobotDataset("local/demos", root=root).num_episodes == 2
 
 
+def test_an_encoder_slower_than_the_recording_drops_no_frame(tmp_path, monkeypatch):
+    """Caused: the encoder thread starved (CI load) while the episode's frames were fed. With
+    LeRobot's default queue (30 frames, 0.1 s to wait) a frame was dropped, and the video
+    was a frame short of its rows (121 frames for 122), a dataset validate refuses."""
+    import time
+
+    from lerobot.datasets import compute_stats
+
+    real = compute_stats.auto_downsample_height_width
+
+    def slow(image):  # the encoder thread's per-frame work, made slower than 0.1 s
+        time.sleep(0.12)
+        return real(image)
+
+    # The encoder thread imports it from compute_stats as it starts each episode.
+    monkeypatch.setattr(compute_stats, "auto_downsample_height_width", slow)
+    root = tmp_path / "demos"
+    with Recorder(RecorderConfig(root=root, image_size=(48, 64))) as rec:
+        _record(rec, Viewpoint.top(), 40)
+    assert find_faults(root) == []
+    ds = LeRobotDataset("local/demos", root=root)
+    assert ds.num_frames == 40
+    video = root / "videos" / "observation.images.observer" / "chunk-000" / "file-000.mp4"
+    import av
+
+    with av.open(str(video)) as container:
+        assert sum(1 for _ in container.decode(video=0)) == 40
+
+
 def test_resuming_a_merged_dataset_never_rewrites_its_files(tmp_path):
     """aggregate_datasets writes 100 MB shards: resumed as they are, LeRobot would reopen
     (truncate) the shard of the previous episode, which the dataset folder shares."""

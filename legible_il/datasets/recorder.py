@@ -122,6 +122,13 @@ def _is_dataset(path: Path) -> bool:
     return (path / "meta" / "info.json").is_file()
 
 
+_NEVER_DROP = 0
+"""LeRobot's encoder queue without a bound (``queue.Queue(maxsize=0)``). With one, a frame
+that finds it full for 0.1 s is dropped with a warning, and the episode's video is a frame
+short of its data (caused under load in CI; ``validate`` then refuses the dataset). The
+frames are fed from the episode already held in memory, by the background writer, so the
+queue holds at most copies of frames not yet encoded."""
+
 _ERRNO_IN_TEXT = re.compile(r"\[errno (\d+)\] ([^:\]]+?)(?:: '([^']*)')?\s*$", re.IGNORECASE)
 
 
@@ -303,7 +310,10 @@ class Recorder:
         if resume:
             _mirror(self.root, self._work)
             ds = LeRobotDataset.resume(
-                self.repo_id, root=self._work, streaming_encoding=self._streaming
+                self.repo_id,
+                root=self._work,
+                streaming_encoding=self._streaming,
+                encoder_queue_maxsize=_NEVER_DROP,
             )
             self._ds = ds
             self._check_next_files(ds)
@@ -337,6 +347,7 @@ class Recorder:
                 video_files_size_in_mb=_TINY_FILE_MB,
                 metadata_buffer_size=1,
                 streaming_encoding=self._streaming,
+                encoder_queue_maxsize=_NEVER_DROP,
             )
             self._published = 0
             self._counts = Counter()
