@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
+import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.colors import to_rgb
 
@@ -33,7 +34,9 @@ def test_a_zero_bar_shows_the_n_labels_read_and_no_error_bar_leaves_the_plot():
         (ax,) = fig.axes
         assert ax.get_ylim()[1] > 0.9 + 0.25  # the whole error bar is inside
         zero_marks = [
-            c for c in ax.collections if isinstance(c, LineCollection) and c.get_linewidth()[0] >= 3
+            c
+            for c in ax.collections
+            if isinstance(c, LineCollection) and np.atleast_1d(c.get_linewidth())[0] >= 3
         ]
         assert len(zero_marks) == 1 and zero_marks[0].get_segments()[0][0][1] == 0.0
         texts = {t.get_text(): t for t in ax.texts}
