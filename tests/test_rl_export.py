@@ -13,6 +13,7 @@ from legible_il.errors import UserError
 from legible_il.policies.rollout import load_policy
 from legible_il.rl.config import RLExportConfig, RLTrainConfig
 from legible_il.rl.export import export_policy, export_run
+from legible_il.rl.observation import offsets
 from legible_il.rl.policy import LegibleSACPolicy
 from legible_il.rl.train import build_model, make_vec_env
 from legible_il.robots.xarm6 import EFFORT_LIMITS
@@ -177,3 +178,43 @@ def test_export_refuses_to_overwrite_a_policy_unless_asked(model, tmp_path):
     export_run(RLExportConfig(run=tmp_path, overwrite=True))
     policy = load_policy(str(first))
     np.testing.assert_allclose(policy.action_scale.numpy(), 0.5 * EFFORT_LIMITS)
+
+
+def test_a_viewpoint_blind_run_exports_a_policy_the_viewpoint_cannot_move(tmp_path):
+    """--no-viewpoint-input: the networks saw zeros for the view, so the exported actor acts
+    on zeros there exactly as in training, and the same for any viewpoint it is told."""
+    from legible_il.rl.observation import VIEWPOINT
+    from legible_il.rl.train import make_env
+
+    cfg = RLTrainConfig(
+        output=tmp_path,
+        algo="sac",
+        n_envs=2,
+        hidden=(16, 8),
+        learning_starts=100,
+        viewpoint_input=False,
+    )
+    env = make_env(cfg)
+    seen, _ = env.reset(seed=0)
+    assert not seen[VIEWPOINT].any()  # what the networks are shown
+    env.close()
+    vec = make_vec_env(cfg, 0)
+    m = build_model(cfg, vec)
+    m.learn(300)
+    vec.close()
+    policy = load_policy(str(export_policy(m, tmp_path / "policy", blind=True)))
+    obs = np.random.default_rng(1).normal(0, 0.5, (32, 24)).astype(np.float32)
+    blinded = obs.copy()
+    blinded[:, VIEWPOINT] = 0.0
+    trained, _ = m.predict(np.concatenate([blinded, *offsets(blinded)], -1), deterministic=True)
+    top, side = obs.copy(), obs.copy()
+    top[:, VIEWPOINT] = [0.0, 0.0, 1.0]
+    side[:, VIEWPOINT] = [0.0, -1.0, 0.0]
+    for told in (top, side, obs):
+        torques = policy.select_action(_batch(told)).numpy()
+        np.testing.assert_allclose(torques, trained * EFFORT_LIMITS, rtol=1e-5, atol=1e-4)
+    # The seeing actor (the same weights, not zeroed) would have moved with the view.
+    sighted = load_policy(str(export_policy(m, tmp_path / "sighted")))
+    a = sighted.select_action(_batch(top)).numpy()
+    b = sighted.select_action(_batch(side)).numpy()
+    assert np.abs(a - b).max() > 1e-3

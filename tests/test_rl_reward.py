@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+import gymnasium as gym
 import mujoco
 import numpy as np
 import pytest
@@ -182,3 +183,124 @@ def test_rl_train_flags_parse_into_presets_and_overrides(tmp_path: Path):
     cmd = tyro.cli(RLCommand, args=args)
     assert isinstance(cmd.command, RLTrainConfig)
     assert cmd.command.reward_terms() == ShapingConfig(reach3d=2.0)
+
+
+class _PathReplay(gym.Env):
+    """Plays a given flange path, one sample a step, with LegibleReach's info keys and no
+    reward of its own: the belief term's arithmetic on hand-made paths."""
+
+    observation_space = gym.spaces.Box(-1.0, 1.0, (1,), np.float32)
+    action_space = gym.spaces.Box(-1.0, 1.0, (1,), np.float32)
+
+    def __init__(self, path: np.ndarray, view: Viewpoint) -> None:
+        self.path, self.scene = path, Scene(GOAL, DISTRACTOR, view)
+        self.t = 0
+
+    def _info(self) -> dict:
+        ee = self.path[self.t]
+        return {
+            "ee_pos": ee.copy(),
+            "goal": GOAL.copy(),
+            "distractor": DISTRACTOR.copy(),
+            "is_success": bool(np.linalg.norm(ee - GOAL) <= 0.03),
+        }
+
+    def reset(self, *, seed=None, options=None):
+        self.t = 0
+        return np.zeros(1, np.float32), self._info()
+
+    def step(self, action):
+        self.t += 1
+        info = self._info()
+        return np.zeros(1, np.float32), 0.0, info["is_success"], False, info
+
+
+START = np.array([0.20, 0.0, 0.30])
+
+
+def _shaped_total(path: np.ndarray, view: Viewpoint, shaping: ShapingConfig) -> list[float]:
+    """The added reward of each step of ``path`` played in ``view``."""
+    env = ShapedReward(_PathReplay(path, view), shaping)
+    env.reset()
+    out = []
+    for _ in range(len(path) - 1):
+        _, r, terminated, _, _ = env.step(np.zeros(1, np.float32))
+        out.append(r)
+        if terminated:
+            break
+    return out
+
+
+def _belief_total(path: np.ndarray, view: Viewpoint, weight: float = 10.0) -> float:
+    return sum(_shaped_total(path, view, ShapingConfig(belief=weight)))
+
+
+def _sure_total(path: np.ndarray, view: Viewpoint) -> list[float]:
+    return _shaped_total(path, view, ShapingConfig(sure=10.0))
+
+
+def _line(a: np.ndarray, b: np.ndarray, n: int) -> np.ndarray:
+    return a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
+
+
+def test_belief_pays_at_most_its_weight_and_not_for_pace():
+    straight = _line(START, GOAL, 40)
+    total = _belief_total(straight, Viewpoint.top())
+    assert 0.0 < total < 10.0
+    # The same path sampled four times as densely (played four times slower): the same pay.
+    slow = _line(START, GOAL, 157)
+    assert _belief_total(slow, Viewpoint.top()) == pytest.approx(total, rel=0.02)
+
+
+def test_belief_pays_for_being_read_early_in_the_told_view():
+    view = Viewpoint.top()
+    # Away from the distractor in the top image first (y up, the distractor is at -0.02),
+    # then to the goal: the top observer is sure of the goal sooner.
+    legible = _aside(np.array([0.12, 0.16, 0.0]))
+    straight = _line(START, GOAL, 40)
+    assert _belief_total(legible, view) > _belief_total(straight, view) + 0.5
+    # A lift, which only the side observer sees, is nothing to the top observer.
+    lifted = _aside(np.array([0.12, 0.05, 0.12]))
+    assert _belief_total(lifted, view) < _belief_total(legible, view)
+
+
+def test_belief_earns_nothing_for_going_back_and_forth():
+    mid = START + 0.5 * (GOAL - START)
+    once = np.concatenate([_line(START, mid, 20), _line(mid, GOAL, 21)[1:]])
+    dithered = np.concatenate(
+        [_line(START, mid, 20), _line(mid, START, 20)[1:], _line(START, mid, 20)[1:], once[20:]]
+    )
+    view = Viewpoint.side()
+    assert _belief_total(dithered, view) == pytest.approx(_belief_total(once, view), abs=1e-9)
+
+
+def _aside(view_offset: np.ndarray) -> np.ndarray:
+    aside = START + view_offset
+    return np.concatenate([_line(START, aside, 20), _line(aside, GOAL, 21)[1:]])
+
+
+def test_sure_pays_once_and_more_the_earlier_along_the_path():
+    view = Viewpoint.top()
+    straight = _sure_total(_line(START, GOAL, 40), view)
+    legible = _sure_total(_aside(np.array([0.12, 0.16, 0.0])), view)
+    for paid in (straight, legible):
+        assert sum(r > 0 for r in paid) == 1  # once: the observer answers once
+    assert sum(legible) > sum(straight) + 1.0
+    assert 0.0 < sum(straight) < 10.0 and sum(legible) < 10.0
+    # Four times the samples along the same path (played slower): the same pay, to within
+    # the coarser path's step (one 39th of the way, 10 / 39 of pay).
+    slow = _sure_total(_line(START, GOAL, 157), view)
+    assert sum(slow) == pytest.approx(sum(straight), abs=10.0 / 39)
+
+
+def test_sure_pays_nothing_once_the_observer_is_sure_of_the_distractor():
+    view = Viewpoint.top()
+    # Straight at the distractor first (the observer is sure of it), then to the goal.
+    misleading = np.concatenate([_line(START, DISTRACTOR, 30), _line(DISTRACTOR, GOAL, 20)[1:]])
+    assert sum(_sure_total(misleading, view)) == 0.0
+
+
+def test_the_observer_preset_adds_the_sure_term(tmp_path: Path):
+    cfg = RLTrainConfig(output=tmp_path, reward="observer")
+    assert cfg.reward_terms().sure > 0.0
+    assert cfg.reward_terms().reach3d == RLTrainConfig(output=tmp_path).reward_terms().reach3d

@@ -58,18 +58,36 @@ class ShapingConfig:
     """End-effector speed (m/s) above which ``speed_cost`` applies. Torques in the simulation
     know no speed limit; the real xArm6 moves its flange at 1 m/s at most, and an arm that
     arrives in a third of a second shows an observer nothing to read."""
+    belief: float = 0.0
+    """Weight of the observer's belief in the goal along the way: on each step that brings
+    the flange closer to the goal (in 3D) than it has been, the new share of the way times the
+    automatic observer's posterior for the goal, in the episode's viewpoint, from the start
+    and the flange's place now (the posterior every legibility score reads). At most the
+    weight in an episode, however it is paced: it pays for being read early along the path,
+    not for hurrying, and going back and forth earns nothing."""
+    sure: float = 0.0
+    """Reward on the step at which the automatic observer, watching from the episode's
+    viewpoint, first becomes sure (its posterior at its threshold): if of the goal, the
+    weight times the share of the path still ahead, estimated as the straight distance
+    left over the way moved so far plus it; if of the distractor, nothing then or later (its
+    guess is wrong). What the pace-fair score reads, in lengths: it pays for being read early
+    along the path, not for hurrying."""
 
 
-RewardPreset = Literal["legible", "paper"]
+RewardPreset = Literal["legible", "paper", "observer"]
 
 REWARD_PRESETS: dict[str, ShapingConfig] = {
     "legible": ShapingConfig(reach3d=10.0, success_bonus=30.0, precision=5.0, potential=True),
     "paper": ShapingConfig(),
+    "observer": ShapingConfig(
+        reach3d=10.0, success_bonus=30.0, precision=5.0, potential=True, sure=30.0
+    ),
 }
 """The shaping of each ``--reward`` preset. ``legible``: Eq. 1 plus potential-based 3D reach
-(10 per m) and precision (5) terms and a success bonus of 30, the variant that reached
-93-100% of held-out scenes with both seeds tried (docs/rl_results.md); ``paper``: nothing
-added."""
+(10 per m) and precision (5) terms and a success bonus of 30, which reaches the goal
+(docs/rl_results.md); ``observer``: ``legible`` plus the ``sure`` term (30), which pays for
+the observer being sure of the goal early along the path, what the pace-fair score reads;
+``paper``: nothing added."""
 
 _W = tyro.conf.arg(metavar="FLOAT")
 
@@ -92,6 +110,10 @@ class ShapingFlags:
     """Weight of the penalty on end-effector speed above speed_limit, per m/s over."""
     speed_limit: Annotated[float | None, _W] = None
     """End-effector speed, m/s, above which speed_cost applies."""
+    belief: Annotated[float | None, _W] = None
+    """Weight of the observer's belief in the goal over the share of the way covered."""
+    sure: Annotated[float | None, _W] = None
+    """Reward when the observer is first sure of the goal, times the share of the path ahead."""
 
     def over(self, preset: ShapingConfig) -> ShapingConfig:
         """``preset`` with every flag that is set replacing its term."""
@@ -129,8 +151,10 @@ class RLTrainConfig:
     """Torque of action 1.0 as a fraction of the xArm6's effort limits (the environment's
     scale, 50 N m at the shoulder, when 1.0)."""
     reward: RewardPreset = "legible"
-    """Reward preset: 'legible' (Eq. 1 plus the shaping that reaches the goal, the default) or
-    'paper' (Eq. 1 exactly as the paper writes it); the flags below override its terms."""
+    """Reward preset: 'legible' (Eq. 1 plus the shaping that reaches the goal, the default),
+    'observer' (that, and a reward for the observer being sure of the goal early along the
+    path) or 'paper' (Eq. 1 exactly as the paper writes it); the flags below override its
+    terms."""
     shaping: tyro.conf.OmitArgPrefixes[ShapingFlags] = field(default_factory=ShapingFlags)
     """Overrides of the preset's shaping terms."""
     algo: Literal["sac", "sac-jax", "crossq"] = "sac-jax"
@@ -142,6 +166,11 @@ class RLTrainConfig:
     """Append the goal's and the distractor's offsets from the end effector (decimetres) to
     what the networks see, so that the last centimetres are differences they are given, not
     ones they must learn to compute; the exported policy computes them the same way."""
+    viewpoint_input: bool = True
+    """Tell the networks the episode's viewpoint (its encoding in the observation). With
+    --no-viewpoint-input they see a constant there, while the reward still watches from the
+    episode's viewpoint: a viewpoint-blind control, whose motion cannot depend on the view,
+    to measure how much of a policy's adaptation the viewpoint input makes."""
     hidden: tuple[int, ...] = (128, 128)
     """Hidden widths of the actor and of each critic."""
     batch_size: int = 128

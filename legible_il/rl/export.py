@@ -11,22 +11,28 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from legible_il.errors import UserError
 from legible_il.rl.config import RLExportConfig
 
 __all__ = ["export_policy", "export_run"]
 
 
-def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
+def export_policy(
+    model: Any, folder: Path, torque_scale: float = 1.0, *, blind: bool = False
+) -> Path:
     """Copy ``model``'s deterministic actor into a :class:`LegibleSACPolicy`; save it.
 
     ``torque_scale``: the run's (action 1.0 = that fraction of the effort limits). Whether
     the actor read the offsets (``--offsets``) is told by the size of what it read.
+    ``blind``: the run saw zeros for the viewpoint (``--no-viewpoint-input``); the weights on
+    those inputs are zeroed, which changes nothing it did and keeps it blind on any input.
     """
     import torch
 
     from legible_il.rl.algos import actor_layers
-    from legible_il.rl.observation import OFFSETS_SIZE
+    from legible_il.rl.observation import OFFSETS_SIZE, VIEWPOINT
     from legible_il.rl.policy import (
         LegibleSACConfig,
         LegibleSACPolicy,
@@ -46,6 +52,13 @@ def export_policy(model: Any, folder: Path, torque_scale: float = 1.0) -> Path:
         lr=float(model.learning_rate) if isinstance(model.learning_rate, float) else 3e-4,
         device="cpu",
     )
+    if blind and layers:
+        w = np.array(layers[0][0])
+        w[:, VIEWPOINT] = 0.0
+        layers[0] = (w, layers[0][1])
+    elif blind:
+        mu_w = np.array(mu_w)
+        mu_w[:, VIEWPOINT] = 0.0
     policy = LegibleSACPolicy(config)
     linears = [m for m in policy.latent_pi if isinstance(m, torch.nn.Linear)]
     with torch.no_grad():
@@ -116,4 +129,9 @@ def export_run(cfg: RLExportConfig) -> Path:
         raise
     except Exception as err:  # not a checkpoint of that algorithm
         raise UserError(f"--checkpoint {ckpt}: not a {algo.upper()} checkpoint ({err})") from None
-    return export_policy(model, out, float(settings.get("torque_scale", 1.0)))
+    return export_policy(
+        model,
+        out,
+        float(settings.get("torque_scale", 1.0)),
+        blind=not settings.get("viewpoint_input", True),
+    )

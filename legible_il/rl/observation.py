@@ -16,10 +16,19 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["OFFSETS_SCALE", "OFFSETS_SIZE", "OffsetObservation", "offsets"]
+__all__ = [
+    "OFFSETS_SCALE",
+    "OFFSETS_SIZE",
+    "VIEWPOINT",
+    "BlindViewpoint",
+    "OffsetObservation",
+    "offsets",
+]
 
 EE, GOAL, DISTRACTOR = slice(12, 15), slice(15, 18), slice(18, 21)
 """Where the end effector, the goal and the distractor sit in LegibleReach's observation."""
+VIEWPOINT = slice(21, 24)
+"""Where the viewpoint's encoding sits in LegibleReach's observation."""
 OFFSETS_SCALE = 10.0
 """The offsets' unit: decimetres (1 cm is 0.1)."""
 OFFSETS_SIZE = 6
@@ -42,3 +51,14 @@ class OffsetObservation(gym.ObservationWrapper[NDArray[np.float32], Any, NDArray
 
     def observation(self, observation: NDArray[np.float32]) -> NDArray[np.float32]:
         return np.concatenate([observation, *offsets(observation)], -1).astype(np.float32)
+
+
+class BlindViewpoint(gym.ObservationWrapper[NDArray[np.float32], Any, NDArray[np.float32]]):
+    """LegibleReach's observation with the viewpoint's encoding replaced by zeros: a policy
+    that cannot know where the observer stands. Its actor's weights on those inputs never
+    change what it does, so the export zeroes them and the policy runs unwrapped anywhere."""
+
+    def observation(self, observation: NDArray[np.float32]) -> NDArray[np.float32]:
+        out = np.array(observation, dtype=np.float32)
+        out[..., VIEWPOINT] = 0.0
+        return out

@@ -9,6 +9,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
+from legible_il.eval.legibility import DEFAULT_BETA, DEFAULT_OBSERVER, goal_posterior
 from legible_il.rl.config import ShapingConfig
 
 __all__ = ["PRECISION_SCALE", "ScaledTorque", "ShapedReward"]
@@ -49,12 +50,55 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
         """The learner's discount, for potential-based shaping."""
         self._ee: NDArray[np.float64] | None = None
         self._d3 = 0.0
+        self._start: NDArray[np.float64] | None = None
+        self._objects: NDArray[np.float64] | None = None
+        self._d0 = 0.0
+        self._closest = 0.0
+        self._moved = 0.0
+        self._sure = False
 
     def reset(self, **kwargs: Any) -> tuple[NDArray[np.float32], dict[str, Any]]:
         obs, info = self.env.reset(**kwargs)
         self._ee = np.asarray(info["ee_pos"], dtype=float)
         self._d3 = float(np.linalg.norm(self._ee - info["goal"]))
+        self._start = self._ee.copy()
+        self._objects = np.stack([info["goal"], info["distractor"]]).astype(float)
+        self._d0 = self._closest = max(self._d3, 1e-6)
+        self._moved, self._sure = 0.0, False
         return obs, info
+
+    def _goal_belief(self, ee: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The observer's posterior (goal, distractor) from the start and ``ee``, in the
+        episode's viewpoint."""
+        assert self._start is not None and self._objects is not None
+        base: Any = self.env.unwrapped  # LegibleReach: its scene holds the episode's view
+        view = base.scene.viewpoint
+        post = goal_posterior(np.stack([self._start, ee]), self._objects, view, beta=DEFAULT_BETA)
+        return post[-1]
+
+    def _sure_term(self, ee: NDArray[np.float64], d3: float) -> float:
+        """The sure term of one step: paid once, when the observer first becomes sure."""
+        if self._sure:
+            return 0.0
+        post = self._goal_belief(ee)
+        top = int(np.argmax(post))
+        if post[top] < DEFAULT_OBSERVER.threshold or post[top] <= post[1 - top]:
+            return 0.0
+        self._sure = True  # sure of one object: the observer has answered
+        if top != 0:
+            return 0.0
+        return self.shaping.sure * d3 / max(self._moved + d3, 1e-9)
+
+    def _belief(self, ee: NDArray[np.float64], d3: float, arrived: bool) -> float:
+        """The belief term of one step: the observer's posterior for the goal now, times the
+        share of the way newly covered (all that is left, on arrival)."""
+        assert self._start is not None and self._objects is not None
+        closest = 0.0 if arrived else min(self._closest, d3)
+        gained = (self._closest - closest) / self._d0
+        self._closest = closest
+        if gained <= 0.0:
+            return 0.0
+        return self.shaping.belief * float(self._goal_belief(ee)[0]) * gained
 
     def _terms(self, d3: float) -> tuple[float, float]:
         """(reach3d, precision) penalties at 3D goal distance ``d3``."""
@@ -72,12 +116,20 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
             "action_cost": 0.0,
             "precision": 0.0,
             "speed_cost": 0.0,
+            "belief": 0.0,
+            "sure": 0.0,
         }
         ee = np.asarray(info["ee_pos"], dtype=float)
         d3 = float(np.linalg.norm(ee - info["goal"]))
         if s.speed_cost and self._ee is not None:
             speed = float(np.linalg.norm(ee - self._ee)) * self.control_hz
             extra["speed_cost"] = -s.speed_cost * max(0.0, speed - s.speed_limit)
+        if s.belief:
+            extra["belief"] = self._belief(ee, d3, bool(info["is_success"]))
+        if self._ee is not None:
+            self._moved += float(np.linalg.norm(ee - self._ee))
+        if s.sure:
+            extra["sure"] = self._sure_term(ee, d3)
         self._ee = ee
         reach, precision = self._terms(d3)
         if s.potential:

@@ -98,7 +98,7 @@ def _validate(cfg: RLTrainConfig) -> None:
 
 def make_env(cfg: RLTrainConfig) -> Any:
     """One training environment: LegibleReach in torque mode, reward Eq. 1 plus shaping."""
-    from legible_il.rl.observation import OffsetObservation
+    from legible_il.rl.observation import BlindViewpoint, OffsetObservation
     from legible_il.rl.reward import ScaledTorque, ShapedReward
     from legible_il.task.env import LegibleReachEnv
 
@@ -108,6 +108,8 @@ def make_env(cfg: RLTrainConfig) -> Any:
         view_region=cfg.region(),
         episode_seconds=cfg.episode_seconds,
     )
+    if not cfg.viewpoint_input:  # before the offsets, which do not depend on the view
+        env = BlindViewpoint(env)
     if cfg.offsets:
         env = OffsetObservation(env)
     if cfg.torque_scale != 1.0:
@@ -214,7 +216,7 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
     log = TrainingLog(out, cfg.steps, cfg.log_every, cfg.checkpoint_every, cfg.progress)
 
     def export(m: Any, folder: Path) -> Path:
-        return export_policy(m, folder, cfg.torque_scale)
+        return export_policy(m, folder, cfg.torque_scale, blind=not cfg.viewpoint_input)
 
     callbacks: list[Any] = [log]
     validation = Validation(cfg, export, make_env) if cfg.validate_every else None
