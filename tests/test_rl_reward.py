@@ -161,13 +161,16 @@ def test_the_default_reward_is_the_variant_that_meets_the_bar(tmp_path: Path):
     """The shortest command trains the measured winner; flags override single terms."""
     cfg = RLTrainConfig(output=tmp_path)
     assert cfg.reward_terms() == ShapingConfig(
-        reach3d=10.0, success_bonus=30.0, precision=5.0, potential=True
+        reach3d=10.0, success_bonus=30.0, precision=5.0, potential=True, sure=30.0
     )
     assert cfg.updates_per_step == 1.0
     assert RLTrainConfig(output=tmp_path, reward="paper").reward_terms() == ShapingConfig()
+    assert RLTrainConfig(output=tmp_path, reward="legible").reward_terms() == ShapingConfig(
+        reach3d=10.0, success_bonus=30.0, precision=5.0, potential=True
+    )
     tuned = RLTrainConfig(output=tmp_path, shaping=ShapingFlags(success_bonus=5.0, potential=False))
     assert tuned.reward_terms() == ShapingConfig(
-        reach3d=10.0, success_bonus=5.0, precision=5.0, potential=False
+        reach3d=10.0, success_bonus=5.0, precision=5.0, potential=False, sure=30.0
     )
     env = make_env(cfg)
     assert env.shaping == cfg.reward_terms()
@@ -304,3 +307,23 @@ def test_the_observer_preset_adds_the_sure_term(tmp_path: Path):
     cfg = RLTrainConfig(output=tmp_path, reward="observer")
     assert cfg.reward_terms().sure > 0.0
     assert cfg.reward_terms().reach3d == RLTrainConfig(output=tmp_path).reward_terms().reach3d
+
+
+def test_the_distractor_weight_scales_eq1s_distractor_term():
+    """--distractor W: Eq. 1's -1 a step inside the distractor region counts W times."""
+    under_the_flange = np.array([0.207, 0.0, 0.05])  # from the top, the flange starts over it
+    scene = Scene(GOAL, under_the_flange, Viewpoint.top())
+    env = ShapedReward(LegibleReachEnv(actuation="torque"), ShapingConfig(distractor=0.25))
+    env.reset(options={"scene": scene})
+    _, r, _, _, info = env.step(np.zeros(6, np.float32))
+    eq1 = info["reward_terms"]
+    assert eq1.distractor == -1.0  # inside the region
+    assert info["shaping"]["distractor"] == pytest.approx(0.75)
+    assert r == pytest.approx(eq1.reward - 0.75 * eq1.distractor)
+    env.close()
+    # The paper's weight adds nothing.
+    plain = ShapedReward(LegibleReachEnv(actuation="torque"), ShapingConfig())
+    plain.reset(options={"scene": scene})
+    _, r, _, _, info = plain.step(np.zeros(6, np.float32))
+    assert r == info["reward_terms"].reward and info["shaping"]["distractor"] == 0.0
+    plain.close()

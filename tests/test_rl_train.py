@@ -122,6 +122,9 @@ def test_output_with_checkpoints_refused_without_resume_or_with_other_settings(t
         train(tiny(out, steps=600, resume=False))
     with pytest.raises(UserError, match="trained with shaping"):
         train(tiny(out, steps=600, shaping=ShapingFlags()))
+    # Another preset (the default one has changed before): the message names the run's.
+    with pytest.raises(UserError, match=r"it was --reward paper"):
+        train(tiny(out, steps=600, reward="observer"))
     # A run saved before a setting existed (here the speed cost) resumes: the new setting is
     # taken at its default there, and a non-default value is still refused.
     saved = out / "train_config.json"

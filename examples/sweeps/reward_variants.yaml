@@ -28,7 +28,7 @@ variants:
      updates_per_step: 0.5}
   - {name: potential10_utd1, potential: true, reach3d: 10, precision: 5, success_bonus: 10,
      updates_per_step: 1.0}
-  # today's default preset (`--reward legible`)
+  # the `legible` preset (`--reward legible`)
   - {name: potential10_bonus30, potential: true, reach3d: 10, precision: 5, success_bonus: 30,
      updates_per_step: 1.0}
 seeds: [0, 1]

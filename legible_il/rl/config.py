@@ -1,8 +1,10 @@
 """Typed configuration of ``legible-il rl train``: the reward variant and the SAC settings.
 
 The reward is a preset (``--reward``) whose shaping terms each flag may override:
-``legible`` (the default) is the variant that meets the project's bar (see docs/rl_results.md),
-``paper`` is Eq. 1 exactly as the paper writes it, which never reaches the goal.
+``observer`` (the default) reaches the goal and is read by the observer earlier along the
+path than the demonstrations, ``legible`` reaches the goal as legibly as they are (see
+docs/rl_results.md), ``paper`` is Eq. 1 exactly as the paper writes it, which never reaches
+the goal.
 """
 
 from __future__ import annotations
@@ -65,6 +67,10 @@ class ShapingConfig:
     and the flange's place now (the posterior every legibility score reads). At most the
     weight in an episode, however it is paced: it pays for being read early along the path,
     not for hurrying, and going back and forth earns nothing."""
+    distractor: float = 1.0
+    """Weight of Eq. 1's distractor term (its a2: -1 a step inside the 2D region around the
+    distractor), as a multiple of the paper's: 1 keeps Eq. 1 as written. With the distractor
+    on the way to a farther goal, the region is a wall a policy learns to stop in front of."""
     sure: float = 0.0
     """Reward on the step at which the automatic observer, watching from the episode's
     viewpoint, first becomes sure (its posterior at its threshold): if of the goal, the
@@ -112,6 +118,8 @@ class ShapingFlags:
     """End-effector speed, m/s, above which speed_cost applies."""
     belief: Annotated[float | None, _W] = None
     """Weight of the observer's belief in the goal over the share of the way covered."""
+    distractor: Annotated[float | None, _W] = None
+    """Weight of Eq. 1's distractor term, a multiple of the paper's (1: as written)."""
     sure: Annotated[float | None, _W] = None
     """Reward when the observer is first sure of the goal, times the share of the path ahead."""
 
@@ -150,11 +158,11 @@ class RLTrainConfig:
     torque_scale: float = 1.0
     """Torque of action 1.0 as a fraction of the xArm6's effort limits (the environment's
     scale, 50 N m at the shoulder, when 1.0)."""
-    reward: RewardPreset = "legible"
-    """Reward preset: 'legible' (Eq. 1 plus the shaping that reaches the goal, the default),
-    'observer' (that, and a reward for the observer being sure of the goal early along the
-    path) or 'paper' (Eq. 1 exactly as the paper writes it); the flags below override its
-    terms."""
+    reward: RewardPreset = "observer"
+    """Reward preset: 'observer' (the default: Eq. 1, the shaping that reaches the goal and a
+    reward for the observer being sure of the goal early along the path), 'legible' (Eq. 1
+    and the shaping that reaches the goal) or 'paper' (Eq. 1 exactly as the paper writes
+    it); the flags below override its terms."""
     shaping: tyro.conf.OmitArgPrefixes[ShapingFlags] = field(default_factory=ShapingFlags)
     """Overrides of the preset's shaping terms."""
     algo: Literal["sac", "sac-jax", "crossq"] = "sac-jax"

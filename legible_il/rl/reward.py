@@ -118,6 +118,7 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
             "speed_cost": 0.0,
             "belief": 0.0,
             "sure": 0.0,
+            "distractor": 0.0,
         }
         ee = np.asarray(info["ee_pos"], dtype=float)
         d3 = float(np.linalg.norm(ee - info["goal"]))
@@ -130,6 +131,8 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
             self._moved += float(np.linalg.norm(ee - self._ee))
         if s.sure:
             extra["sure"] = self._sure_term(ee, d3)
+        if s.distractor != 1.0:  # Eq. 1's term re-weighted: what it gave, scaled
+            extra["distractor"] = (s.distractor - 1.0) * float(info["reward_terms"].distractor)
         self._ee = ee
         reach, precision = self._terms(d3)
         if s.potential:

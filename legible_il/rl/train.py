@@ -297,9 +297,13 @@ def _check_same_run(cfg: RLTrainConfig, saved: Path) -> None:
     changed = [k for k in now if k not in skip and before.get(k) != now[k]]
     if changed:
         k = changed[0]
+        # The default preset has changed before (legible, then observer): name the old one.
+        hint = ""
+        if k == "shaping" and saved_cfg.get("reward") and saved_cfg["reward"] != cfg.reward:
+            hint = f" (it was --reward {saved_cfg['reward']})"
         raise UserError(
             f"--output {cfg.output} was trained with {k} = {before.get(k)!r} ({saved}), not "
-            f"{now[k]!r}; resume with the same settings or choose a new folder"
+            f"{now[k]!r}; resume with the same settings{hint} or choose a new folder"
         )
 
 
