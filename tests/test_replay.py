@@ -89,8 +89,11 @@ def test_a_torque_policy_reaches_its_goal_on_the_emulated_arm_with_nothing_clipp
     status = emulator.status()
     assert status["error"] == 0
     assert np.linalg.norm(np.array(status["tcp"][:3]) / 1000 - SCENE.goal) < 0.03
-    # What the arm was sent never moved faster than its limit.
-    assert np.abs(np.diff(targets, axis=0)).max() * robot.config.stream_hz <= limit + 1e-6
+    # What the arm was sent never moved faster than its limit. The SDK sends float32 angles,
+    # so a step capped exactly at the limit arrives up to two float32 roundings over it.
+    wire = 2 * float(np.spacing(np.float32(np.abs(targets).max())))
+    step = np.abs(np.diff(targets, axis=0)).max()
+    assert step * robot.config.stream_hz <= limit + wire * robot.config.stream_hz
     assert math.degrees(limit) == pytest.approx(30.0)
 
 

@@ -252,7 +252,9 @@ def test_example_spec_is_valid():
     trials = spec.trials(Path("out"))
     assert len(trials) == 22 and {t.config.steps for t in trials} == {200_000}
     best = next(t for t in trials if t.name == "potential10_bonus30__seed0")
-    assert best.config.reward_terms() == RLTrainConfig(output=Path("x")).reward_terms()
+    # The legible preset (the default until the observer preset) is this variant's terms.
+    legible = RLTrainConfig(output=Path("x"), reward="legible").reward_terms()
+    assert best.config.reward_terms() == legible
     assert best.config.updates_per_step == 1.0
 
 
