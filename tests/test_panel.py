@@ -129,9 +129,13 @@ def click(page: Page, label: str, timeout: float = TIMEOUT) -> None:
 
 
 def drag_target(panel: Panel, position: Any, client_id: int | None, phase: str = "end") -> None:
-    """What viser does when a tab drags the end-effector gizmo: new pose, then the callback."""
+    """What viser does when a tab drags the end-effector gizmo: new pose, then the callback.
+    Viser applies a tab's pose on its event loop, after the page writes posted there before
+    (the panel's own moves of the gizmo, such as the episode start's homing): written from
+    here instead, a homing still queued could land after it, and the drag read home."""
     gizmo = panel.target_gizmo
-    gizmo.position = np.asarray(position, dtype=float)
+    pose = np.asarray(position, dtype=float)
+    panel.ui.run(lambda: setattr(gizmo, "position", pose))
     event = viser.TransformControlsEvent(
         client=None,
         client_id=client_id,
