@@ -2,7 +2,12 @@
 
 from dataclasses import replace
 
+import numpy as np
+
 from legible_il.rl.config import RLTrainConfig, ShapingFlags
+from legible_il.task.env import LegibleReachEnv
+from legible_il.task.sampling import Scene
+from legible_il.task.viewpoint import Viewpoint
 
 
 def tiny(output, **kw) -> RLTrainConfig:
@@ -22,3 +27,15 @@ def tiny(output, **kw) -> RLTrainConfig:
         shaping=ShapingFlags(reach3d=1.0, success_bonus=10.0),
     )
     return replace(base, **kw)
+
+
+def home_scene(view: str) -> Scene:
+    """A scene whose goal is where the flange starts: reached on the first step."""
+    env = LegibleReachEnv()
+    _, info = env.reset(seed=0)
+    env.close()
+    return Scene(
+        goal=np.array(info["ee_pos"]),
+        distractor=np.array([0.3, -0.2, 0.05]),
+        viewpoint=Viewpoint.parse(view),
+    )

@@ -7,28 +7,15 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from rl_helpers import tiny
+from rl_helpers import home_scene, tiny
 
 from legible_il.errors import UserError
 from legible_il.policies.rollout import load_policy
 from legible_il.rl.export import export_policy
 from legible_il.rl.train import build_model, make_env, make_vec_env, train
 from legible_il.rl.validation import Validation, run_scenes, validation_scenes
-from legible_il.task.env import LegibleReachEnv
-from legible_il.task.sampling import Scene, TaskConfig, sample_scene
+from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
-
-
-def _home_scene(view: str) -> Scene:
-    """A scene whose goal is where the flange starts: reached on the first step."""
-    env = LegibleReachEnv()
-    _, info = env.reset(seed=0)
-    env.close()
-    return Scene(
-        goal=np.array(info["ee_pos"]),
-        distractor=np.array([0.3, -0.2, 0.05]),
-        viewpoint=Viewpoint.parse(view),
-    )
 
 
 def test_the_scenes_are_fixed_per_view_and_none_of_evals(tmp_path):
@@ -70,7 +57,7 @@ def test_random_views_are_spread_over_the_runs_region(tmp_path):
 def test_run_scenes_counts_what_the_policy_reaches(tmp_path):
     cfg = tiny(tmp_path)
     envs = [make_env(cfg) for _ in range(2)]
-    reached, far = _home_scene("top"), validation_scenes(cfg, 1)["top"][0]
+    reached, far = home_scene("top"), validation_scenes(cfg, 1)["top"][0]
 
     def still(obs):  # no torque: the arm sags and never gets to a far goal
         return np.zeros((len(obs), 6), np.float32)
@@ -85,7 +72,7 @@ def test_training_stops_at_the_bar_and_exports_the_policy_that_met_it(tmp_path):
     cfg = tiny(tmp_path / "run", validate_every=100, stop_at=1.0, validate_episodes=2)
     env = make_vec_env(cfg, 0)
     model = build_model(cfg, env)
-    scenes = {v: [_home_scene(v)] * 2 for v in ("top", "side")}
+    scenes = {v: [home_scene(v)] * 2 for v in ("top", "side")}
     validation = Validation(cfg, lambda m, f: export_policy(m, f), make_env, scenes=scenes)
     cfg.output.mkdir(parents=True)
     model.learn(600, callback=validation)

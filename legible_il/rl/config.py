@@ -71,6 +71,14 @@ class ShapingConfig:
     """Weight of Eq. 1's distractor term (its a2: -1 a step inside the 2D region around the
     distractor), as a multiple of the paper's: 1 keeps Eq. 1 as written. With the distractor
     on the way to a farther goal, the region is a wall a policy learns to stop in front of."""
+    distractor_ramp: int = 0
+    """Environment steps over which the distractor term grows from 0 to ``distractor``,
+    starting once validation first reaches the success bar (0: the term at its weight from
+    the start). A curriculum: the arm first learns to reach every goal, then to keep off the
+    distractor's region, which from the start walls off a farther goal for some seeds. The
+    replay buffer's rewards are re-weighted as the term grows, so every stored transition is
+    valued at the weight of the moment; the run stops at the bar, and exports its best
+    policy, only once the term is at its full weight."""
     sure: float = 0.0
     """Reward on the step at which the automatic observer, watching from the episode's
     viewpoint, first becomes sure (its posterior at its threshold): if of the goal, the
@@ -120,6 +128,9 @@ class ShapingFlags:
     """Weight of the observer's belief in the goal over the share of the way covered."""
     distractor: Annotated[float | None, _W] = None
     """Weight of Eq. 1's distractor term, a multiple of the paper's (1: as written)."""
+    distractor_ramp: Annotated[int | None, tyro.conf.arg(metavar="STEPS")] = None
+    """Steps over which the distractor term grows to its weight, once validation first
+    reaches the bar (0: at its weight from the start)."""
     sure: Annotated[float | None, _W] = None
     """Reward when the observer is first sure of the goal, times the share of the path ahead."""
 

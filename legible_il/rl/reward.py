@@ -48,6 +48,9 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
         self.control_hz = control_hz
         self.gamma = gamma
         """The learner's discount, for potential-based shaping."""
+        self.distractor_weight = shaping.distractor
+        """The weight Eq. 1's distractor term is paid at now: ``shaping.distractor``, or
+        less while a curriculum ramps it up (:class:`~legible_il.rl.curriculum.DistractorRamp`)."""
         self._ee: NDArray[np.float64] | None = None
         self._d3 = 0.0
         self._start: NDArray[np.float64] | None = None
@@ -131,8 +134,9 @@ class ShapedReward(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], Any, An
             self._moved += float(np.linalg.norm(ee - self._ee))
         if s.sure:
             extra["sure"] = self._sure_term(ee, d3)
-        if s.distractor != 1.0:  # Eq. 1's term re-weighted: what it gave, scaled
-            extra["distractor"] = (s.distractor - 1.0) * float(info["reward_terms"].distractor)
+        if self.distractor_weight != 1.0:  # Eq. 1's term re-weighted: what it gave, scaled
+            w = self.distractor_weight
+            extra["distractor"] = (w - 1.0) * float(info["reward_terms"].distractor)
         self._ee = ee
         reach, precision = self._terms(d3)
         if s.potential:

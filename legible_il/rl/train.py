@@ -64,6 +64,14 @@ def _validate(cfg: RLTrainConfig) -> None:
                 f"--stop-at {cfg.stop_at} needs validation (the bar is judged on it): with "
                 "--validate-every 0 give --stop-at None too, to train all --steps"
             )
+    ramp = cfg.reward_terms().distractor_ramp
+    if ramp < 0:
+        raise UserError(f"--distractor-ramp {ramp}: it must be >= 0 (0: no ramp)")
+    if ramp and not cfg.validate_every:
+        raise UserError(
+            f"--distractor-ramp {ramp} begins when validation first reaches the bar: give "
+            "--validate-every > 0, or --distractor-ramp 0"
+        )
     if cfg.learning_starts < 0:
         raise UserError(f"--learning-starts {cfg.learning_starts}: it must be >= 0")
     if not (cfg.updates_per_step > 0 and math.isfinite(cfg.updates_per_step)):
@@ -183,6 +191,7 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
 
     from legible_il.rl.algos import algo_class, limit_jax_threads
     from legible_il.rl.callbacks import TrainingLog
+    from legible_il.rl.curriculum import DistractorRamp
     from legible_il.rl.curve import plot_learning_curve
     from legible_il.rl.export import export_policy
     from legible_il.rl.validation import Validation
@@ -218,12 +227,17 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
     def export(m: Any, folder: Path) -> Path:
         return export_policy(m, folder, cfg.torque_scale, blind=not cfg.viewpoint_input)
 
+    terms = cfg.reward_terms()
+    ramp = None
+    if terms.distractor_ramp:
+        ramp = DistractorRamp(terms.distractor, terms.distractor_ramp)
     callbacks: list[Any] = [log]
-    validation = Validation(cfg, export, make_env) if cfg.validate_every else None
+    validation = Validation(cfg, export, make_env, ramp=ramp) if cfg.validate_every else None
     if validation is not None:
         callbacks.append(validation)
-    bar = cfg.stop_at
-    at_bar = bar is not None and validation is not None and (validation.best or (0.0,))[0] >= bar
+    if ramp is not None:  # after validation, which begins it
+        callbacks.append(ramp)
+    at_bar = validation is not None and validation.at_bar()
     t0 = time.perf_counter()
     if cfg.steps > start and not at_bar:  # a run stopped at the bar is not continued
         model.learn(cfg.steps - start, callback=CallbackList(callbacks), reset_num_timesteps=False)
@@ -244,7 +258,14 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
         "steps_per_s": round((model.num_timesteps - start) / wall, 1) if wall > 0 else None,
         **curve,
         **({} if validation is None else _validation_summary(out, validation)),
+        **({} if ramp is None else {"distractor_ramp": _ramp_summary(ramp, model)}),
     }
+
+
+def _ramp_summary(ramp: Any, model: Any) -> dict[str, Any]:
+    """Where the distractor curriculum got to: its start and the weight at the end."""
+    step = int(model.num_timesteps)
+    return {"started_at": ramp.start, "weight": ramp.weight(step), "complete": ramp.complete(step)}
 
 
 RESUMABLE_CHANGES = (

@@ -26,6 +26,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from legible_il.rl.callbacks import append_csv
 from legible_il.rl.config import RLTrainConfig
+from legible_il.rl.curriculum import DistractorRamp
 
 __all__ = ["VALIDATION_FIELDS", "Validation", "best_so_far", "validation_scenes"]
 
@@ -88,6 +89,14 @@ def run_scenes(
     return successes, steps
 
 
+def _full_weight(output: Path, ramp: DistractorRamp | None) -> bool:
+    """Whether ``output/policy`` was validated with the distractor term at full weight."""
+    if ramp is None:
+        return True
+    record = json.loads((output / "policy" / "validation.json").read_text())
+    return float(record.get("distractor_weight", 0.0)) >= ramp.target
+
+
 def best_so_far(output: Path) -> tuple[float, float] | None:
     """(worst view, mean) success of the policy in ``output/policy``, if validation chose it."""
     path = output / "policy" / "validation.json"
@@ -107,17 +116,29 @@ class Validation(BaseCallback):
         make_env: Callable[[RLTrainConfig], Any],
         parallel: int = 40,
         scenes: dict[str, list[Any]] | None = None,
+        ramp: DistractorRamp | None = None,
     ) -> None:
-        """``scenes``: the scenes per view (default: :func:`validation_scenes`)."""
+        """``scenes``: the scenes per view (default: :func:`validation_scenes`); ``ramp``:
+        the run's distractor curriculum, begun at the first validation at the bar (the run
+        stops at the bar only once it is complete)."""
         super().__init__()
         self.cfg = cfg
         self.export = export
         self.make_env = make_env
         self.parallel = parallel
+        self.ramp = ramp
         self.reached: int | None = None
         """The step at which every view reached ``stop_at``, if it did."""
         self.best = best_so_far(cfg.output)
+        self.best_full = self.best is not None and _full_weight(cfg.output, ramp)
+        """Whether the best policy so far was trained with the reward at full weight (a
+        policy from before the curriculum's end gives way to any after it)."""
         self._given = scenes
+
+    def at_bar(self) -> bool:
+        """Whether the best policy so far meets ``stop_at`` with the reward at full weight."""
+        bar = self.cfg.stop_at
+        return bar is not None and self.best is not None and self.best_full and self.best[0] >= bar
 
     def _on_training_start(self) -> None:
         self._t0 = time.perf_counter()
@@ -158,13 +179,20 @@ class Validation(BaseCallback):
         worst, mean = min(rates.values()), float(np.mean(list(rates.values())))
         for name, rate in rates.items():
             self.logger.record(f"validation/success_{name}", rate)
-        if self.best is None or (worst, mean) >= self.best:
-            self.best = (worst, mean)
+        step, ramp = self.num_timesteps, self.ramp
+        full = ramp is None or ramp.complete(step)
+        if self.best is None or (full, worst, mean) >= (self.best_full, *self.best):
+            self.best, self.best_full = (worst, mean), full
             folder = self.export(self.model, self.cfg.output / "policy")
-            record = {"step": self.num_timesteps, "worst": worst, "mean": mean, "views": rates}
+            record: dict[str, Any] = {"step": step, "worst": worst, "mean": mean, "views": rates}
+            if ramp is not None:
+                record["distractor_weight"] = ramp.weight(step)
             (folder / "validation.json").write_text(json.dumps(record, indent=2))
-        if self.cfg.stop_at is not None and worst >= self.cfg.stop_at:
-            self.reached = self.num_timesteps
+        bar = self.cfg.stop_at
+        if ramp is not None and ramp.start is None and worst >= (bar or 1.0):
+            ramp.begin(step)
+        if bar is not None and worst >= bar and full:
+            self.reached = step
             return False  # SB3 ends learn(); train() saves the checkpoint
         return True
 
