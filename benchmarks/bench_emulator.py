@@ -34,12 +34,12 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np
 
+from legible_il.arm.xarm6 import JOINT_NAMES
 from legible_il.emulator.control import EmulatorControl
 from legible_il.emulator.process import EmulatedArm
 from legible_il.robots.arm_stream import ArmStoppedError, ArmStream
 from legible_il.robots.fake_xarm import FakeXArmAPI
 from legible_il.robots.real import XArm6Real, XArm6RealConfig
-from legible_il.robots.xarm6 import JOINT_NAMES
 
 
 @contextlib.contextmanager

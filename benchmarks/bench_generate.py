@@ -19,10 +19,10 @@ import legible_il  # noqa: F401  (sets MUJOCO_GL before MuJoCo loads)
 def rollouts(episodes: int, video: bool) -> float:
     """Seconds for the scripted rollouts alone (no dataset)."""
     from legible_il.datasets.generate import episode_plan
+    from legible_il.demonstrator.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
     from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
     from legible_il.task.sampling import TaskConfig, sample_scene
     from legible_il.task.viewpoint import Viewpoint
-    from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
 
     views = [Viewpoint.top(), Viewpoint.side()]
     robot = XArm6Sim(XArm6SimConfig())

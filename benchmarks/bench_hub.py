@@ -42,7 +42,7 @@ def main() -> None:
     assert lerobot_dataset is not None
 
     # The tests' FakeHub (tests/ is put on sys.path above; pyright does not see it).
-    fake_hub = importlib.import_module("fake_hub")
+    fake_hub = importlib.import_module("helpers.fake_hub")
     FakeHub, point_client_at = fake_hub.FakeHub, fake_hub.point_client_at
     hub = FakeHub({"tok": "bench"}).start()
     patch = pytest.MonkeyPatch()

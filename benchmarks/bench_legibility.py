@@ -1,7 +1,7 @@
 """Time vectorised legibility scoring against per-trajectory Python loops.
 
 Scores ``--batch`` random reaches of ``--steps`` samples (all metrics, one viewpoint) with
-:func:`legible_il.eval.legibility.score_trajectories` in one call, then the same inputs with
+:func:`legible_il.legibility.metrics.score_trajectories` in one call, then the same inputs with
 
 * a plain Python loop over trajectories and samples (``math`` only), on ``--subset``
   trajectories and extrapolated to the full batch, and
@@ -22,12 +22,12 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-from legible_il.eval.legibility import (
+from legible_il.legibility.metrics import (
     DEFAULT_BETA,
     DEFAULT_GOAL_RADIUS,
     score_trajectories,
 )
-from legible_il.eval.observer import DEFAULT_OBSERVER
+from legible_il.legibility.observer import DEFAULT_OBSERVER
 from legible_il.task.viewpoint import Viewpoint
 
 KEYS = (

@@ -40,9 +40,9 @@ import numpy as np
 from host_stalls import HostStalls, overlaps  # a sibling script: its folder is on sys.path
 
 import legible_il  # noqa: F401  (sets MUJOCO_GL before MuJoCo loads)
+from legible_il.arm.xarm6 import JOINT_NAMES
 from legible_il.datasets.recorder import Recorder, RecorderConfig
-from legible_il.robots.simulation import Simulation, SimulationConfig
-from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.teleop import panel_app
 from legible_il.teleop.panel import RecordConfig
 from legible_il.teleop.panel_app import Panel

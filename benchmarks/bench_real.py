@@ -26,9 +26,9 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import numpy as np
 import viser
 
+from legible_il.arm.xarm6 import JOINT_NAMES
 from legible_il.robots.fake_xarm import FakeXArmAPI
 from legible_il.robots.real import XArm6Real, XArm6RealConfig
-from legible_il.robots.xarm6 import JOINT_NAMES
 from legible_il.teleop.panel import RecordConfig
 from legible_il.teleop.panel_app import Panel
 

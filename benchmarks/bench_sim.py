@@ -33,7 +33,7 @@ def bench_control(actuation: str, seconds: float) -> None:
     import mujoco
     import numpy as np
 
-    from legible_il.robots.xarm6 import EFFORT_LIMITS
+    from legible_il.arm.xarm6 import EFFORT_LIMITS
     from legible_il.task.env import LegibleReachEnv
 
     env = LegibleReachEnv(actuation=actuation, episode_seconds=1e9)
@@ -72,7 +72,7 @@ def bench_control(actuation: str, seconds: float) -> None:
 
 
 def bench_render(seconds: float) -> None:
-    from legible_il.robots.simulation import Simulation
+    from legible_il.task.simulation import Simulation
     from legible_il.task.viewpoint import Viewpoint
 
     sim = Simulation.build()

@@ -70,8 +70,8 @@ def postgres(url: str | None) -> Iterator[str]:
         return
     import importlib.util
 
-    # The tests' throw-away cluster (tests/study/pg.py), loaded by path.
-    spec = importlib.util.spec_from_file_location("pg", ROOT / "tests" / "study" / "pg.py")
+    # The tests' throw-away cluster (tests/helpers/pg.py), loaded by path.
+    spec = importlib.util.spec_from_file_location("pg", ROOT / "tests" / "helpers" / "pg.py")
     assert spec is not None and spec.loader is not None
     pg: Any = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(pg)

@@ -27,10 +27,10 @@ def main() -> None:
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
     from torch.utils.data import DataLoader, TensorDataset
 
+    from legible_il.bc.train import TrainConfig, train
     from legible_il.datasets.generate import GenerateConfig, generate
     from legible_il.policies.data import load_demonstrations
     from legible_il.policies.mlp import INPUT_KEYS
-    from legible_il.policies.train import TrainConfig, train
 
     torch.set_num_threads(1)
     tmp = Path(tempfile.mkdtemp())

@@ -1,7 +1,8 @@
 """legible-il: viewpoint-aware legible motion for robot arms.
 
 Importing the package is cheap (no MuJoCo, torch or LeRobot import); the subpackages carry
-the API: :mod:`legible_il.task`, :mod:`legible_il.robots`, :mod:`legible_il.eval`.
+the API: :mod:`legible_il.task`, :mod:`legible_il.legibility`, :mod:`legible_il.robots`
+(docs/architecture.md has the floors).
 """
 
 import os as _os

@@ -11,14 +11,17 @@ import os
 import signal
 import sys
 import threading
-from collections.abc import Sequence
-from typing import Annotated, Any
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Annotated, Any, Union
 
 import tyro
 
+from legible_il.bc.train import TrainConfig
 from legible_il.datasets.generate import GenerateConfig
 from legible_il.datasets.migrate import MigrateConfig
 from legible_il.datasets.validate import ValidateConfig
+from legible_il.deploy.rollout import RolloutConfig
 from legible_il.emulator.config import EmulatorConfig
 from legible_il.errors import UserError
 from legible_il.eval.evaluate import EvalConfig
@@ -26,10 +29,8 @@ from legible_il.eval.score import ScoreConfig
 from legible_il.hub.dataset import DatasetPullConfig, DatasetPushConfig
 from legible_il.hub.info import InfoConfig
 from legible_il.hub.policy import PolicyPullConfig, PolicyPushConfig
-from legible_il.policies.deploy import RolloutConfig
-from legible_il.policies.train import TrainConfig
 from legible_il.render import RenderConfig
-from legible_il.rl.config import RLCommand, RLSweepConfig, RLTrainConfig
+from legible_il.rl.config import RLExportConfig, RLSweepConfig, RLTrainConfig
 from legible_il.study.config import (
     CreateConfig,
     ExportConfig,
@@ -40,7 +41,7 @@ from legible_il.study.config import (
 )
 from legible_il.teleop.panel import RecordConfig
 
-__all__ = ["main"]
+__all__ = ["COMMANDS", "GROUPS", "Entry", "command_type", "main"]
 
 
 def json_safe(value: Any) -> Any:
@@ -55,80 +56,12 @@ def json_safe(value: Any) -> Any:
     return value
 
 
-def _render(cfg: RenderConfig) -> dict[str, Any]:
-    from legible_il.render import render
-
-    return render(cfg)
-
-
-def _generate(cfg: GenerateConfig) -> dict[str, Any]:
-    from legible_il.datasets.generate import generate
-
-    return generate(cfg)
-
-
-def _train(cfg: TrainConfig) -> dict[str, Any] | None:
-    import os
-
-    from legible_il.policies.train import train
-
-    result = train(cfg)
-    # Under `accelerate launch` every process runs this; one summary is enough.
+def _train(result: dict[str, Any]) -> dict[str, Any] | None:
+    # Under `accelerate launch` every process runs the command; one summary is enough.
     return result if os.environ.get("RANK", "0") == "0" else None
 
 
-def _eval(cfg: EvalConfig) -> dict[str, Any]:
-    from legible_il.eval.evaluate import evaluate
-
-    return evaluate(cfg)
-
-
-def _score(cfg: ScoreConfig) -> dict[str, Any]:
-    from legible_il.eval.score import score
-
-    return score(cfg)
-
-
-def _record(cfg: RecordConfig) -> dict[str, Any]:
-    from legible_il.teleop.panel import record
-
-    return {"dataset": str(record(cfg))}
-
-
-def _rollout(cfg: RolloutConfig) -> dict[str, Any]:
-    from legible_il.policies.deploy import run_rollout
-
-    return run_rollout(cfg)
-
-
-def _emulate_xarm(cfg: EmulatorConfig) -> dict[str, Any]:
-    from legible_il.emulator.server import run
-
-    return run(cfg)
-
-
-def _dataset_push(cfg: DatasetPushConfig) -> dict[str, Any]:
-    from legible_il.hub.dataset import push_dataset
-
-    return push_dataset(cfg)
-
-
-def _dataset_pull(cfg: DatasetPullConfig) -> dict[str, Any]:
-    from legible_il.hub.dataset import pull_dataset
-
-    return pull_dataset(cfg)
-
-
-def _dataset_info(cfg: InfoConfig) -> dict[str, Any]:
-    from legible_il.hub.info import dataset_info
-
-    return dataset_info(cfg)
-
-
-def _dataset_validate(cfg: ValidateConfig) -> dict[str, Any]:
-    from legible_il.datasets.validate import validate
-
-    report = validate(cfg)
+def _dataset_validate(report: dict[str, Any], cfg: ValidateConfig) -> dict[str, Any]:
     if not report["ok"]:
         print(json.dumps(report, indent=2))  # the full report, then one line and exit 2
         named = "; ".join(f"{f['kind']} ({f['where']})" for f in report["faults"])
@@ -136,162 +69,105 @@ def _dataset_validate(cfg: ValidateConfig) -> dict[str, Any]:
     return report
 
 
-def _dataset_migrate(cfg: MigrateConfig) -> dict[str, Any]:
-    from legible_il.datasets.migrate import migrate
+@dataclass(frozen=True)
+class Entry:
+    """One command: its name under its group, its config and the plain function it runs."""
 
-    return migrate(cfg)
-
-
-def _policy_push(cfg: PolicyPushConfig) -> dict[str, Any]:
-    from legible_il.hub.policy import push_policy
-
-    return push_policy(cfg)
-
-
-def _policy_pull(cfg: PolicyPullConfig) -> dict[str, Any]:
-    from legible_il.hub.policy import pull_policy
-
-    return pull_policy(cfg)
+    name: str
+    """The command ('eval'), or the group and the command ('dataset push')."""
+    config: type
+    """Its config, parsed from the command line by tyro (its docstring is the help)."""
+    run: str
+    """``module:function`` that runs it, imported only when it does (``--help`` stays
+    instant): the function takes the config and returns what is printed as JSON."""
+    result: Callable[..., Any] | None = None
+    """What to print instead of the function's return (given it and, if it takes two
+    arguments, the config)."""
 
 
-DatasetCommand = (
-    Annotated[
-        DatasetPushConfig, tyro.conf.subcommand("push", description=DatasetPushConfig.__doc__)
-    ]
-    | Annotated[
-        DatasetPullConfig, tyro.conf.subcommand("pull", description=DatasetPullConfig.__doc__)
-    ]
-    | Annotated[InfoConfig, tyro.conf.subcommand("info", description=InfoConfig.__doc__)]
-    | Annotated[
-        ValidateConfig, tyro.conf.subcommand("validate", description=ValidateConfig.__doc__)
-    ]
-    | Annotated[MigrateConfig, tyro.conf.subcommand("migrate", description=MigrateConfig.__doc__)]
+COMMANDS: tuple[Entry, ...] = (
+    Entry("render", RenderConfig, "legible_il.render:render"),
+    Entry("score", ScoreConfig, "legible_il.eval.score:score"),
+    Entry("generate", GenerateConfig, "legible_il.datasets.generate:generate"),
+    Entry("train", TrainConfig, "legible_il.bc.train:train", _train),
+    Entry("eval", EvalConfig, "legible_il.eval.evaluate:evaluate"),
+    Entry("record", RecordConfig, "legible_il.teleop.panel:record", lambda d: {"dataset": str(d)}),
+    Entry("rollout", RolloutConfig, "legible_il.deploy.rollout:run_rollout"),
+    Entry("emulate-xarm", EmulatorConfig, "legible_il.emulator.server:run"),
+    Entry("dataset push", DatasetPushConfig, "legible_il.hub.dataset:push_dataset"),
+    Entry("dataset pull", DatasetPullConfig, "legible_il.hub.dataset:pull_dataset"),
+    Entry("dataset info", InfoConfig, "legible_il.hub.info:dataset_info"),
+    Entry(
+        "dataset validate",
+        ValidateConfig,
+        "legible_il.datasets.validate:validate",
+        _dataset_validate,
+    ),
+    Entry("dataset migrate", MigrateConfig, "legible_il.datasets.migrate:migrate"),
+    Entry("policy push", PolicyPushConfig, "legible_il.hub.policy:push_policy"),
+    Entry("policy pull", PolicyPullConfig, "legible_il.hub.policy:pull_policy"),
+    Entry("rl train", RLTrainConfig, "legible_il.rl.train:train"),
+    Entry(
+        "rl export", RLExportConfig, "legible_il.rl.export:export_run", lambda p: {"policy": str(p)}
+    ),
+    Entry(
+        "rl sweep",
+        RLSweepConfig,
+        "legible_il.sweep.runner:sweep",
+        lambda folder: {"summary": str(folder / "summary.md")},
+    ),
+    Entry("study create", CreateConfig, "legible_il.study.create:create_study"),
+    Entry("study serve", ServeConfig, "legible_il.study.serve:serve"),
+    Entry("study simulate", SimulateConfig, "legible_il.study.simulate:simulate"),
+    Entry("study report", ReportConfig, "legible_il.study.report:report"),
+    Entry("study export", ExportConfig, "legible_il.study.export:export"),
+    Entry("study fit", FitConfig, "legible_il.study.fit:fit"),
 )
-PolicyCommand = (
-    Annotated[PolicyPushConfig, tyro.conf.subcommand("push", description=PolicyPushConfig.__doc__)]
-    | Annotated[
-        PolicyPullConfig, tyro.conf.subcommand("pull", description=PolicyPullConfig.__doc__)
-    ]
-)
+"""Every command, once: the command line and what runs are both built from this table."""
 
-
-def _study_create(cfg: CreateConfig) -> dict[str, Any]:
-    from legible_il.study.create import create_study
-
-    return create_study(cfg)
-
-
-def _study_serve(cfg: ServeConfig) -> dict[str, Any]:
-    from legible_il.study.serve import serve
-
-    return serve(cfg)
-
-
-def _study_simulate(cfg: SimulateConfig) -> dict[str, Any]:
-    from legible_il.study.simulate import simulate
-
-    return simulate(cfg)
-
-
-def _study_report(cfg: ReportConfig) -> dict[str, Any]:
-    from legible_il.study.report import report
-
-    return report(cfg)
-
-
-def _study_export(cfg: ExportConfig) -> dict[str, Any]:
-    from legible_il.study.export import export
-
-    return export(cfg)
-
-
-def _study_fit(cfg: FitConfig) -> dict[str, Any]:
-    from legible_il.study.fit import fit
-
-    return fit(cfg)
-
-
-StudyCommand = (
-    Annotated[CreateConfig, tyro.conf.subcommand("create", description=CreateConfig.__doc__)]
-    | Annotated[ServeConfig, tyro.conf.subcommand("serve", description=ServeConfig.__doc__)]
-    | Annotated[
-        SimulateConfig, tyro.conf.subcommand("simulate", description=SimulateConfig.__doc__)
-    ]
-    | Annotated[ReportConfig, tyro.conf.subcommand("report", description=ReportConfig.__doc__)]
-    | Annotated[ExportConfig, tyro.conf.subcommand("export", description=ExportConfig.__doc__)]
-    | Annotated[FitConfig, tyro.conf.subcommand("fit", description=FitConfig.__doc__)]
-)
-
-
-def _rl(cfg: RLCommand) -> dict[str, Any]:
-    if isinstance(cfg.command, RLTrainConfig):
-        from legible_il.rl.train import train as rl_train
-
-        return rl_train(cfg.command)
-    if isinstance(cfg.command, RLSweepConfig):
-        from legible_il.sweep.runner import sweep
-
-        return {"summary": str(sweep(cfg.command) / "summary.md")}
-    from legible_il.rl.export import export_run
-
-    return {"policy": str(export_run(cfg.command))}
-
-
-Command = (
-    Annotated[RenderConfig, tyro.conf.subcommand("render", description=RenderConfig.__doc__)]
-    | Annotated[ScoreConfig, tyro.conf.subcommand("score", description=ScoreConfig.__doc__)]
-    | Annotated[
-        GenerateConfig, tyro.conf.subcommand("generate", description=GenerateConfig.__doc__)
-    ]
-    | Annotated[TrainConfig, tyro.conf.subcommand("train", description=TrainConfig.__doc__)]
-    | Annotated[EvalConfig, tyro.conf.subcommand("eval", description=EvalConfig.__doc__)]
-    | Annotated[RecordConfig, tyro.conf.subcommand("record", description=RecordConfig.__doc__)]
-    | Annotated[RolloutConfig, tyro.conf.subcommand("rollout", description=RolloutConfig.__doc__)]
-    | Annotated[
-        EmulatorConfig,
-        tyro.conf.subcommand("emulate-xarm", description=EmulatorConfig.__doc__),
-    ]
-    | Annotated[
-        DatasetCommand,
-        tyro.conf.subcommand(
-            "dataset", description="Datasets: push, pull, info, validate, migrate."
-        ),
-    ]
-    | Annotated[PolicyCommand, tyro.conf.subcommand("policy", description="Policies: push, pull.")]
-    | Annotated[RLCommand, tyro.conf.subcommand("rl", description=RLCommand.__doc__)]
-    | Annotated[
-        StudyCommand,
-        tyro.conf.subcommand(
-            "study",
-            description="The human legibility study: create, serve, simulate, report, export, fit.",
-        ),
-    ]
-)
-
-_RUNNERS = {
-    RenderConfig: _render,
-    ScoreConfig: _score,
-    GenerateConfig: _generate,
-    TrainConfig: _train,
-    EvalConfig: _eval,
-    RecordConfig: _record,
-    RolloutConfig: _rollout,
-    EmulatorConfig: _emulate_xarm,
-    DatasetPushConfig: _dataset_push,
-    DatasetPullConfig: _dataset_pull,
-    InfoConfig: _dataset_info,
-    ValidateConfig: _dataset_validate,
-    MigrateConfig: _dataset_migrate,
-    PolicyPushConfig: _policy_push,
-    PolicyPullConfig: _policy_pull,
-    RLCommand: _rl,
-    CreateConfig: _study_create,
-    ServeConfig: _study_serve,
-    SimulateConfig: _study_simulate,
-    ReportConfig: _study_report,
-    ExportConfig: _study_export,
-    FitConfig: _study_fit,
+GROUPS = {
+    "dataset": "Datasets: push, pull, info, validate, migrate.",
+    "policy": "Policies: push, pull.",
+    "rl": "Reinforcement learning of legible reaching (SAC on joint torques).",
+    "study": "The human legibility study: create, serve, simulate, report, export, fit.",
 }
+"""The help line of each group of commands."""
+
+
+def _subcommand(name: str, config: type) -> Any:
+    return Annotated[config, tyro.conf.subcommand(name, description=config.__doc__)]
+
+
+def command_type() -> Any:
+    """The tyro union of every command of :data:`COMMANDS`, groups nested."""
+    top: dict[str, Any] = {}
+    grouped: dict[str, list[Any]] = {}
+    for entry in COMMANDS:
+        group, _, name = entry.name.rpartition(" ")
+        if group:
+            grouped.setdefault(group, []).append(_subcommand(name, entry.config))
+        else:
+            top[name] = _subcommand(name, entry.config)
+    for group, members in grouped.items():
+        union = Union[tuple(members)]  # noqa: UP007 (a union built at run time)
+        if group == "rl":  # no prefixes: `legible-il rl train --output DIR --reach3d 1`
+            union = tyro.conf.OmitArgPrefixes[union]  # type: ignore[misc]
+        top[group] = Annotated[union, tyro.conf.subcommand(group, description=GROUPS[group])]
+    return Union[tuple(top.values())]  # noqa: UP007
+
+
+def _run(cfg: Any) -> Any:
+    """Run the command ``cfg`` is the config of; what it prints."""
+    import importlib
+    import inspect
+
+    entry = next(e for e in COMMANDS if type(cfg) is e.config)
+    module, _, function = entry.run.partition(":")
+    result = getattr(importlib.import_module(module), function)(cfg)
+    if entry.result is None:
+        return result
+    takes = len(inspect.signature(entry.result).parameters)
+    return entry.result(result, cfg) if takes == 2 else entry.result(result)
 
 
 class Terminated(KeyboardInterrupt):
@@ -310,13 +186,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         signal.signal(signal.SIGTERM, _terminate)
     try:
         cfg = tyro.cli(
-            Command,  # type: ignore[arg-type]
+            command_type(),
             args=argv,
             prog="legible-il",
             description="Viewpoint-aware legible motion for the xArm6: simulate, record, score.",
         )
         try:
-            result = _RUNNERS[type(cfg)](cfg)
+            result = _run(cfg)
         except UserError as err:
             print(f"legible-il: error: {err}", file=sys.stderr)
             return 2

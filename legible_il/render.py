@@ -35,8 +35,8 @@ def render(cfg: RenderConfig) -> dict[str, Any]:
 
     from PIL import Image
 
-    from legible_il.robots.simulation import Simulation, SimulationConfig
     from legible_il.task.sampling import TaskConfig, sample_scene
+    from legible_il.task.simulation import Simulation, SimulationConfig
     from legible_il.task.viewpoint import Viewpoint, ViewpointError
 
     try:

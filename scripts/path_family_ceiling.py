@@ -18,12 +18,12 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from legible_il.eval.episode import score_episode
+from legible_il.arm.xarm6 import HOME_QPOS
+from legible_il.demonstrator import planner
 from legible_il.eval.evaluate import EvalConfig, _scenes
-from legible_il.robots.simulation import Simulation, SimulationConfig
-from legible_il.robots.xarm6 import HOME_QPOS
+from legible_il.legibility.episode import score_episode
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.task.viewpoint import Viewpoint
-from legible_il.teleop import planner
 
 AMPLITUDES = np.linspace(0.0, 0.30, 16)
 SKEWS = (0.4, 0.6, 0.8, 1.0, 1.4)

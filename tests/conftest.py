@@ -29,7 +29,7 @@ def demos_60(tmp_path_factory):
 @pytest.fixture(scope="session")
 def trained_policy(demos_60, tmp_path_factory):
     """The behaviour-cloning MLP trained on demos_60 with the default 1000 steps."""
-    from legible_il.policies.train import TrainConfig, train
+    from legible_il.bc.train import TrainConfig, train
 
     out = tmp_path_factory.mktemp("run") / "bc"
     result = train(TrainConfig(dataset=str(demos_60), output=out, progress=False))
@@ -41,7 +41,7 @@ def demos_with_nan(demos_60, tmp_path_factory):
     """demos_60 with a NaN in one frame's observation.state (episode 5, frame 3)."""
     import shutil
 
-    from corrupt import put_nan
+    from helpers.corrupt import put_nan
 
     root = tmp_path_factory.mktemp("nan") / "demos60nan"
     shutil.copytree(demos_60, root)
@@ -110,7 +110,7 @@ def small_filesystem(tmp_path):
 @pytest.fixture(scope="session")
 def emulator_process(tmp_path_factory):
     """One xArm controller emulator for the session (UFACTORY's SDK talks to it over TCP)."""
-    from emulated_arm import EmulatedArm
+    from helpers.emulated_arm import EmulatedArm
 
     arm = EmulatedArm(tmp_path_factory.mktemp("emulator") / "emulator.log")
     try:

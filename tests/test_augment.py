@@ -4,9 +4,9 @@ import mujoco
 import numpy as np
 import pytest
 
+from legible_il.arm.xarm6 import EE_SITE, JOINT_LIMITS, xarm6_spec
 from legible_il.policies.augment import jitter_joints
 from legible_il.policies.data import load_demonstrations
-from legible_il.robots.xarm6 import EE_SITE, JOINT_LIMITS, xarm6_spec
 
 KEYS = ("observation.state", "observation.ee_pos", "observation.goal", "action")
 

@@ -1,11 +1,11 @@
-"""Tests of legible_il.eval.clip: the one clip definition every command watches."""
+"""Tests of legible_il.legibility.clip: the one clip definition every command watches."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL, clip_of
+from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL, clip_of
 
 GOAL = np.array([0.45, 0.1, 0.05])
 START = np.array([0.2, 0.0, 0.15])

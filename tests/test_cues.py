@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from legible_il.eval.cues import farther_guess_score, render_brightness_cue, scene_cues
-from legible_il.robots.simulation import Simulation
 from legible_il.task.sampling import TaskConfig, sample_scene
+from legible_il.task.simulation import Simulation
 from legible_il.task.viewpoint import Viewpoint
 
 TOP, SIDE = Viewpoint.top(), Viewpoint.side()

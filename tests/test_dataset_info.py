@@ -1,7 +1,7 @@
 """legible-il dataset info on real datasets, local and pulled from FakeHub."""
 
 import pytest
-from fake_hub import FakeHub, point_client_at
+from helpers.fake_hub import FakeHub, point_client_at
 
 from legible_il.errors import UserError
 from legible_il.hub.info import InfoConfig, dataset_info

@@ -15,12 +15,12 @@ from typing import Any, cast
 import numpy as np
 import pytest
 import torch
-from emulated_arm import EmulatedArm
-from fake_arms import Fakes
+from helpers.emulated_arm import EmulatedArm
+from helpers.fake_arms import Fakes
 
+from legible_il.arm.xarm6 import HOME_QPOS
+from legible_il.deploy.rollout import RolloutConfig, policy_actuation, run_rollout
 from legible_il.errors import UserError
-from legible_il.policies.deploy import RolloutConfig, policy_actuation, run_rollout
-from legible_il.robots.xarm6 import HOME_QPOS
 
 GOAL, DISTRACTOR = (0.45, 0.1, 0.05), (0.45, -0.1, 0.05)
 
@@ -66,7 +66,7 @@ def saved(tmp_path: Path, name: str, kind: str, **config_fields: Any) -> Path:
     """A saved untrained policy of ``kind``, its config.json changed by ``config_fields``
     (as a hand edit, or a Hub repo, can change it)."""
     if kind == "legible_sac":
-        from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+        from legible_il.policies.sac import LegibleSACConfig, LegibleSACPolicy
 
         policy: Any = LegibleSACPolicy(LegibleSACConfig(hidden=(8,), device="cpu"))
     else:
@@ -132,13 +132,13 @@ def test_a_non_finite_action_stops_the_run_and_the_arm_holds_still(tmp_path):
     assert fake.mode == 0  # left in position mode, as after any run
     assert not (tmp_path / "runs" / "data").exists()  # the stopped run was not saved
     # Before any clipping, wherever commands are clipped (eval's batched loop too).
+    from legible_il.arm.xarm6 import Actuation
     from legible_il.policies.rollout import NonFiniteActionError, clip_command
-    from legible_il.robots.xarm6 import Actuation
 
     with pytest.raises(NonFiniteActionError):
         clip_command(np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0]), Actuation.POSITION)
     # A torque policy's NaN in simulation: stopped too (no torque beyond gravity compensation).
-    from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+    from legible_il.policies.sac import LegibleSACConfig, LegibleSACPolicy
 
     sac = LegibleSACPolicy(LegibleSACConfig(hidden=(8,), device="cpu"))
     with torch.no_grad():
@@ -321,7 +321,7 @@ def test_rollout_prints_pure_json_on_stdout(policy_dir):
 def test_rollout_into_a_video_dataset_names_no_flag_it_lacks(policy_dir, demos_video, tmp_path):
     import shutil
 
-    from legible_il.policies.deploy import RolloutConfig as Config
+    from legible_il.deploy.rollout import RolloutConfig as Config
 
     videos = tmp_path / "videos"
     shutil.copytree(demos_video, videos)

@@ -8,11 +8,11 @@ from typing import Any
 
 import numpy as np
 
-from legible_il.eval.observer import ObserverConfig
-from legible_il.robots.simulation import Simulation
+from legible_il.demonstrator.planner import plan_legible_path
+from legible_il.legibility.observer import ObserverConfig
+from legible_il.task.simulation import Simulation
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.display import Display, Frame, View
-from legible_il.teleop.planner import plan_legible_path
 
 
 def fake_page() -> Any:

@@ -17,6 +17,9 @@ from legible_il import cli
 
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+RESULTS = sorted((ROOT / "docs" / "results").glob("*.md"))
+"""Measured results and run logs: their links must resolve too, and the commands they ran
+still exist."""
 
 _FENCE = re.compile(r"^ {0,3}(`{3,}|~{3,})")
 _LIST_ITEM = re.compile(r"^\s*(?:[-*+]|\d+[.)])\s")
@@ -190,13 +193,13 @@ def test_the_help_lists_commands_and_subcommands(commands):
     assert commands["train"] == set()
 
 
-@pytest.mark.parametrize("path", PAGES, ids=lambda p: str(p.relative_to(ROOT)))
+@pytest.mark.parametrize("path", PAGES + RESULTS, ids=lambda p: str(p.relative_to(ROOT)))
 def test_links_and_images_resolve(path):
     problems = link_problems(parse(path))
     assert not problems, "\n".join(problems)
 
 
-@pytest.mark.parametrize("path", PAGES, ids=lambda p: str(p.relative_to(ROOT)))
+@pytest.mark.parametrize("path", PAGES + RESULTS, ids=lambda p: str(p.relative_to(ROOT)))
 def test_named_commands_exist(path, commands):
     problems = command_problems(parse(path), commands)
     assert not problems, "\n".join(problems)

@@ -15,7 +15,7 @@ from collections.abc import Iterator
 
 import numpy as np
 import pytest
-from emulated_arm import EmulatedArm, wait_for
+from helpers.emulated_arm import EmulatedArm, wait_for
 from xarm.wrapper import XArmAPI
 from xarm.x3.code import APIState
 

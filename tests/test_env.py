@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from legible_il.robots.xarm6 import EFFORT_LIMITS
+from legible_il.arm.xarm6 import EFFORT_LIMITS
 from legible_il.task.env import ENV_ID, OBS_SIZE, LegibleReachEnv, register_envs
 from legible_il.task.reward import legibility_reward
 from legible_il.task.sampling import Scene

@@ -1,4 +1,4 @@
-"""Tests of legible_il.eval.episode: one episode scores the same from every command.
+"""Tests of legible_il.legibility.episode: one episode scores the same from every command.
 
 The recordings are hand-made motions written through legible-il's own recorder into real
 LeRobot datasets, then scored by ``score`` (a .npy file), ``eval --dataset`` and
@@ -13,11 +13,11 @@ import numpy as np
 import pytest
 
 from legible_il.datasets.info import dataset_summary
-from legible_il.eval.episode import score_episode
 from legible_il.eval.evaluate import EvalConfig, evaluate
-from legible_il.eval.legibility import score_trajectories
-from legible_il.eval.observer import ObserverConfig
 from legible_il.eval.score import ScoreConfig, score
+from legible_il.legibility.episode import score_episode
+from legible_il.legibility.metrics import score_trajectories
+from legible_il.legibility.observer import ObserverConfig
 from legible_il.task.viewpoint import Viewpoint
 
 TOP = Viewpoint.top()

@@ -8,15 +8,15 @@ import numpy as np
 import pytest
 
 from legible_il.datasets.generate import GenerateConfig, generate
+from legible_il.demonstrator.ik import IKFollower
+from legible_il.demonstrator.planner import plan_legible_path
 from legible_il.errors import UserError
-from legible_il.eval.episode import score_episode
 from legible_il.eval.evaluate import EvalConfig, evaluate
-from legible_il.eval.results import cross_view_drops, read_runs
-from legible_il.robots.simulation import Simulation
+from legible_il.legibility.episode import score_episode
+from legible_il.legibility.results import cross_view_drops, read_runs
 from legible_il.task.sampling import TaskConfig, sample_scene
+from legible_il.task.simulation import Simulation
 from legible_il.task.viewpoint import Viewpoint
-from legible_il.teleop.ik import IKFollower
-from legible_il.teleop.planner import plan_legible_path
 
 STAT_KEYS = {"mean", "sem"}
 

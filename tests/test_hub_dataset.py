@@ -12,7 +12,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from fake_hub import FakeHub, point_client_at
+from helpers.fake_hub import FakeHub, point_client_at
 
 from legible_il.errors import UserError
 from legible_il.hub.dataset import (
@@ -63,7 +63,7 @@ def pull(repo_id, path=None, **kw):
 
 
 def test_push_then_pull_gives_the_same_files_and_a_dataset_that_trains(hub, demos_60, tmp_path):
-    from legible_il.policies.train import TrainConfig, train
+    from legible_il.bc.train import TrainConfig, train
 
     sent = push(demos_60, "alice/demos", tags=("reaching",))
     repo = hub.repo("dataset", "alice/demos")

@@ -6,9 +6,9 @@ import shutil
 from pathlib import Path
 
 import pytest
-from fake_arms import Fakes
-from fake_hub import FakeHub, point_client_at
-from rl_helpers import tiny
+from helpers.fake_arms import Fakes
+from helpers.fake_hub import FakeHub, point_client_at
+from helpers.rl import tiny
 
 from legible_il.errors import UserError
 from legible_il.hub.policy import (
@@ -85,7 +85,7 @@ def test_push_then_pull_and_evaluate_by_repo_id(hub, run, tmp_path):
     assert (cached / "model.safetensors").read_bytes() == stored["model.safetensors"]
 
     # So does rollout --policy (here on the simulated arm).
-    from legible_il.policies.deploy import RolloutConfig, run_rollout
+    from legible_il.deploy.rollout import RolloutConfig, run_rollout
 
     out = run_rollout(RolloutConfig(policy=Path("alice/bc"), max_seconds=0.2))
     assert len(out["runs"]) == 1 and out["robot"] == "sim"
@@ -191,8 +191,8 @@ def test_a_typo_in_a_local_path_is_never_a_hub_pull(hub, tmp_path, monkeypatch, 
     ``outputs``) holds one of that name. It must fail as a missing folder, not run theirs."""
     from huggingface_hub import HfApi
 
+    from legible_il.deploy.rollout import RolloutConfig, run_rollout
     from legible_il.hub.resolve import resolve_dataset, resolve_policy
-    from legible_il.policies.deploy import RolloutConfig, run_rollout
 
     hub.tokens["tok-stranger"] = "outputs"
     stranger = HfApi(token="tok-stranger")
@@ -220,7 +220,7 @@ def test_a_typo_in_a_local_path_is_never_a_hub_pull(hub, tmp_path, monkeypatch, 
 def test_the_real_arm_confirmation_names_the_hub_repo_revision_and_commit(hub, tmp_path):
     from huggingface_hub import HfApi
 
-    from legible_il.policies.deploy import RolloutConfig, run_rollout
+    from legible_il.deploy.rollout import RolloutConfig, run_rollout
 
     HfApi().create_repo("alice/bc", repo_type="model")
     sent = HfApi().upload_folder(folder_path=tiny_policy(tmp_path / "bc"), repo_id="alice/bc")
@@ -244,7 +244,7 @@ def test_the_real_arm_confirmation_names_the_hub_repo_revision_and_commit(hub, t
 def test_a_repo_file_name_the_client_refuses_is_one_line_and_exit_2(hub, tmp_path, capsys):
     """A hostile repo lists a file named with '..': huggingface_hub refuses it with a
     ValueError, which the command reports in one line (no traceback), exit 2."""
-    from fake_hub import _File
+    from helpers.fake_hub import _File
     from huggingface_hub import HfApi
 
     from legible_il.cli import main

@@ -1,7 +1,7 @@
 import numpy as np
 
-from legible_il.robots.xarm6 import JOINT_LIMITS
-from legible_il.teleop.ik import IKConfig, IKFollower
+from legible_il.arm.xarm6 import JOINT_LIMITS
+from legible_il.demonstrator.ik import IKConfig, IKFollower
 
 
 def test_ik_reaches_a_target_pointing_down():

@@ -15,11 +15,15 @@ effects and no heavy imports). What counts as an edge:
 
 A package's ``__init__`` is the package's own name; ``from a.b import c`` counts as an edge to
 the module ``a.b.c`` where there is one, else to ``a.b``.
+
+The floors (docs/architecture.md) are stricter, and count lazy imports too: a subpackage (or
+top-level module) of ``legible_il`` imports only those on floors below its own.
 """
 
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -34,14 +38,17 @@ def module_name(path: Path, root: Path) -> str:
     return ".".join(parts)
 
 
-def _module_level_imports(tree: ast.Module) -> list[ast.Import | ast.ImportFrom]:
-    """The import statements not inside a function (or lambda) body."""
+def _module_level_imports(
+    tree: ast.Module, lazy: bool = False
+) -> list[ast.Import | ast.ImportFrom]:
+    """The import statements not inside a function (or lambda) body (with ``lazy``: those
+    too)."""
     found: list[ast.Import | ast.ImportFrom] = []
     todo: list[ast.AST] = [tree]
     while todo:
         node = todo.pop()
         for child in ast.iter_child_nodes(node):
-            if isinstance(child, ast.FunctionDef | ast.AsyncFunctionDef | ast.Lambda):
+            if not lazy and isinstance(child, ast.FunctionDef | ast.AsyncFunctionDef | ast.Lambda):
                 continue  # a lazy import: runs after every module has loaded
             if isinstance(child, ast.Import | ast.ImportFrom):
                 found.append(child)
@@ -49,14 +56,15 @@ def _module_level_imports(tree: ast.Module) -> list[ast.Import | ast.ImportFrom]
     return found
 
 
-def import_graph(root: Path = PACKAGE) -> dict[str, set[str]]:
-    """Module name -> the package's modules it imports at module level."""
+def import_graph(root: Path = PACKAGE, lazy: bool = False) -> dict[str, set[str]]:
+    """Module name -> the package's modules it imports at module level (with ``lazy``: or
+    inside a function)."""
     paths = {module_name(p, root): p for p in sorted(root.rglob("*.py"))}
     graph: dict[str, set[str]] = {m: set() for m in paths}
     for module, path in paths.items():
         tree = ast.parse(path.read_text(), filename=str(path))
         is_package = path.name == "__init__.py"
-        for node in _module_level_imports(tree):
+        for node in _module_level_imports(tree, lazy):
             if isinstance(node, ast.Import):
                 targets = [alias.name for alias in node.names]
             else:
@@ -168,3 +176,74 @@ def test_a_lazy_import_back_is_no_circle(tmp_path: Path, lazy: bool) -> None:
     back = "def f():\n    import pkg.high\n" if lazy else "import pkg.high\n"
     package = _write(tmp_path, {"__init__.py": "", "high.py": "import pkg.low\n", "low.py": back})
     assert circles(import_graph(package)) == ([] if lazy else [["pkg.high", "pkg.low"]])
+
+
+ARCHITECTURE = PACKAGE.parent / "docs" / "architecture.md"
+
+
+def floors(doc: Path = ARCHITECTURE) -> dict[str, int]:
+    """Each subpackage's (or top-level module's) floor, from the table in ``doc``: rows
+    ``| N | `a`, `b` | ... |``."""
+    found: dict[str, int] = {}
+    for line in doc.read_text().splitlines():
+        row = re.match(r"\|\s*(\d+)\s*\|([^|]*)\|", line)
+        if row:
+            for name in re.findall(r"`([a-z_]+)`", row.group(2)):
+                found[name] = int(row.group(1))
+    return found
+
+
+def part_of(module: str) -> str:
+    """The subpackage (or top-level module) of ``legible_il`` that ``module`` belongs to."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else parts[0]
+
+
+def upward_imports(graph: dict[str, set[str]], floor: dict[str, int]) -> list[str]:
+    """Every import from one part to another on the same floor or a higher one, and every
+    part the floors leave out."""
+    wrong = sorted({f"{part_of(m)} has no floor" for m in graph if part_of(m) not in floor})
+    for module, targets in sorted(graph.items()):
+        a = part_of(module)
+        for target in sorted(targets):
+            b = part_of(target)
+            if a != b and a in floor and b in floor and floor[b] >= floor[a]:
+                wrong.append(f"{module} -> {target} (floor {floor[a]} -> {floor[b]})")
+    return wrong
+
+
+def test_every_import_runs_down_the_floors() -> None:
+    floor = floors()
+    assert {"errors", "arm", "task", "legibility", "robots", "eval", "cli"} <= set(floor)
+    graph = {m: t for m, t in import_graph(lazy=True).items() if m != "legible_il"}
+    wrong = upward_imports(graph, floor)
+    assert not wrong, "imports up or across the floors of docs/architecture.md:\n" + "\n".join(
+        wrong
+    )
+
+
+def test_the_floor_check_finds_a_lazy_import_up_and_one_across(tmp_path: Path) -> None:
+    package = _write(
+        tmp_path,
+        {
+            "__init__.py": "",
+            "low/__init__.py": "",
+            "low/a.py": "def f():\n    from pkg.high import b\n",  # lazy, and up
+            "high/__init__.py": "",
+            "high/b.py": "import pkg.low.a\nimport pkg.side\n",  # down; across
+            "side.py": "",
+            "stray/__init__.py": "",
+        },
+    )
+    floor = {"low": 0, "high": 1, "side": 1}
+    graph = {m: t for m, t in import_graph(package, lazy=True).items() if m != "pkg"}
+    assert upward_imports(graph, floor) == [
+        "stray has no floor",
+        "pkg.high.b -> pkg.side (floor 1 -> 1)",
+        "pkg.low.a -> pkg.high.b (floor 0 -> 1)",
+    ]
+    eager = {m: t for m, t in import_graph(package).items() if m != "pkg"}
+    assert upward_imports(eager, floor) == [  # without lazy: only the across
+        "stray has no floor",
+        "pkg.high.b -> pkg.side (floor 1 -> 1)",
+    ]

@@ -213,7 +213,7 @@ def test_lerobot_train_legible_mlp_fits_its_statistics(demos4, home, tmp_path):
 
 
 def test_lerobot_eval_runs_legible_mlp_in_the_legible_reach_env(demos4, home, tmp_path):
-    from legible_il.policies.train import TrainConfig, train
+    from legible_il.bc.train import TrainConfig, train
 
     run = tmp_path / "bc"
     train(TrainConfig(dataset=str(demos4), output=run, steps=20, val_episodes=1, progress=False))

@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from legible_il.robots.limits import SAMPLED_TOLERANCE, XARM6_LIMITS, ArmLimits
+from legible_il.arm.limits import SAMPLED_TOLERANCE, XARM6_LIMITS, ArmLimits
+from legible_il.arm.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, MAX_JOINT_SPEED, Actuation
 from legible_il.robots.safety import SafetyConfig
-from legible_il.robots.simulation import Simulation, SimulationConfig
-from legible_il.robots.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, MAX_JOINT_SPEED, Actuation
+from legible_il.task.simulation import Simulation, SimulationConfig
 
 SAMPLING = SAMPLED_TOLERANCE
 

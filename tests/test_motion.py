@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from legible_il.eval.motion import motion_stats
+from legible_il.legibility.motion import motion_stats
 
 DT = 1 / 30
 

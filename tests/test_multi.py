@@ -5,14 +5,14 @@ import numpy as np
 import pytest
 
 from legible_il.datasets.generate import GenerateConfig, generate
+from legible_il.demonstrator.planner import PlannerConfig, plan_legible_path
 from legible_il.errors import UserError
-from legible_il.eval.episode import score_episode
 from legible_il.eval.evaluate import EvalConfig, evaluate
 from legible_il.eval.multi import score_observers
-from legible_il.eval.observer import ObserverConfig
+from legible_il.legibility.episode import score_episode
+from legible_il.legibility.observer import ObserverConfig
 from legible_il.task.sampling import TaskConfig, sample_scene_for_all
 from legible_il.task.viewpoint import Viewpoint
-from legible_il.teleop.planner import PlannerConfig, plan_legible_path
 
 START = np.array([0.207, 0.0, 0.112])
 TOP, SIDE, OBLIQUE = Viewpoint.top(), Viewpoint.side(), Viewpoint(30, 40)
@@ -99,8 +99,8 @@ def test_eval_reports_what_each_observer_gives_up(tmp_path):
 
 
 def test_a_policy_trained_on_observer_sets_is_told_one(trained_policy, tmp_path):
+    from legible_il.bc.train import TrainConfig, train
     from legible_il.policies.rollout import load_policy, reads_observers
-    from legible_il.policies.train import TrainConfig, train
 
     root = tmp_path / "sets"
     generate(

@@ -1,4 +1,4 @@
-"""Tests of legible_il.eval.observer: the online observer that pauses and guesses (Eq. 3).
+"""Tests of legible_il.legibility.observer: the online observer that pauses and guesses (Eq. 3).
 
 Every trajectory is hand-made with a known answer; the expected pause comes from the
 posterior (legibility.goal_posterior), never from the code under test.
@@ -14,8 +14,8 @@ import pytest
 from numpy.typing import NDArray
 
 from legible_il.errors import UserError
-from legible_il.eval.legibility import goal_posterior, observer_score
-from legible_il.eval.observer import DEFAULT_OBSERVER, ObserverConfig, load_observer, watch
+from legible_il.legibility.metrics import goal_posterior, observer_score
+from legible_il.legibility.observer import DEFAULT_OBSERVER, ObserverConfig, load_observer, watch
 from legible_il.task.viewpoint import Viewpoint
 
 TOP = Viewpoint.top()

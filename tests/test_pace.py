@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from legible_il.eval.clip import HOLD_AFTER_ARRIVAL
-from legible_il.eval.episode import score_episode
-from legible_il.eval.pace import DEFAULT_PACE, Pace, retime
-from legible_il.teleop.planner import PlannerConfig
+from legible_il.demonstrator.planner import PlannerConfig
+from legible_il.legibility.clip import HOLD_AFTER_ARRIVAL
+from legible_il.legibility.episode import score_episode
+from legible_il.legibility.pace import DEFAULT_PACE, Pace, retime
 
 START = np.array([0.2, 0.0, 0.1])
 GOAL = np.array([0.55, 0.1, 0.05])

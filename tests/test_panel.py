@@ -25,7 +25,7 @@ import viser
 import viser.transforms as vtf
 from playwright.sync_api import Browser, Locator, Page, expect, sync_playwright
 
-from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.arm.xarm6 import JOINT_NAMES
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.panel import RecordConfig
 from legible_il.teleop.panel_app import Panel

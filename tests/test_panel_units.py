@@ -120,7 +120,7 @@ def test_bad_record_settings_exit_with_one_line() -> None:
 def test_joint_jog_is_rate_limited_and_the_session_ends_after_its_episodes(
     tmp_path: Path,
 ) -> None:
-    from legible_il.robots.xarm6 import JOINT_LIMITS
+    from legible_il.arm.xarm6 import JOINT_LIMITS
     from legible_il.teleop.panel_app import Panel
 
     panel = Panel(
@@ -223,8 +223,8 @@ def test_random_view_per_episode_draws_a_view_and_a_scene_for_it(tmp_path: Path)
 
 def test_the_live_verdict_is_the_online_observers() -> None:
     """The panel shows the pause and guess of the observer eval uses, as they happen."""
-    from legible_il.eval.episode import score_episode
-    from legible_il.eval.observer import ObserverConfig
+    from legible_il.legibility.episode import score_episode
+    from legible_il.legibility.observer import ObserverConfig
     from legible_il.task.viewpoint import Viewpoint
     from legible_il.teleop.panel_app import Panel, _View
 

@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 
-from legible_il.eval.legibility import dragan_legibility
+from legible_il.demonstrator.planner import PlannerConfig, plan_legible_path
+from legible_il.legibility.metrics import dragan_legibility
 from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
-from legible_il.teleop.planner import PlannerConfig, plan_legible_path
 
 START = np.array([0.207, 0.0, 0.112])
 

@@ -155,8 +155,8 @@ def test_a_parent_killed_with_sigkill_leaves_every_saved_episode(tmp_path):
 
 
 def test_the_child_renders_the_observer_video_from_the_recorded_state(tmp_path):
+    from legible_il.arm.xarm6 import JOINT_NAMES
     from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-    from legible_il.robots.xarm6 import JOINT_NAMES
 
     robot = XArm6Sim(XArm6SimConfig())
     robot.connect()
@@ -205,7 +205,7 @@ def test_a_full_disk_fails_one_save_and_an_egl_failure_ends_the_child_each_told(
     """On a real 8 MB tmpfs: a full disk fails one save (told with its reason, the next one
     works once space is back); then an EGL device the child cannot open (a real EGL error,
     at its first render of the observer video) ends the child, told with the error."""
-    from legible_il.robots.simulation import SimulationConfig
+    from legible_il.task.simulation import SimulationConfig
 
     root = small_filesystem.path / "demos"
     events: list[RecorderEvent] = []

@@ -17,10 +17,11 @@ from typing import Any
 
 import numpy as np
 import pytest
-from emulated_arm import EmulatedArm, wait_for
+from helpers.emulated_arm import EmulatedArm, wait_for
 from lerobot.robots.config import RobotConfig
 from xarm.x3.code import APIState
 
+from legible_il.arm.xarm6 import JOINT_LIMITS, JOINT_NAMES
 from legible_il.robots.arm_process import ArmProcess
 from legible_il.robots.arm_stream import ArmStream
 from legible_il.robots.check import check_robot
@@ -32,7 +33,6 @@ from legible_il.robots.real import (
     XArm6RealConfig,
 )
 from legible_il.robots.safety import FaultKind, SafetyConfig, SafetyFilter, error_meaning
-from legible_il.robots.xarm6 import JOINT_LIMITS, JOINT_NAMES
 
 
 def action(q) -> dict[str, float]:
@@ -490,7 +490,7 @@ def test_a_camera_that_fails_to_open_stops_the_connect_before_the_arm_is_touched
 def test_old_firmware_without_joint_states_is_read_by_angle_query(tmp_path):
     """FakeXArmAPI: what firmware before 1.9.0 answers to get_joint_states is not documented,
     so the emulator does not claim it; the fake answers the SDK's timeout code."""
-    from fake_arms import Fakes
+    from helpers.fake_arms import Fakes
 
     fakes = Fakes()
     robot = XArm6Real(config("192.0.2.1", calibration_dir=tmp_path), make_api=fakes)

@@ -9,10 +9,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 import torch
-from emulated_arm import EmulatedArm
+from helpers.emulated_arm import EmulatedArm
 
+from legible_il.arm.xarm6 import Actuation
 from legible_il.policies.replay import STREAM_MARGIN, retime, stream_policy
-from legible_il.robots.xarm6 import Actuation
 from legible_il.task.sampling import Scene
 from legible_il.task.viewpoint import Viewpoint
 
@@ -103,7 +103,7 @@ def test_rollout_streams_a_saved_sac_policy_to_the_arm_and_records_it(emulator, 
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
     from test_deploy import saved
 
-    from legible_il.policies.deploy import RolloutConfig, run_rollout
+    from legible_il.deploy.rollout import RolloutConfig, run_rollout
 
     sac = saved(tmp_path, "sac", "legible_sac")
     cfg = RolloutConfig(

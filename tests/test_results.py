@@ -1,11 +1,11 @@
-"""Tests of legible_il.eval.results: the rows of eval.json and the cross-view drop."""
+"""Tests of legible_il.legibility.results: the rows of eval.json and the cross-view drop."""
 
 from __future__ import annotations
 
 import pytest
 
 from legible_il.eval.report import write_report
-from legible_il.eval.results import EpisodeScore, cross_view_drops, summarise
+from legible_il.legibility.results import EpisodeScore, cross_view_drops, summarise
 
 
 def episode(

@@ -8,16 +8,16 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from rl_helpers import tiny
+from helpers.rl import tiny
 from test_rl_export import _batch
 
+from legible_il.arm.xarm6 import EFFORT_LIMITS
 from legible_il.errors import UserError
 from legible_il.policies.rollout import load_policy
 from legible_il.rl.algos import ALGOS, actor_layers
 from legible_il.rl.config import RLExportConfig, RLTrainConfig
 from legible_il.rl.export import export_policy, export_run
 from legible_il.rl.train import build_model, make_vec_env, train
-from legible_il.robots.xarm6 import EFFORT_LIMITS
 
 JAX_ALGOS = [a for a in ALGOS if a != "sac"]
 

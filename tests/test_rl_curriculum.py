@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 import pytest
-from rl_helpers import home_scene, tiny
+from helpers.rl import home_scene, tiny
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 
 from legible_il.errors import UserError

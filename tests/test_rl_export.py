@@ -9,14 +9,14 @@ import numpy as np
 import pytest
 import torch
 
+from legible_il.arm.xarm6 import EFFORT_LIMITS
 from legible_il.errors import UserError
 from legible_il.policies.rollout import load_policy
+from legible_il.policies.sac import LegibleSACPolicy
 from legible_il.rl.config import RLExportConfig, RLTrainConfig
 from legible_il.rl.export import export_policy, export_run
-from legible_il.rl.observation import offsets
-from legible_il.rl.policy import LegibleSACPolicy
 from legible_il.rl.train import build_model, make_vec_env
-from legible_il.robots.xarm6 import EFFORT_LIMITS
+from legible_il.task.observation import offsets
 
 
 @pytest.fixture(scope="module")
@@ -183,8 +183,8 @@ def test_export_refuses_to_overwrite_a_policy_unless_asked(model, tmp_path):
 def test_a_viewpoint_blind_run_exports_a_policy_the_viewpoint_cannot_move(tmp_path):
     """--no-viewpoint-input: the networks saw zeros for the view, so the exported actor acts
     on zeros there exactly as in training, and the same for any viewpoint it is told."""
-    from legible_il.rl.observation import VIEWPOINT
     from legible_il.rl.train import make_env
+    from legible_il.task.observation import VIEWPOINT
 
     cfg = RLTrainConfig(
         output=tmp_path,

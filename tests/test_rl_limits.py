@@ -4,9 +4,9 @@ depends on the viewpoint only if the policy is told it (the viewpoint-blind cont
 import math
 
 import pytest
-from rl_helpers import tiny
+from helpers.rl import tiny
 
-from legible_il.robots.limits import SAMPLED_TOLERANCE, XARM6_LIMITS
+from legible_il.arm.limits import SAMPLED_TOLERANCE, XARM6_LIMITS
 
 
 @pytest.mark.parametrize("told", [False, True], ids=["blind", "told the view"])

@@ -7,14 +7,14 @@ import mujoco
 import numpy as np
 import pytest
 
+from legible_il.arm.xarm6 import Actuation
 from legible_il.rl.config import RLTrainConfig, ShapingConfig, ShapingFlags
 from legible_il.rl.reward import ShapedReward
 from legible_il.rl.train import build_model, make_env, make_vec_env
-from legible_il.robots.simulation import Simulation, SimulationConfig
-from legible_il.robots.xarm6 import Actuation
 from legible_il.task.env import LegibleReachEnv
 from legible_il.task.reward import legibility_reward
 from legible_il.task.sampling import Scene
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.task.viewpoint import Viewpoint
 
 GOAL = np.array([0.50, 0.12, 0.05])
@@ -180,12 +180,12 @@ def test_the_default_reward_is_the_variant_that_meets_the_bar(tmp_path: Path):
 def test_rl_train_flags_parse_into_presets_and_overrides(tmp_path: Path):
     import tyro
 
-    from legible_il.rl.config import RLCommand
+    from legible_il.cli import command_type
 
-    args = ["train", "--output", str(tmp_path), "--reward", "paper", "--reach3d", "2"]
-    cmd = tyro.cli(RLCommand, args=args)
-    assert isinstance(cmd.command, RLTrainConfig)
-    assert cmd.command.reward_terms() == ShapingConfig(reach3d=2.0)
+    args = ["rl", "train", "--output", str(tmp_path), "--reward", "paper", "--reach3d", "2"]
+    cmd = tyro.cli(command_type(), args=args)
+    assert isinstance(cmd, RLTrainConfig)
+    assert cmd.reward_terms() == ShapingConfig(reach3d=2.0)
 
 
 class _PathReplay(gym.Env):

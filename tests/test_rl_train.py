@@ -5,7 +5,7 @@ import json
 from pathlib import Path
 
 import pytest
-from rl_helpers import tiny
+from helpers.rl import tiny
 from safetensors.torch import load_file
 
 from legible_il.errors import UserError

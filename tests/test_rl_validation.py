@@ -7,7 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from rl_helpers import home_scene, tiny
+from helpers.rl import home_scene, tiny
 
 from legible_il.errors import UserError
 from legible_il.policies.rollout import load_policy

@@ -4,9 +4,9 @@ the evaluator drives the simulated arm with for it."""
 import pytest
 from lerobot.configs import FeatureType, PolicyFeature
 
+from legible_il.arm.xarm6 import Actuation
 from legible_il.policies.rollout import policy_actuation
 from legible_il.policies.runner import PolicyRunner
-from legible_il.robots.xarm6 import Actuation
 
 
 def _tiny_act():
@@ -36,7 +36,7 @@ def test_a_runner_answers_for_its_policy_and_a_stock_policy_drives_joint_positio
     # Merged with "the class decides the actuation", eval --policy once refused every policy:
     # it asked the runner (a wrapper, no actuation) instead of the policy it runs.
     from legible_il.policies.mlp import LegibleMLPConfig, LegibleMLPPolicy
-    from legible_il.rl.policy import LegibleSACConfig, LegibleSACPolicy
+    from legible_il.policies.sac import LegibleSACConfig, LegibleSACPolicy
 
     act = _tiny_act()
     runner = PolicyRunner(policy=act, preprocessor=None, postprocessor=None, folder=None)  # type: ignore[arg-type]

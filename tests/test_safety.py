@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from xarm.x3.code import APIState
 
+from legible_il.arm.xarm6 import JOINT_LIMITS
 from legible_il.robots.safety import (
     Fault,
     FaultKind,
@@ -15,7 +16,6 @@ from legible_il.robots.safety import (
     error_meaning,
     warning_meaning,
 )
-from legible_il.robots.xarm6 import JOINT_LIMITS
 
 DT = 0.01
 

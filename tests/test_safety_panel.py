@@ -12,7 +12,7 @@ from typing import Any, cast
 
 import numpy as np
 import pytest
-from emulated_arm import EmulatedArm, wait_for
+from helpers.emulated_arm import EmulatedArm, wait_for
 from playwright.sync_api import Browser, expect
 from test_panel import (
     TIMEOUT,

@@ -1,7 +1,7 @@
 import mujoco
 import numpy as np
 
-from legible_il.robots.xarm6 import Actuation
+from legible_il.arm.xarm6 import Actuation
 from legible_il.task.sampling import TaskConfig
 from legible_il.task.scene import (
     OBSERVER_CAMERA,

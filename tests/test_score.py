@@ -12,8 +12,8 @@ import pytest
 from numpy.typing import NDArray
 
 from legible_il.errors import UserError
-from legible_il.eval.episode import score_episode
 from legible_il.eval.score import ScoreConfig, load_trajectory, score
+from legible_il.legibility.episode import score_episode
 from legible_il.task.viewpoint import Viewpoint
 
 START = (0.2, 0.0, 0.05)

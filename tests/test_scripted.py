@@ -1,11 +1,11 @@
 import numpy as np
 import pytest
 
+from legible_il.demonstrator.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
 from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 from legible_il.task.reward import success
 from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint
-from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
 
 
 @pytest.fixture(scope="module")

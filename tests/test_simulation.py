@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
-from legible_il.robots.simulation import Simulation, SimulationConfig, check_joint_targets
-from legible_il.robots.xarm6 import JOINT_LIMITS, Actuation
+from legible_il.arm.xarm6 import JOINT_LIMITS, Actuation
+from legible_il.task.simulation import Simulation, SimulationConfig, check_joint_targets
 from legible_il.task.viewpoint import Viewpoint
 
 

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
+from legible_il.bc.train import TrainConfig, train
 from legible_il.errors import UserError
 from legible_il.policies.rollout import load_policy
-from legible_il.policies.train import TrainConfig, train
 
 
 def test_training_fits_and_writes_the_run(trained_policy):
@@ -154,7 +154,7 @@ def test_a_dataset_holding_nan_is_refused_before_training(
     in a training frame, advice to lower the learning rate."""
     import shutil
 
-    from corrupt import put_nan
+    from helpers.corrupt import put_nan
 
     held = trained_policy[1]["val_episodes"]  # the same seed holds out the same episodes
     episode = held[0] if held_out else next(e for e in range(60) if e not in held)

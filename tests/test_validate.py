@@ -198,10 +198,10 @@ def test_every_command_that_reads_a_dataset_refuses_a_broken_one_in_one_line(
 ):
     """Caused: truncated parquet files and a half stats.json gave tracebacks in train, info
     and eval --dataset; a deleted video, wrong totals and broken stats passed silently."""
+    from legible_il.bc.train import TrainConfig, train
     from legible_il.errors import UserError
     from legible_il.eval.evaluate import EvalConfig, evaluate
     from legible_il.hub.info import InfoConfig, dataset_info
-    from legible_il.policies.train import TrainConfig, train
 
     root = tmp_path / "ds"
     shutil.copytree(three_with_video, root)

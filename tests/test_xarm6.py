@@ -7,7 +7,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from legible_il.robots.xarm6 import (
+from legible_il.arm.xarm6 import (
     EE_SITE,
     EFFORT_LIMITS,
     HOME_QPOS,

@@ -1,4 +1,4 @@
-# The reward variants of docs/rl_results.md as one sweep: each row's flags, two seeds, and the
+# The reward variants of docs/results/rl.md as one sweep: each row's flags, two seeds, and the
 # evaluation the table reports (held-out scenes, cross-view). 22 trials of 200K steps: on the
 # 2 cores here about two at a time, 20-30 min each; spread it over a cluster (docs/sweeps.md).
 #
@@ -9,7 +9,7 @@ base:
   updates_per_step: 0.25
   # ... and issue 19's recipe: they were SB3's SAC on the raw observation, all 200K steps.
   # Without these four lines each trial runs today's defaults (sac-jax, the goal's offsets,
-  # stopped at the validation bar: minutes a trial, rl_results.md).
+  # stopped at the validation bar: minutes a trial, docs/results/rl.md).
   algo: sac
   offsets: false
   validate_every: 0

@@ -125,13 +125,13 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
     check_output_folder(cfg.dataset, "--dataset")
     from tqdm import tqdm
 
+    from legible_il.arm.xarm6 import JOINT_LIMITS
     from legible_il.datasets.recorder import Recorder, RecorderConfig
     from legible_il.datasets.schema import EpisodeInfo, Source, as_point
+    from legible_il.demonstrator.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
     from legible_il.robots.sim import SimCameraConfig, XArm6Sim, XArm6SimConfig
-    from legible_il.robots.xarm6 import JOINT_LIMITS
     from legible_il.task.reward import success as reached
     from legible_il.task.sampling import TaskConfig, sample_scene_for_all
-    from legible_il.teleop.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
 
     image_size = (cfg.height, cfg.width) if cfg.video else None
     with_sets = any(isinstance(v, tuple) for v in viewpoints)

@@ -3,7 +3,7 @@ of its demonstrations: ``legible-il dataset info`` (:mod:`legible_il.hub.info`, 
 takes repo ids) prints it, and the Hub dataset card states it.
 
 Each episode is scored from the viewpoint it was recorded for, by the function every command
-uses (:func:`legible_il.eval.episode.score_episode`: its clip, start to arrival plus 0.5 s, at
+uses (:func:`legible_il.legibility.episode.score_episode`: its clip, start to arrival plus 0.5 s, at
 the dataset's fps, watched by the automatic observer), so the numbers are those of
 ``legible-il eval --dataset``. Reads parquet with pyarrow: no torch.
 """
@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from legible_il.errors import UserError
-from legible_il.eval.observer import DEFAULT_OBSERVER, ObserverConfig
+from legible_il.legibility.observer import DEFAULT_OBSERVER, ObserverConfig
 
 __all__ = ["dataset_summary"]
 
@@ -52,9 +52,9 @@ def dataset_summary(
 
     from legible_il.datasets.schema import Source
     from legible_il.datasets.validate import require_sound
-    from legible_il.eval.episode import score_episode
-    from legible_il.eval.motion import motion_stats
-    from legible_il.eval.results import EpisodeScore, summarise
+    from legible_il.legibility.episode import score_episode
+    from legible_il.legibility.motion import motion_stats
+    from legible_il.legibility.results import EpisodeScore, summarise
     from legible_il.task.viewpoint import Viewpoint
 
     info_path = root / "meta" / "info.json"

@@ -50,8 +50,8 @@ from legible_il.datasets.schema import (
     dataset_features,
     frame_values,
 )
-from legible_il.errors import UserError
-from legible_il.robots.simulation import Simulation, SimulationConfig
+from legible_il.errors import LegibleILError, UserError
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["ProcessRecorder", "RecorderEvent", "RecorderProcessError"]
@@ -66,7 +66,7 @@ _QUEUE_MAX = 30 * 60 * 5
 _CLOSE_TIMEOUT_S = 600.0  # the last save and finalising, on a loaded machine
 
 
-class RecorderProcessError(RuntimeError):
+class RecorderProcessError(LegibleILError, RuntimeError):
     """The child failed or is gone; the message says how."""
 
 

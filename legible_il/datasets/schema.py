@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.arm.xarm6 import JOINT_NAMES
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = [

@@ -62,7 +62,7 @@ _HOME_TOLERANCE = 1e-3
 def lerobot_record_state_names() -> list[str]:
     """``observation.state`` of a lerobot-record dataset of the simulated xArm6 with
     ``auto_scene``: its observation features, in order."""
-    from legible_il.robots.xarm6 import JOINT_NAMES
+    from legible_il.arm.xarm6 import JOINT_NAMES
 
     return [
         *(f"{j}.pos" for j in JOINT_NAMES),
@@ -270,7 +270,7 @@ def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
 
 
 def _check_lerobot_record_features(feats: dict[str, Any], faults: list[Fault]) -> None:
-    from legible_il.robots.xarm6 import JOINT_NAMES
+    from legible_il.arm.xarm6 import JOINT_NAMES
 
     state = feats["observation.state"]
     n = len(lerobot_record_state_names())

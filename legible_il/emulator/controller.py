@@ -45,13 +45,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from legible_il.arm.limits import XARM6_LIMITS
 from legible_il.emulator.config import EmulatorConfig
 from legible_il.emulator.protocol import Flag
 from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
-from legible_il.robots.limits import XARM6_LIMITS
 
 if TYPE_CHECKING:
-    from legible_il.robots.simulation import Simulation
+    from legible_il.task.simulation import Simulation
 
 # The SDK prints its version on import; stdout is for our JSON results.
 with contextlib.redirect_stdout(sys.stderr):
@@ -63,7 +63,7 @@ log = logging.getLogger("legible_il.emulator")
 
 SPEED_CAP = min(XARM6_LIMITS.joint_speed)
 """The xArm's joint speed in servo mode (UFACTORY's servo-mode guide: 180 deg/s), rad/s: the
-one definition, :data:`legible_il.robots.limits.XARM6_LIMITS`."""
+one definition, :data:`legible_il.arm.limits.XARM6_LIMITS`."""
 LIMIT_SLACK = math.radians(0.1)
 """The SDK's own tolerance on its joint range check; the controller clamps within it."""
 ARM_BODIES = ("link_base", "link1", "link2", "link3", "link4", "link5", "link6")
@@ -221,7 +221,7 @@ class Controller:
     # -- life cycle ----------------------------------------------------------------------
 
     def start(self) -> None:
-        from legible_il.robots.simulation import Simulation, SimulationConfig
+        from legible_il.task.simulation import Simulation, SimulationConfig
 
         self.sim = Simulation.build(SimulationConfig(control_hz=self.cfg.servo_hz))
         model = self.sim.model

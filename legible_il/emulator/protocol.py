@@ -16,6 +16,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import IntFlag
 
+from legible_il.errors import LegibleILError
+
 __all__ = [
     "HEARTBEAT",
     "PRIVATE",
@@ -55,7 +57,7 @@ class Flag(IntFlag):
     """An error stands: the SDK returns 1 (``HAS_ERROR``)."""
 
 
-class ProtocolError(ValueError):
+class ProtocolError(LegibleILError, ValueError):
     """A frame no SDK would send (the connection is closed)."""
 
 

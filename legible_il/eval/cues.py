@@ -20,7 +20,7 @@ import numpy as np
 from legible_il.task.sampling import goal_is_farther
 
 if TYPE_CHECKING:
-    from legible_il.robots.simulation import Simulation
+    from legible_il.task.simulation import Simulation
     from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["farther_guess_score", "render_brightness_cue", "scene_cues"]

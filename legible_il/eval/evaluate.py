@@ -8,9 +8,9 @@ condition, the paper's Mix ablation; otherwise only the matching pairs. Scenes a
 a seed the training data never used and, with ``cross_view``, are ambiguous for every
 viewpoint evaluated, so a condition that does not match is not easy by accident.
 
-Every episode is scored by :func:`legible_il.eval.episode.score_episode`: its clip (start to
-arrival plus 0.5 s, :mod:`legible_il.eval.clip`) watched by the automatic observer
-(:mod:`legible_il.eval.observer`), whose parameters eval.json records.
+Every episode is scored by :func:`legible_il.legibility.episode.score_episode`: its clip (start to
+arrival plus 0.5 s, :mod:`legible_il.legibility.clip`) watched by the automatic observer
+(:mod:`legible_il.legibility.observer`), whose parameters eval.json records.
 
 With ``viewpoint_grid`` the viewpoints are a grid over a view region, a policy runs beside
 the demonstrator on the same scenes, and :mod:`legible_il.eval.viewmap` adds the map; with
@@ -30,8 +30,8 @@ from typing import Any, Literal
 import numpy as np
 
 from legible_il.errors import UserError
-from legible_il.eval.results import EpisodeScore, Run, summarise, write_runs
 from legible_il.eval.rollouts import load_policy, rollout_demonstrator, rollout_policy
+from legible_il.legibility.results import EpisodeScore, Run, summarise, write_runs
 from legible_il.outputs import check_output_folder
 from legible_il.task.viewregion import DEFAULT_REGION
 
@@ -116,8 +116,8 @@ def _canonical(p2: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarra
 
 
 def _score_run(run: Run, observer_view: Any, observer: Any) -> EpisodeScore:
-    from legible_il.eval.episode import score_episode
-    from legible_il.eval.motion import motion_stats
+    from legible_il.legibility.episode import score_episode
+    from legible_il.legibility.motion import motion_stats
 
     r = score_episode(run.ee_path, run.goal, run.distractor, observer_view, run.dt, observer)
     motion = motion_stats(run.ee_path, run.qpos, run.dt)
@@ -279,7 +279,7 @@ def _read_reference(cfg: EvalConfig, views: list[Any]) -> list[dict[str, Any]]:
 
 def _reference_episodes(folder: Path) -> list[tuple[str, str, bool, float]]:
     """(view, scene origin, arrived, score) of each episode of a saved reference map."""
-    from legible_il.eval.results import read_runs
+    from legible_il.legibility.results import read_runs
 
     path = folder / "runs.jsonl" if folder.is_dir() else folder.parent / "runs.jsonl"
     try:
@@ -454,8 +454,8 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         views = _grid_views(cfg)
     elif cfg.reference is not None:
         raise UserError("--reference: it compares a --viewpoint-grid evaluation; add one")
-    from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
-    from legible_il.eval.observer import load_observer
+    from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
+    from legible_il.legibility.observer import load_observer
 
     sets = _observer_sets(cfg)
     observer = load_observer(cfg.observer)

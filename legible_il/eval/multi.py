@@ -2,7 +2,7 @@
 ``legible-il eval --observer-sets``.
 
 The multi-observer score of a motion is nothing but a set of single-observer scores: each
-observer watches the same clip (:func:`legible_il.eval.episode.score_episode`, unchanged) and
+observer watches the same clip (:func:`legible_il.legibility.episode.score_episode`, unchanged) and
 gives its own pace-fair score and Eq. 3 score; the set reports each of them, their mean and
 their minimum (the worst-served observer), the pace-fair score first and Eq. 3 under
 ``eq3``. Pure NumPy.
@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from legible_il.eval.episode import EpisodeLegibility, score_episode
-from legible_il.eval.observer import DEFAULT_OBSERVER, ObserverConfig
+from legible_il.legibility.episode import EpisodeLegibility, score_episode
+from legible_il.legibility.observer import DEFAULT_OBSERVER, ObserverConfig
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["MultiObserverLegibility", "score_observers", "set_rows"]

@@ -7,10 +7,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from legible_il.eval.results import MIN_SUCCESS, cross_view_drops
+from legible_il.legibility.results import MIN_SUCCESS, cross_view_drops
 
 if TYPE_CHECKING:
-    from legible_il.eval.results import EpisodeScore, Run
+    from legible_il.legibility.results import EpisodeScore, Run
 
 __all__ = ["write_plots", "write_report", "write_videos"]
 
@@ -371,8 +371,8 @@ def write_videos(runs: list[Run], views: list[Any], cross_view: bool, out: Path)
     import av
     import mujoco
 
-    from legible_il.eval.clip import clip_of
-    from legible_il.robots.simulation import Simulation
+    from legible_il.legibility.clip import clip_of
+    from legible_il.task.simulation import Simulation
 
     sim = Simulation.build()
     try:

@@ -82,7 +82,7 @@ def rollout_policy(
         observation_values,
         task_string,
     )
-    from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
+    from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
     from legible_il.policies.rollout import clip_command, policy_actuation, reads_observers
     from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 
@@ -160,12 +160,12 @@ def rollout_demonstrator(
     """The scripted demonstrator, noise-free, exactly as generate drives it (planning for
     ``observers`` together, when given, instead of each scene's viewpoint), or the
     straight-line control ``baseline`` driven the same way."""
-    from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-    from legible_il.teleop.scripted import (
+    from legible_il.demonstrator.scripted import (
         ScriptedDemonstrator,
         ScriptedDemonstratorConfig,
         baseline_config,
     )
+    from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 
     robot = XArm6Sim(XArm6SimConfig())
     teleop = ScriptedDemonstrator(

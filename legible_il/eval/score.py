@@ -1,7 +1,7 @@
 """The ``score`` command as a plain function: legibility of one recorded trajectory.
 
 :func:`score` reads a trajectory file, scores it from each requested viewpoint with
-:func:`legible_il.eval.legibility.score_trajectories` and returns a JSON-ready dict. Every
+:func:`legible_il.legibility.metrics.score_trajectories` and returns a JSON-ready dict. Every
 problem with the input raises :class:`legible_il.errors.UserError` naming the file or field,
 what is wrong and how to fix it.
 """
@@ -300,9 +300,9 @@ def score(cfg: ScoreConfig) -> dict[str, Any]:
     Raises:
         UserError: for a missing or malformed file or an invalid field, naming it and the fix.
     """
-    from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
-    from legible_il.eval.episode import score_episode
-    from legible_il.eval.observer import load_observer
+    from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
+    from legible_il.legibility.episode import score_episode
+    from legible_il.legibility.observer import load_observer
 
     fps = _positive("fps", cfg.fps, "samples per second of the .npy trajectory, e.g. 30")
     observer = load_observer(cfg.observer)

@@ -32,9 +32,9 @@ __all__ = [
 ]
 
 TARGET_SUCCESS = 0.95
-"""The issue's bar on held-out views: success rate."""
+"""The bar a policy must meet on held-out views: success rate."""
 TARGET_RELATIVE_SCORE = 0.9
-"""The issue's bar on held-out views: observer score (arrived) relative to the demonstrator's."""
+"""The bar on held-out views: observer score (arrived) relative to the demonstrator's."""
 
 
 @dataclass(frozen=True)

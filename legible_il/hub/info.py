@@ -35,8 +35,8 @@ class InfoConfig:
 def dataset_info(cfg: InfoConfig) -> dict[str, Any]:
     """The summary of the dataset at ``cfg.dataset`` (a folder, or a repo id pulled first)."""
     from legible_il.datasets.info import dataset_summary
-    from legible_il.eval.observer import load_observer
     from legible_il.hub.resolve import resolve_dataset
+    from legible_il.legibility.observer import load_observer
 
     observer = load_observer(cfg.observer)
     root = resolve_dataset(cfg.dataset, revision=cfg.revision, progress=cfg.progress)

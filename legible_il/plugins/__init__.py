@@ -45,7 +45,7 @@ def register_teleoperators() -> list[str]:
     """``legible_il_scripted``, the scripted legible demonstrator, as a teleoperator type."""
     from lerobot.teleoperators.config import TeleoperatorConfig
 
-    from legible_il.teleop.scripted import TELEOP_TYPE, ScriptedDemonstratorConfig
+    from legible_il.demonstrator.scripted import TELEOP_TYPE, ScriptedDemonstratorConfig
 
     TeleoperatorConfig.register_subclass(TELEOP_TYPE, ScriptedDemonstratorConfig)
     return [TELEOP_TYPE]
@@ -53,16 +53,9 @@ def register_teleoperators() -> list[str]:
 
 def register_policies() -> list[str]:
     """``legible_mlp`` (behaviour cloning) and ``legible_sac`` (the SAC actor)."""
-    from lerobot.configs.policies import PreTrainedConfig
+    from legible_il.policies.kinds import register_policies as register
 
-    from legible_il.policies.mlp import POLICY_TYPE as MLP
-    from legible_il.policies.mlp import LegibleMLPConfig
-    from legible_il.rl.policy import POLICY_TYPE as SAC
-    from legible_il.rl.policy import LegibleSACConfig
-
-    PreTrainedConfig.register_subclass(MLP, LegibleMLPConfig)
-    PreTrainedConfig.register_subclass(SAC, LegibleSACConfig)
-    return [MLP, SAC]
+    return register()
 
 
 def register_env() -> list[str]:

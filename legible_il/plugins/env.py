@@ -22,17 +22,18 @@ from lerobot.configs import FeatureType, PolicyFeature
 from lerobot.envs.configs import EnvConfig
 from numpy.typing import NDArray
 
-from legible_il.robots.xarm6 import EFFORT_LIMITS, Actuation
+from legible_il.arm.xarm6 import EFFORT_LIMITS, Actuation
+from legible_il.task.observation import LAYOUT
 
 __all__ = ["OBSERVATION_SLICES", "LeRobotObservation", "LegibleReachEnvConfig"]
 
 OBSERVATION_SLICES = {
-    "agent_pos": slice(0, 12),
-    "ee_pos": slice(12, 15),
-    "goal": slice(15, 18),
-    "distractor": slice(18, 21),
-    "viewpoint": slice(21, 24),
-    "environment_state": slice(15, 24),
+    "agent_pos": slice(LAYOUT["joint_pos"].start, LAYOUT["joint_vel"].stop),
+    "ee_pos": LAYOUT["ee_pos"],
+    "goal": LAYOUT["goal"],
+    "distractor": LAYOUT["distractor"],
+    "viewpoint": LAYOUT["viewpoint"],
+    "environment_state": slice(LAYOUT["goal"].start, LAYOUT["viewpoint"].stop),
 }
 """Each key of the LeRobot observation, as a slice of LegibleReachEnv's flat observation."""
 

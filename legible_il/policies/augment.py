@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from legible_il.robots.xarm6 import EE_SITE, JOINT_LIMITS, xarm6_spec
+from legible_il.arm.xarm6 import EE_SITE, JOINT_LIMITS, xarm6_spec
 
 __all__ = ["jitter_joints"]
 

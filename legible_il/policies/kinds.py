@@ -14,12 +14,13 @@ __all__ = [
     "POLICY_CLASSES",
     "POLICY_SUBFOLDERS",
     "policy_folder",
+    "register_policies",
     "saved_actuation",
 ]
 
 POLICY_CLASSES = {
     "legible_mlp": ("legible_il.policies.mlp", "LegibleMLPPolicy"),
-    "legible_sac": ("legible_il.rl.policy", "LegibleSACPolicy"),
+    "legible_sac": ("legible_il.policies.sac", "LegibleSACPolicy"),
 }
 """The saved config's ``type`` -> (module, class): behaviour cloning and the SAC actor."""
 
@@ -71,3 +72,17 @@ def policy_folder(path: str | Path) -> Path:
         if (root / sub / "config.json").is_file():
             return root / sub
     return root
+
+
+def register_policies() -> list[str]:
+    """``legible_mlp`` (behaviour cloning) and ``legible_sac`` (the SAC actor)."""
+    from lerobot.configs.policies import PreTrainedConfig
+
+    from legible_il.policies.mlp import POLICY_TYPE as MLP
+    from legible_il.policies.mlp import LegibleMLPConfig
+    from legible_il.policies.sac import POLICY_TYPE as SAC
+    from legible_il.policies.sac import LegibleSACConfig
+
+    PreTrainedConfig.register_subclass(MLP, LegibleMLPConfig)
+    PreTrainedConfig.register_subclass(SAC, LegibleSACConfig)
+    return [MLP, SAC]

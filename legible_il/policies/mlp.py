@@ -25,7 +25,7 @@ from lerobot.optim.optimizers import AdamConfig
 from lerobot.policies.pretrained import PreTrainedPolicy
 from torch import Tensor, nn
 
-from legible_il.robots.xarm6 import Actuation
+from legible_il.arm.xarm6 import Actuation
 
 __all__ = [
     "INPUT_KEYS",

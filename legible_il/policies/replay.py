@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.arm.xarm6 import JOINT_NAMES
 
 __all__ = ["STREAM_MARGIN", "Streamed", "retime", "simulate_joints", "stream_policy"]
 

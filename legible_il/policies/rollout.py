@@ -19,10 +19,10 @@ import torch
 from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.robots.robot import Robot
 
+from legible_il.arm.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, Actuation
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
 from legible_il.errors import UserError
 from legible_il.policies.kinds import POLICY_CLASSES
-from legible_il.robots.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, Actuation
 from legible_il.task.reward import success
 from legible_il.task.sampling import Scene, TaskConfig
 

@@ -13,12 +13,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from legible_il.errors import LegibleILError
+
 __all__ = ["PolicyRunner", "UnknownPolicyType", "load_runner", "policy_config_type"]
 
 PREPROCESSOR_FILE = "policy_preprocessor.json"
 
 
-class UnknownPolicyType(ValueError):
+class UnknownPolicyType(LegibleILError, ValueError):
     """A policy folder names a type no installed plugin provides."""
 
 
@@ -76,7 +78,7 @@ def load_runner(folder: Path, device: str = "cpu") -> PolicyRunner:
     from lerobot.policies.factory import get_policy_class, make_pre_post_processors
     from lerobot.utils.import_utils import register_third_party_plugins
 
-    from legible_il.plugins import register_policies
+    from legible_il.policies.kinds import register_policies
 
     register_policies()
     kind = policy_config_type(folder)

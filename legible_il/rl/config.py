@@ -3,7 +3,7 @@
 The reward is a preset (``--reward``) whose shaping terms each flag may override:
 ``observer`` (the default) reaches the goal and is read by the observer earlier along the
 path than the demonstrations, ``legible`` reaches the goal as legibly as they are (see
-docs/rl_results.md), ``paper`` is Eq. 1 exactly as the paper writes it, which never reaches
+docs/results/rl.md), ``paper`` is Eq. 1 exactly as the paper writes it, which never reaches
 the goal.
 """
 
@@ -20,7 +20,6 @@ if TYPE_CHECKING:
 
 __all__ = [
     "REWARD_PRESETS",
-    "RLCommand",
     "RLExportConfig",
     "RLSweepConfig",
     "RLTrainConfig",
@@ -99,7 +98,7 @@ REWARD_PRESETS: dict[str, ShapingConfig] = {
 }
 """The shaping of each ``--reward`` preset. ``legible``: Eq. 1 plus potential-based 3D reach
 (10 per m) and precision (5) terms and a success bonus of 30, which reaches the goal
-(docs/rl_results.md); ``observer``: ``legible`` plus the ``sure`` term (30), which pays for
+(docs/results/rl.md); ``observer``: ``legible`` plus the ``sure`` term (30), which pays for
 the observer being sure of the goal early along the path, what the pace-fair score reads;
 ``paper``: nothing added."""
 
@@ -283,25 +282,3 @@ class RLSweepConfig:
     """Trials in flight at most; default: as many as the CPUs allow (one CPU a trial)."""
     progress: bool = True
     """Show a progress bar of the trials done."""
-
-
-@dataclass(frozen=True)
-class RLCommand:
-    """Reinforcement learning of legible reaching (SAC on joint torques)."""
-
-    # No prefixes: `legible-il rl train --output DIR --reach3d 1`, not `--command.output`.
-    command: tyro.conf.OmitArgPrefixes[
-        Annotated[
-            RLTrainConfig,
-            tyro.conf.subcommand("train", prefix_name=False, description=RLTrainConfig.__doc__),
-        ]
-        | Annotated[
-            RLExportConfig,
-            tyro.conf.subcommand("export", prefix_name=False, description=RLExportConfig.__doc__),
-        ]
-        | Annotated[
-            RLSweepConfig,
-            tyro.conf.subcommand("sweep", prefix_name=False, description=RLSweepConfig.__doc__),
-        ]
-    ]
-    """train, export or sweep."""

@@ -31,15 +31,15 @@ def export_policy(
     """
     import torch
 
-    from legible_il.rl.algos import actor_layers
-    from legible_il.rl.observation import OFFSETS_SIZE, VIEWPOINT
-    from legible_il.rl.policy import (
+    from legible_il.arm.xarm6 import EFFORT_LIMITS
+    from legible_il.policies.sac import (
         LegibleSACConfig,
         LegibleSACPolicy,
         make_legible_sac_pre_post_processors,
     )
-    from legible_il.robots.xarm6 import EFFORT_LIMITS
+    from legible_il.rl.algos import actor_layers
     from legible_il.task.env import OBS_SIZE
+    from legible_il.task.observation import OFFSETS_SIZE, VIEWPOINT
 
     layers, (mu_w, mu_b) = actor_layers(model)
     seen = int(layers[0][0].shape[1]) if layers else int(mu_w.shape[1])

@@ -9,7 +9,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from legible_il.eval.legibility import DEFAULT_BETA, DEFAULT_OBSERVER, goal_posterior
+from legible_il.legibility.metrics import DEFAULT_BETA, DEFAULT_OBSERVER, goal_posterior
 from legible_il.rl.config import ShapingConfig
 
 __all__ = ["PRECISION_SCALE", "ScaledTorque", "ShapedReward"]

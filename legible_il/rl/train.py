@@ -106,9 +106,9 @@ def _validate(cfg: RLTrainConfig) -> None:
 
 def make_env(cfg: RLTrainConfig) -> Any:
     """One training environment: LegibleReach in torque mode, reward Eq. 1 plus shaping."""
-    from legible_il.rl.observation import BlindViewpoint, OffsetObservation
     from legible_il.rl.reward import ScaledTorque, ShapedReward
     from legible_il.task.env import LegibleReachEnv
+    from legible_il.task.observation import BlindViewpoint, OffsetObservation
 
     env = LegibleReachEnv(
         actuation="torque",
@@ -304,7 +304,7 @@ def _check_same_run(cfg: RLTrainConfig, saved: Path) -> None:
     # A setting added since that run was made is taken at its old default there: before
     # the presets the shaping terms were all flags (zero by default, saved in ``shaping``)
     # and 0.25 updates per step. The preset's name is not compared, its terms are.
-    # Before issue 19's recipe, runs were SB3's SAC on the raw observation.
+    # Before the JAX recipe, runs were SB3's SAC on the raw observation.
     old_defaults = {"updates_per_step": 0.25, "algo": "sac", "offsets": False}
     defaults = _saved(RLTrainConfig(output=cfg.output))
     saved_cfg = json.loads(saved.read_text())

@@ -1,7 +1,7 @@
 """Validation during training: the deterministic policy on fixed scenes of each training view.
 
 Training success is that of the stochastic policy, and the two part ways: a run that trains
-to 92% may reach 37% of held-out scenes with the mean action (docs/rl_results.md). So every
+to 92% may reach 37% of held-out scenes with the mean action (docs/results/rl.md). So every
 ``validate_every`` steps the policy that would be exported (``predict(deterministic=True)``)
 runs ``validate_episodes`` fixed scenes per training viewpoint (for 'random', one scene from
 each of ``validate_region_views`` views spread evenly over the region). The rows go to

@@ -31,7 +31,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.errors import UserError
+from legible_il.arm.xarm6 import JOINT_LIMITS
+from legible_il.errors import LegibleILError, UserError
 from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
 from legible_il.robots.safety import (
     Fault,
@@ -42,7 +43,6 @@ from legible_il.robots.safety import (
     error_meaning,
     warning_meaning,
 )
-from legible_il.robots.xarm6 import JOINT_LIMITS
 from legible_il.robots.xarm_sdk import promote_sdk_readers, reports_waiting
 
 __all__ = [
@@ -67,11 +67,11 @@ class ArmConnectionError(ConnectionError, UserError):
     and what to do."""
 
 
-class ArmNotReadyError(RuntimeError):
+class ArmNotReadyError(LegibleILError, RuntimeError):
     """Motion cannot start now (no fault stands): the controller's reports are late."""
 
 
-class ArmStoppedError(RuntimeError):
+class ArmStoppedError(LegibleILError, RuntimeError):
     """The arm was stopped by a fault; :attr:`fault` says why."""
 
     def __init__(self, fault: Fault) -> None:

@@ -15,12 +15,13 @@ import numpy as np
 from lerobot.robots.robot import Robot
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 
-from legible_il.robots.xarm6 import JOINT_LIMITS, JOINT_NAMES
+from legible_il.arm.xarm6 import JOINT_LIMITS, JOINT_NAMES
+from legible_il.errors import LegibleILError
 
 __all__ = ["RobotContractError", "check_robot"]
 
 
-class RobotContractError(AssertionError):
+class RobotContractError(LegibleILError, AssertionError):
     """A robot backend broke the legible-il robot contract."""
 
 

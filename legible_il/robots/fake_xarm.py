@@ -39,7 +39,7 @@ from typing import Any
 
 import numpy as np
 
-from legible_il.robots.limits import XARM6_LIMITS
+from legible_il.arm.limits import XARM6_LIMITS
 
 # The SDK prints its version on import; stdout is for our JSON results.
 with contextlib.redirect_stdout(sys.stderr):

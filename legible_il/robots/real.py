@@ -33,6 +33,7 @@ from lerobot.robots.robot import Robot
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 from numpy.typing import ArrayLike, NDArray
 
+from legible_il.arm.xarm6 import HOME_QPOS, JOINT_NAMES, Actuation
 from legible_il.robots.arm_process import ArmProcess
 from legible_il.robots.arm_stream import (
     ArmConnectionError,
@@ -42,9 +43,8 @@ from legible_il.robots.arm_stream import (
     StreamSettings,
 )
 from legible_il.robots.safety import Fault, FaultKind, SafetyConfig, SafetyFilter
-from legible_il.robots.simulation import check_joint_targets
-from legible_il.robots.xarm6 import HOME_QPOS, JOINT_NAMES, Actuation
 from legible_il.robots.xarm_sdk import sdk_api
+from legible_il.task.simulation import check_joint_targets
 
 __all__ = [
     "ArmConnectionError",

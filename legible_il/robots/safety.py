@@ -25,7 +25,7 @@ with contextlib.redirect_stdout(sys.stderr):
     from xarm.core.config.x_code import ControllerErrorCodeMap, ControllerWarnCodeMap
     from xarm.x3.code import APIState
 
-from legible_il.robots.xarm6 import EE_SITE, JOINT_LIMITS, xarm6_spec
+from legible_il.arm.xarm6 import EE_SITE, JOINT_LIMITS, xarm6_spec
 
 __all__ = [
     "Fault",

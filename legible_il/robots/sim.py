@@ -23,9 +23,9 @@ from lerobot.robots.robot import Robot
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 from numpy.typing import ArrayLike
 
-from legible_il.robots.simulation import Simulation, SimulationConfig
-from legible_il.robots.xarm6 import HOME_QPOS, JOINT_NAMES, Actuation
+from legible_il.arm.xarm6 import HOME_QPOS, JOINT_NAMES, Actuation
 from legible_il.task.sampling import Scene, TaskConfig, episode_plan, sample_scene
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["SCENE_FEATURES", "SimCameraConfig", "XArm6Sim", "XArm6SimConfig", "auto_scene_robot"]

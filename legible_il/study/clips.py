@@ -21,9 +21,9 @@ from numpy.typing import ArrayLike, NDArray
 from legible_il.task.viewpoint import Viewpoint
 
 if TYPE_CHECKING:
-    from legible_il.robots.simulation import Simulation
     from legible_il.task.sampling import TaskConfig
     from legible_il.task.scene import SceneConfig
+    from legible_il.task.simulation import Simulation
 
 __all__ = ["CODEC", "object_boxes", "pixel", "render_clip", "study_scene"]
 

@@ -8,9 +8,9 @@ run from every viewpoint, which gives the mismatched conditions of the paper's M
 ablation). Each condition gets ``clips_per_condition`` clips, drawn with the seed, preferring
 episodes no other clip of the same source and told viewpoint uses, so a participant rarely
 sees one motion twice; practice clips come from what is left. Each clip is exactly the clip
-every command scores (:func:`legible_il.eval.clip.clip_of`: the start to arrival plus 0.5 s),
+every command scores (:func:`legible_il.legibility.clip.clip_of`: the start to arrival plus 0.5 s),
 and the automatic observer of its eval folder answers it here
-(:func:`legible_il.eval.episode.score_episode`), so the report compares people and the
+(:func:`legible_il.legibility.episode.score_episode`), so the report compares people and the
 automatic observer on the same frames.
 """
 
@@ -61,8 +61,8 @@ def _label(source: dict[str, Any]) -> str:
 
 
 def _load_source(folder: Path) -> _Source:
-    from legible_il.eval.observer import ObserverConfig
-    from legible_il.eval.results import read_runs
+    from legible_il.legibility.observer import ObserverConfig
+    from legible_il.legibility.results import read_runs
 
     where = f"--eval {folder}"
     if not folder.is_dir():
@@ -278,11 +278,11 @@ def _render_all(
 ) -> list[dict[str, Any]]:
     from tqdm import tqdm
 
-    from legible_il.eval.clip import clip_of
-    from legible_il.eval.episode import GUESS_NAMES, score_episode
-    from legible_il.eval.pace import DEFAULT_PACE, retime_with
-    from legible_il.robots.simulation import Simulation, SimulationConfig
+    from legible_il.legibility.clip import clip_of
+    from legible_il.legibility.episode import GUESS_NAMES, score_episode
+    from legible_il.legibility.pace import DEFAULT_PACE, retime_with
     from legible_il.study.clips import object_boxes, render_clip, study_scene
+    from legible_il.task.simulation import Simulation, SimulationConfig
     from legible_il.task.viewpoint import Viewpoint, ViewpointError
 
     scene = study_scene()

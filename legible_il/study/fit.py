@@ -156,7 +156,7 @@ def fit_warnings(participants: int, answers: int, paused: int) -> list[str]:
 
 def fit(cfg: FitConfig) -> dict[str, Any]:
     """Fit the study's people (or simulated participants); write ``cfg.output``."""
-    from legible_il.eval.observer import ObserverConfig
+    from legible_il.legibility.observer import ObserverConfig
     from legible_il.study.analysis import analysed_rows
     from legible_il.study.folder import load_study
     from legible_il.study.model import answers_of, clip_evidence

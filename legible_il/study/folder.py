@@ -91,7 +91,7 @@ class ClipInfo:
     """Seconds between frames (the video plays at 1 / dt frames a second)."""
     frames: int
     t_video: float
-    """(frames - 1) * dt: Eq. 3's t_video, as in every command (legible_il.eval.clip)."""
+    """(frames - 1) * dt: Eq. 3's t_video, as in every command (legible_il.legibility.clip)."""
     arrived: bool
     width: int
     height: int

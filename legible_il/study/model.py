@@ -1,6 +1,6 @@
 """The noisy observer: a model of a participant, for ``study simulate`` and ``study fit``.
 
-It is the automatic observer (:mod:`legible_il.eval.observer`) with a person's noise.
+It is the automatic observer (:mod:`legible_il.legibility.observer`) with a person's noise.
 Watching a clip from its viewpoint, at each frame ``i`` the automatic observer's evidence
 for the goal over the distractor is
 

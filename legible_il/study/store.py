@@ -44,7 +44,7 @@ from sqlalchemy.engine import Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, NoSuchModuleError, OperationalError
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
 
-from legible_il.errors import UserError
+from legible_il.errors import LegibleILError, UserError
 from legible_il.study.folder import Study
 from legible_il.study.order import participant_order
 
@@ -125,7 +125,7 @@ class Answer(Base):
     answered_at: Mapped[float] = mapped_column(Float)
 
 
-class StoreError(Exception):
+class StoreError(LegibleILError):
     """A refused request: ``status`` is its HTTP status (404, 409, 422)."""
 
     def __init__(self, status: int, message: str) -> None:

@@ -27,7 +27,7 @@ def run_trial(
     from dataclasses import replace
 
     from legible_il.eval.evaluate import EvalConfig, evaluate
-    from legible_il.eval.results import cross_view_drops
+    from legible_il.legibility.results import cross_view_drops
     from legible_il.rl.train import train
 
     t0 = time.perf_counter()

@@ -1,1 +1,2 @@
-"""The legible-reach task: viewpoints, scene sampling, reward, MuJoCo scene and environment."""
+"""The legible-reach task: viewpoints, scene sampling, reward, the MuJoCo scene and its
+simulation, the observation layout and the Gymnasium environment."""

@@ -1,10 +1,11 @@
 """``LegibleReach``: the Gymnasium environment of the paper's task, for RL and evaluation.
 
-Observation (float32, 24): joint positions (6), joint velocities (6), end-effector position
-(3), goal (3), distractor (3), viewpoint encoding (3, the unit direction to the observer).
+Observation (float32, 24, laid out in :data:`legible_il.task.observation.LAYOUT`): joint
+positions (6), joint velocities (6), end-effector position (3), goal (3), distractor (3),
+viewpoint encoding (3, the unit direction to the observer).
 Action: normalised joint torques in [-1, 1] (scaled by the xArm6's effort limits, the paper's
 action space) or absolute joint position targets in radians. Either way the arm moves within
-its limits (:mod:`legible_il.robots.limits`): a torque meets the motor's torque-speed curve,
+its limits (:mod:`legible_il.arm.limits`): a torque meets the motor's torque-speed curve,
 so a held full torque drives a joint at 180 deg/s at most, and a position target is
 approached no faster than 180 deg/s per joint and 1 m/s at the flange. Reward: Eq. 1 in the
 episode's viewpoint projection. Terminated on success, truncated at the time limit. ``rgb_array``
@@ -20,17 +21,17 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from legible_il.robots.simulation import Simulation, SimulationConfig
-from legible_il.robots.xarm6 import EFFORT_LIMITS, HOME_QPOS, JOINT_LIMITS, Actuation
+from legible_il.arm.xarm6 import EFFORT_LIMITS, HOME_QPOS, JOINT_LIMITS, Actuation
+from legible_il.task.observation import LAYOUT, OBS_SIZE
 from legible_il.task.reward import RewardConfig, legibility_reward, success
 from legible_il.task.sampling import Scene, TaskConfig, sample_scene
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.task.viewregion import RANDOM, ViewRegion, is_random
 
 __all__ = ["ENV_ID", "OBS_SIZE", "LegibleReachEnv", "register_envs"]
 
 ENV_ID = "legible_il/LegibleReach-v0"
-OBS_SIZE = 24
 
 
 class LegibleReachEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
@@ -87,16 +88,18 @@ class LegibleReachEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def _obs(self) -> NDArray[np.float32]:
         assert self.scene is not None
         sim = self.sim
-        return np.concatenate(
-            [
-                sim.qpos,
-                sim.qvel,
-                sim.ee_pos,
-                self.scene.goal,
-                self.scene.distractor,
-                self.scene.viewpoint.encoding(),
-            ]
-        ).astype(np.float32)
+        obs = np.empty(OBS_SIZE, np.float32)
+        parts = {
+            "joint_pos": sim.qpos,
+            "joint_vel": sim.qvel,
+            "ee_pos": sim.ee_pos,
+            "goal": self.scene.goal,
+            "distractor": self.scene.distractor,
+            "viewpoint": self.scene.viewpoint.encoding(),
+        }
+        for name, where in LAYOUT.items():
+            obs[where] = parts[name]
+        return obs
 
     def _info(self) -> dict[str, Any]:
         assert self.scene is not None

@@ -4,7 +4,7 @@ Pure NumPy. Two samplers, by name (:attr:`TaskConfig.sampler`):
 
 - ``balanced`` (the default): a scene is *ambiguous* for a viewpoint when a straight reach
   to the goal fools the observer for most of its length: watching it in that viewpoint's
-  image, the observer's posterior for the goal (the model of :mod:`legible_il.eval.legibility`
+  image, the observer's posterior for the goal (the model of :mod:`legible_il.legibility.metrics`
   at ``ambiguity_beta``) stays under ``ambiguous_belief`` (0.6) until ``ambiguous_until``
   (60%) of the path. The two objects' places are drawn so that the scene is ambiguous
   whichever of them is the goal, and a fair coin picks the goal: so the goal is the nearer
@@ -222,7 +222,7 @@ def straight_belief(
     """The highest posterior for the goal that an observer at ``viewpoint`` reaches while a
     straight reach from ``start`` covers the first ``until`` of its way to each goal, (B,).
 
-    The posterior of :mod:`legible_il.eval.legibility` (computed here too, since the task
+    The posterior of :mod:`legible_il.legibility.metrics` (computed here too, since the task
     sits below the observer's package): ``P(G | Q) ∝ exp(beta (|S - G| - |Q - G|))``, in
     the image plane, for a goal and a distractor at equal prior.
     """

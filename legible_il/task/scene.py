@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 from numpy.typing import ArrayLike
 
-from legible_il.robots.xarm6 import Actuation, ServoGains, xarm6_spec
+from legible_il.arm.xarm6 import Actuation, ServoGains, xarm6_spec
 from legible_il.task.sampling import TaskConfig
 from legible_il.task.viewpoint import Viewpoint
 

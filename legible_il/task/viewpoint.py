@@ -24,6 +24,8 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from legible_il.errors import LegibleILError
+
 __all__ = ["ENCODING_SIZE", "NAMED_VIEWPOINTS", "Viewpoint", "ViewpointError"]
 
 ENCODING_SIZE = 3
@@ -37,7 +39,7 @@ def _frozen(values: ArrayLike) -> NDArray[np.float64]:
     return arr
 
 
-class ViewpointError(ValueError):
+class ViewpointError(LegibleILError, ValueError):
     """A viewpoint that names no valid viewing direction."""
 
 

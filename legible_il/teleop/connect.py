@@ -13,11 +13,11 @@ from lerobot.robots.robot import Robot
 
 from legible_il.datasets.process_recorder import ProcessRecorder, RecorderEvent
 from legible_il.datasets.recorder import RecorderConfig
+from legible_il.demonstrator.ik import IKConfig, IKFollower
 from legible_il.robots.sim import XArm6Sim
-from legible_il.robots.simulation import Simulation, SimulationConfig
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.teleop.access import AccessGuard, new_token, serve_panel
 from legible_il.teleop.config import RecordConfig
-from legible_il.teleop.ik import IKConfig, IKFollower
 from legible_il.teleop.jog import with_gamepad
 from legible_il.teleop.safety_panel import PanelHost, RealArm, make_robot
 

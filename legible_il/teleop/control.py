@@ -17,9 +17,9 @@ from concurrent.futures import Future
 from queue import Empty, SimpleQueue
 from typing import Any
 
+from legible_il.arm.xarm6 import JOINT_NAMES
 from legible_il.realtime import promote_current_thread
-from legible_il.robots.simulation import Simulation
-from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.task.simulation import Simulation
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.display import View
 from legible_il.teleop.mirror import SceneMirror

@@ -24,10 +24,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from PIL import Image, ImageDraw
 
-from legible_il.eval.episode import GUESS_NAMES, score_episode
-from legible_il.eval.observer import ObserverConfig
-from legible_il.robots.simulation import Simulation, SimulationConfig
+from legible_il.legibility.episode import GUESS_NAMES, score_episode
+from legible_il.legibility.observer import ObserverConfig
 from legible_il.task.scene import SceneConfig
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.jog import JOG_KEYS
 from legible_il.teleop.page import Page, blank_plot

@@ -15,7 +15,7 @@ from typing import Any, Protocol
 import numpy as np
 import viser
 
-from legible_il.robots.simulation import Simulation
+from legible_il.task.simulation import Simulation
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.config import RecordConfig
 from legible_il.teleop.display import Display

@@ -14,8 +14,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from legible_il.robots.xarm6 import JOINT_LIMITS
-from legible_il.teleop.ik import IKFollower
+from legible_il.arm.xarm6 import JOINT_LIMITS
+from legible_il.demonstrator.ik import IKFollower
 from legible_il.teleop.workspace import Workspace, clamp_target
 
 __all__ = ["Motion"]

@@ -20,8 +20,8 @@ import viser
 import viser.uplot
 from numpy.typing import NDArray
 
-from legible_il.eval.observer import DEFAULT_OBSERVER
-from legible_il.robots.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
+from legible_il.arm.xarm6 import HOME_QPOS, JOINT_LIMITS, JOINT_NAMES
+from legible_il.legibility.observer import DEFAULT_OBSERVER
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = [

@@ -68,7 +68,7 @@ def record(cfg: RecordConfig) -> Path:
     SIGTERM; the dataset is finalised on every way out. Returns the dataset folder."""
     validate(cfg)
     from legible_il.datasets.process_recorder import RecorderProcessError
-    from legible_il.eval.observer import load_observer
+    from legible_il.legibility.observer import load_observer
     from legible_il.teleop.panel_app import Panel
 
     observer = load_observer(cfg.observer)

@@ -43,10 +43,10 @@ import numpy as np
 import viser
 from numpy.typing import ArrayLike, NDArray
 
+from legible_il.arm.xarm6 import HOME_QPOS
 from legible_il.datasets.process_recorder import ProcessRecorder, RecorderProcessError
-from legible_il.eval.observer import DEFAULT_OBSERVER, ObserverConfig
+from legible_il.legibility.observer import DEFAULT_OBSERVER, ObserverConfig
 from legible_il.robots.sim import XArm6Sim
-from legible_il.robots.xarm6 import HOME_QPOS
 from legible_il.task.sampling import TaskConfig
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.access import panel_url

@@ -17,9 +17,9 @@ from numpy.typing import NDArray
 
 from legible_il.datasets.process_recorder import ProcessRecorder, RecorderEvent
 from legible_il.datasets.schema import EpisodeInfo, Source, as_point
-from legible_il.robots.simulation import Simulation
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig
+from legible_il.task.simulation import Simulation
 from legible_il.teleop.safety_panel import RealArm
 from legible_il.teleop.scenes import Scenes
 from legible_il.teleop.session import EpisodeSession

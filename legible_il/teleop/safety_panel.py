@@ -30,11 +30,11 @@ from lerobot.robots.robot import Robot
 from numpy.typing import NDArray
 from PIL import Image
 
+from legible_il.arm.xarm6 import JOINT_NAMES
+from legible_il.demonstrator.ik import IKConfig
 from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-from legible_il.robots.simulation import Simulation, SimulationConfig
-from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.teleop.config import RecordConfig
-from legible_il.teleop.ik import IKConfig
 from legible_il.teleop.mirror import SceneMirror
 from legible_il.teleop.motion import Motion
 from legible_il.teleop.page import ArmControls, Page

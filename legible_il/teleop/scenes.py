@@ -13,8 +13,8 @@ from collections.abc import Callable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.robots.simulation import Simulation
 from legible_il.task.sampling import TaskConfig, sample_scene
+from legible_il.task.simulation import Simulation
 from legible_il.task.viewpoint import Viewpoint
 from legible_il.task.viewregion import ViewRegion
 from legible_il.teleop.gizmos import Gizmos

@@ -20,13 +20,15 @@ from collections.abc import Callable
 from concurrent.futures import Future
 from typing import Any, TypeVar
 
+from legible_il.errors import LegibleILError
+
 __all__ = ["Posted", "UiClosed", "UiLoop"]
 
 T = TypeVar("T")
 _log = logging.getLogger(__name__)
 
 
-class UiClosed(RuntimeError):
+class UiClosed(LegibleILError, RuntimeError):
     """viser's event loop is closed: the server stopped."""
 
 

@@ -9,8 +9,8 @@ import shutil
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-import pg
 import pytest
+from helpers import pg
 
 from legible_il.study.folder import Study, load_study
 from legible_il.study.serve import StudyServer

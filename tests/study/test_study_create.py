@@ -13,14 +13,14 @@ import numpy as np
 import pytest
 
 from legible_il.errors import UserError
-from legible_il.eval.clip import clip_of
-from legible_il.eval.results import read_runs
-from legible_il.robots.simulation import Simulation, SimulationConfig
+from legible_il.legibility.clip import clip_of
+from legible_il.legibility.results import read_runs
 from legible_il.study.clips import study_scene
 from legible_il.study.config import CreateConfig
 from legible_il.study.create import create_study
 from legible_il.study.folder import STUDY_FILE, Study, load_study
 from legible_il.task.scene import SceneConfig
+from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.task.viewpoint import Viewpoint
 
 
@@ -61,7 +61,7 @@ def test_clips_are_the_eval_clips_and_the_automatic_observer_answers_them(study,
 def test_at_the_shared_pace_each_clip_is_the_one_the_pace_fair_score_watches(eval_demo, tmp_path):
     """The default: every clip re-timed along its own path to the demonstrator's pace, so a
     source that rushes is shown (and scored by people) at the pace everyone is shown."""
-    from legible_il.eval.pace import DEFAULT_PACE, retime
+    from legible_il.legibility.pace import DEFAULT_PACE, retime
 
     out = tmp_path / "shared"
     create_study(CreateConfig(eval=(eval_demo,), output=out, width=96, height=64, progress=False))

@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from legible_il.eval.episode import score_episode
-from legible_il.eval.legibility import goal_posterior
-from legible_il.eval.observer import ObserverConfig
+from legible_il.legibility.episode import score_episode
+from legible_il.legibility.metrics import goal_posterior
+from legible_il.legibility.observer import ObserverConfig
 from legible_il.study.fit import fit_answers
 from legible_il.study.model import (
     Answer,

@@ -17,7 +17,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from legible_il.errors import UserError
-from legible_il.eval.observer import load_observer
+from legible_il.legibility.observer import load_observer
 from legible_il.study.config import ExportConfig, FitConfig, ReportConfig, SimulateConfig
 from legible_il.study.export import export
 from legible_il.study.fit import fit

@@ -17,6 +17,7 @@ from lerobot.configs.types import PolicyFeature
 from lerobot.policies.pretrained import PreTrainedPolicy
 from torch import Tensor, nn
 
+from legible_il.arm.xarm6 import Actuation
 from legible_il.policies.mlp import (
     INPUT_KEYS,
     FramePolicyPresets,
@@ -24,8 +25,7 @@ from legible_il.policies.mlp import (
     default_output_features,
     make_plain_pre_post_processors,
 )
-from legible_il.rl.observation import OFFSETS_SIZE, offsets
-from legible_il.robots.xarm6 import Actuation
+from legible_il.task.observation import OFFSETS_SIZE, offsets
 
 __all__ = [
     "POLICY_TYPE",
@@ -38,7 +38,7 @@ POLICY_TYPE = "legible_sac"
 ACTION_KEY = "action"
 JOINTS = 6
 EFFORT_LIMITS = (50.0, 50.0, 32.0, 32.0, 32.0, 20.0)
-"""legible_il.robots.xarm6.EFFORT_LIMITS, N m (kept as plain numbers for the config)."""
+"""legible_il.arm.xarm6.EFFORT_LIMITS, N m (kept as plain numbers for the config)."""
 
 
 @PreTrainedConfig.register_subclass(POLICY_TYPE)
@@ -55,7 +55,7 @@ class LegibleSACConfig(FramePolicyPresets, PreTrainedConfig):
     saved configs load; any other value is refused, the class decides)."""
     offsets: bool = False
     """Whether the actor also reads the goal's and the distractor's offsets from the end
-    effector, in decimetres (``legible_il.rl.observation``), after the observation."""
+    effector, in decimetres (``legible_il.task.observation``), after the observation."""
     lr: float = 3e-4
     """Adam learning rate, for fine-tuning through forward()."""
     input_features: dict[str, PolicyFeature] | None = field(default_factory=default_input_features)

@@ -5,16 +5,16 @@ from dataclasses import replace
 
 import numpy as np
 import torch
-from rl_helpers import tiny
+from helpers.rl import tiny
 from test_rl_export import _batch
 
+from legible_il.arm.xarm6 import EFFORT_LIMITS
 from legible_il.policies.rollout import load_policy
 from legible_il.rl.config import RLExportConfig
 from legible_il.rl.export import export_policy, export_run
-from legible_il.rl.observation import OffsetObservation, offsets
 from legible_il.rl.train import build_model, make_env, make_vec_env, train
-from legible_il.robots.xarm6 import EFFORT_LIMITS
 from legible_il.task.env import LegibleReachEnv
+from legible_il.task.observation import OffsetObservation, offsets
 
 
 def test_offsets_are_goal_and_distractor_minus_the_flange_in_decimetres():

@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.robots.xarm6 import EE_SITE, HOME_QPOS, JOINT_LIMITS
+from legible_il.arm.xarm6 import EE_SITE, HOME_QPOS, JOINT_LIMITS
 from legible_il.task.reward import DOWN_ORIENTATION
 from legible_il.task.scene import build_scene
 

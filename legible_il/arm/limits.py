@@ -21,7 +21,7 @@ How each mover obeys them:
   the real-arm safety layer's cap (``SafetyConfig.max_joint_speed``, 30 deg/s by default,
   at most 180) is checked against these by ``tests/test_limits.py``.
 
-``eval`` measures every episode against them (:mod:`legible_il.eval.motion`). Pure NumPy.
+``eval`` measures every episode against them (:mod:`legible_il.legibility.motion`). Pure NumPy.
 """
 
 from __future__ import annotations

@@ -11,8 +11,8 @@ import mujoco
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.robots.limits import XARM6_LIMITS, ArmLimits
-from legible_il.robots.xarm6 import (
+from legible_il.arm.limits import XARM6_LIMITS, ArmLimits
+from legible_il.arm.xarm6 import (
     EE_SITE,
     EFFORT_LIMITS,
     HOME_QPOS,

@@ -18,7 +18,7 @@ from typing import Final
 import mujoco
 import numpy as np
 
-from legible_il.robots.limits import XARM6_LIMITS
+from legible_il.arm.limits import XARM6_LIMITS
 
 __all__ = [
     "EE_SITE",
@@ -50,7 +50,7 @@ JOINT_LIMITS: Final = np.array(
 EFFORT_LIMITS: Final = np.array([50.0, 50.0, 32.0, 32.0, 32.0, 20.0])
 """Joint torque limits in N m (UFACTORY's URDF)."""
 MAX_JOINT_SPEED: Final = max(XARM6_LIMITS.joint_speed)
-"""The xArm's joint speed cap, rad/s (:data:`legible_il.robots.limits.XARM6_LIMITS`)."""
+"""The xArm's joint speed cap, rad/s (:data:`legible_il.arm.limits.XARM6_LIMITS`)."""
 HOME_QPOS: Final = np.zeros(6)
 """The xArm6 home pose (the SDK's ``move_gohome``): all joints at zero, flange pointing down."""
 EE_SITE: Final = "ee"

@@ -9,7 +9,7 @@ printed beside its pace-fair counterpart:
 
 - take the path the arm moved along: from the start to arrival, and on to the goal's reach
   point (the last 3 cm or less, as the demonstrator's plan ends), or the whole path when it
-  never arrives (:mod:`legible_il.eval.clip`);
+  never arrives (:mod:`legible_il.legibility.clip`);
 - re-time that path along its 3D arc length with the scripted demonstrator's profile: a
   minimum-jerk reach peaking at :attr:`Pace.peak_speed` (0.25 m/s), lasting at least
   :attr:`Pace.min_duration` (1.5 s), sampled every :attr:`Pace.dt`; pauses, hesitations and
@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.eval.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL, clip_of
+from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL, clip_of
 
 __all__ = ["DEFAULT_PACE", "Pace", "minimum_jerk", "retime", "retime_with"]
 

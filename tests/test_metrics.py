@@ -1,4 +1,4 @@
-"""Tests of legible_il.eval.legibility: posteriors, legibility, the observer and geometry."""
+"""Tests of legible_il.legibility.metrics: posteriors, legibility, the observer and geometry."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from numpy.typing import NDArray
 
-from legible_il.eval import legibility as leg
-from legible_il.eval.legibility import (
+from legible_il.legibility import metrics as leg
+from legible_il.legibility.metrics import (
     DEFAULT_BETA,
     ObserverConfig,
     dragan_legibility,
@@ -296,8 +296,9 @@ def test_scoring_a_large_batch_is_vectorised() -> None:
 
 def test_module_is_pure_numpy() -> None:
     code = (
-        "import sys, legible_il.eval, legible_il.eval.legibility, legible_il.eval.score\n"
-        "import legible_il.eval.observer, legible_il.eval.clip, legible_il.eval.episode\n"
+        "import sys, legible_il.legibility, legible_il.legibility.metrics, legible_il.eval.score\n"
+        "import legible_il.legibility.observer, legible_il.legibility.clip\n"
+        "import legible_il.legibility.episode\n"
         "heavy = {'torch', 'mujoco', 'lerobot', 'matplotlib'} & set(sys.modules)\n"
         "assert not heavy, heavy"
     )

@@ -1,5 +1,6 @@
-"""What the SAC actor and critics see: the Gymnasium observation, optionally followed by the
-goal's and the distractor's offsets from the end effector.
+"""LegibleReach's observation layout (:data:`LAYOUT`, defined here once) and what the SAC
+actor and critics see: the Gymnasium observation, optionally followed by the goal's and the
+distractor's offsets from the end effector.
 
 The raw observation gives the end effector, the goal and the distractor as absolute positions
 in metres, so a network must subtract two inputs of about 0.5 to find a miss of 2 cm.
@@ -17,6 +18,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 __all__ = [
+    "DISTRACTOR",
+    "EE",
+    "GOAL",
+    "LAYOUT",
+    "OBS_SIZE",
     "OFFSETS_SCALE",
     "OFFSETS_SIZE",
     "VIEWPOINT",
@@ -25,9 +31,23 @@ __all__ = [
     "offsets",
 ]
 
-EE, GOAL, DISTRACTOR = slice(12, 15), slice(15, 18), slice(18, 21)
+LAYOUT: dict[str, slice] = {
+    "joint_pos": slice(0, 6),
+    "joint_vel": slice(6, 12),
+    "ee_pos": slice(12, 15),
+    "goal": slice(15, 18),
+    "distractor": slice(18, 21),
+    "viewpoint": slice(21, 24),
+}
+"""LegibleReach's observation, defined here once: joint positions (rad) and velocities
+(rad/s), the flange, the goal and the distractor (m, world frame) and the viewpoint's
+encoding (the unit direction towards the observer), in this order; the environment, the
+LeRobot plugin and the SAC policy all read it from here."""
+OBS_SIZE = 24
+"""Values in LegibleReach's observation."""
+EE, GOAL, DISTRACTOR = LAYOUT["ee_pos"], LAYOUT["goal"], LAYOUT["distractor"]
 """Where the end effector, the goal and the distractor sit in LegibleReach's observation."""
-VIEWPOINT = slice(21, 24)
+VIEWPOINT = LAYOUT["viewpoint"]
 """Where the viewpoint's encoding sits in LegibleReach's observation."""
 OFFSETS_SCALE = 10.0
 """The offsets' unit: decimetres (1 cm is 0.1)."""

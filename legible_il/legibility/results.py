@@ -15,8 +15,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from legible_il.eval.episode import EpisodeLegibility
-    from legible_il.eval.motion import MotionStats
+    from legible_il.legibility.episode import EpisodeLegibility
+    from legible_il.legibility.motion import MotionStats
 
 __all__ = [
     "MIN_SUCCESS",
@@ -73,7 +73,7 @@ class EpisodeScore:
     t_video: float = math.nan
     """The clip's duration, s."""
     pace_fair_score: float = math.nan
-    """Eq. 3 on the path re-timed to the reference pace (:mod:`legible_il.eval.pace`)."""
+    """Eq. 3 on the path re-timed to the reference pace (:mod:`legible_il.legibility.pace`)."""
     pace_fair_guess: int = -1
     """The observer's guess on the re-timed clip."""
     peak_tool_speed: float = math.nan

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from legible_il.errors import UserError
-from legible_il.teleop.config import validate_real_arm
+from legible_il.robots.settings import validate_real_arm
 
 __all__ = ["RolloutConfig", "confirm", "policy_actuation", "run_rollout"]
 

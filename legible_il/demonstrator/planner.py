@@ -14,7 +14,7 @@ so the bump never does.
 
 Each candidate (amplitude ``A``, skew ``k``: below 1 the bump peaks early, where it matters
 most for legibility) is timed by a minimum-jerk profile along its arc length under a speed
-cap, scored with the observer model of :mod:`legible_il.eval.legibility` (Dragan
+cap, scored with the observer model of :mod:`legible_il.legibility.metrics` (Dragan
 legibility from that viewpoint), and the best one that keeps the constraints (height above
 the table, clearance from the distractor in the projection, reach) wins, minus a small cost
 per metre of detour.
@@ -32,8 +32,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.eval.legibility import DEFAULT_BETA, dragan_legibility
-from legible_il.eval.pace import DEFAULT_PACE, minimum_jerk
+from legible_il.legibility.metrics import DEFAULT_BETA, dragan_legibility
+from legible_il.legibility.pace import DEFAULT_PACE, minimum_jerk
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["LegiblePath", "PlannerConfig", "plan_legible_path"]

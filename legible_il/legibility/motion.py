@@ -1,9 +1,9 @@
-"""How fast an episode moved, against the arm's limits (:mod:`legible_il.robots.limits`).
+"""How fast an episode moved, against the arm's limits (:mod:`legible_il.arm.limits`).
 
 A legibility number is only a result if a real xArm6 could have made the motion: ``eval``
 reports each condition's peak flange and joint speeds beside its scores and flags every
 episode that went faster than the arm can (by more than what reading a speed from 30 Hz
-samples adds, :data:`~legible_il.robots.limits.SAMPLED_TOLERANCE`). Speeds are read from the
+samples adds, :data:`~legible_il.arm.limits.SAMPLED_TOLERANCE`). Speeds are read from the
 recorded samples: flange positions and joint positions ``dt`` apart. Pure NumPy.
 """
 
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from legible_il.robots.limits import SAMPLED_TOLERANCE, XARM6_LIMITS, ArmLimits
+from legible_il.arm.limits import SAMPLED_TOLERANCE, XARM6_LIMITS, ArmLimits
 
 __all__ = ["MotionStats", "motion_stats"]
 

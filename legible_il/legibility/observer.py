@@ -4,7 +4,7 @@ The paper's participants watched a video of the whole reach from one viewpoint, 
 "when confident about the robot's intention" and said which object it was reaching for; each
 answer scored ``(t_video - t_pause) / t_video * check(guess)`` (Eq. 3). The automatic
 observer does the same, online: it watches the clip frame by frame, believing in each object
-with the goal posterior of :mod:`legible_il.eval.legibility`, and
+with the goal posterior of :mod:`legible_il.legibility.metrics`, and
 
 - pauses ``reaction_time`` seconds after the *first* frame at which its posterior for one
   object reaches ``threshold`` (and exceeds every other object's: a tie is no belief), without

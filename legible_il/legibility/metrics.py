@@ -32,8 +32,8 @@ its command-line text (``top``, ``side``, ``AZ,EL``). Everything is vectorised o
 time: no Python loop runs per trajectory or per sample.
 
 The automatic observer that turns the posterior into an Eq. 3 score (pause, guess) is
-:mod:`legible_il.eval.observer`; what part of an episode it watches is
-:mod:`legible_il.eval.clip`. Pure NumPy: no torch, MuJoCo or plotting import.
+:mod:`legible_il.legibility.observer`; what part of an episode it watches is
+:mod:`legible_il.legibility.clip`. Pure NumPy: no torch, MuJoCo or plotting import.
 """
 
 from __future__ import annotations
@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.eval.observer import (
+from legible_il.legibility.observer import (
     DEFAULT_OBSERVER,
     TRUE_GOAL,
     ObserverConfig,
@@ -353,8 +353,8 @@ def observer_score(
     It watches the clip online and pauses ``observer.reaction_time`` after the first sample
     at which its posterior for one object reaches ``observer.threshold``; it guesses that
     object; the score is ``(t_video - t_pause) / t_video`` for a right guess, 0 for a wrong
-    one or none (see :mod:`legible_il.eval.observer`). ``paths`` are the clips as watched
-    (:func:`legible_il.eval.clip.clip_of` makes them from recordings): ``t_video`` is
+    one or none (see :mod:`legible_il.legibility.observer`). ``paths`` are the clips as watched
+    (:func:`legible_il.legibility.clip.clip_of` makes them from recordings): ``t_video`` is
     ``dt * (n_samples - 1)``.
 
     Args:

@@ -3,13 +3,13 @@
 import numpy as np
 import pytest
 
+from legible_il.arm.xarm6 import Actuation
 from legible_il.eval.evaluate import EvalConfig, evaluate
 from legible_il.policies.rollout import load_policy, policy_actuation, rollout
 from legible_il.rl.config import RLTrainConfig
 from legible_il.rl.export import export_policy
 from legible_il.rl.train import build_model, make_vec_env
 from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-from legible_il.robots.xarm6 import Actuation
 from legible_il.task.env import LegibleReachEnv
 from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.viewpoint import Viewpoint

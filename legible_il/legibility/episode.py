@@ -2,10 +2,10 @@
 
 ``score``, ``eval`` (rollouts and datasets), ``dataset info``, the panel's final verdict, the
 Hub cards and the study clips all score an episode with :func:`score_episode`: cut the
-recording to its clip (:func:`legible_il.eval.clip.clip_of`), then let the automatic observer
-(:mod:`legible_il.eval.observer`) watch it from a viewpoint. So the same motion gets the same
+recording to its clip (:func:`legible_il.legibility.clip.clip_of`), then let the automatic observer
+(:mod:`legible_il.legibility.observer`) watch it from a viewpoint. So the same motion gets the same
 numbers from every command. Beside Eq. 3 it gives the pace-fair score: the same observer
-watching the clip's path re-timed to the reference pace (:mod:`legible_il.eval.pace`), which
+watching the clip's path re-timed to the reference pace (:mod:`legible_il.legibility.pace`), which
 no re-timing of the same path can change. Pure NumPy.
 """
 
@@ -18,10 +18,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from legible_il.eval.clip import Clip, clip_of
-from legible_il.eval.legibility import score_trajectories
-from legible_il.eval.observer import DEFAULT_OBSERVER, ObserverConfig
-from legible_il.eval.pace import DEFAULT_PACE, Pace, retime
+from legible_il.legibility.clip import Clip, clip_of
+from legible_il.legibility.metrics import score_trajectories
+from legible_il.legibility.observer import DEFAULT_OBSERVER, ObserverConfig
+from legible_il.legibility.pace import DEFAULT_PACE, Pace, retime
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["GUESS_NAMES", "EpisodeLegibility", "score_episode"]
@@ -49,7 +49,7 @@ class EpisodeLegibility:
     posterior: NDArray[np.float64] = field(repr=False)
     """P(goal) after each sample of the clip."""
     pace_fair_score: float = math.nan
-    """Eq. 3 on the clip's path re-timed to the reference pace (:mod:`legible_il.eval.pace`):
+    """Eq. 3 on the clip's path re-timed to the reference pace (:mod:`legible_il.legibility.pace`):
     the same path at any speed scores the same."""
     pace_fair_guess: int = -1
     """The observer's guess on the re-timed clip: 0 the goal, 1 the distractor, -1 none."""

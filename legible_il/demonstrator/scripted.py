@@ -1,8 +1,8 @@
 """The scripted legible demonstrator: a LeRobot ``Teleoperator`` that produces the joint position
 targets a careful human at the panel would, for a given scene and observer viewpoint.
 
-It plans a legible flange path (:mod:`legible_il.teleop.planner`) and follows it with the same
-IK as the browser panel (:mod:`legible_il.teleop.ik`), one target per control period.
+It plans a legible flange path (:mod:`legible_il.demonstrator.planner`) and follows it with the same
+IK as the browser panel (:mod:`legible_il.demonstrator.ik`), one target per control period.
 
 legible-il's generator tells it each scene (:meth:`ScriptedDemonstrator.start`). Under LeRobot's
 own recording loop (``lerobot-record``) nobody does: it then follows the scenes of the
@@ -22,11 +22,11 @@ from lerobot.teleoperators.teleoperator import Teleoperator
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 from numpy.typing import ArrayLike
 
-from legible_il.robots.xarm6 import JOINT_NAMES
+from legible_il.arm.xarm6 import JOINT_NAMES
+from legible_il.demonstrator.ik import IKConfig, IKFollower
+from legible_il.demonstrator.planner import LegiblePath, PlannerConfig, plan_legible_path
 from legible_il.task.sampling import Scene
 from legible_il.task.viewpoint import Viewpoint
-from legible_il.teleop.ik import IKConfig, IKFollower
-from legible_il.teleop.planner import LegiblePath, PlannerConfig, plan_legible_path
 
 __all__ = ["BASELINES", "ScriptedDemonstrator", "ScriptedDemonstratorConfig", "baseline_config"]
 
@@ -57,7 +57,7 @@ def baseline_config(name: str, control_hz: float = 30.0) -> ScriptedDemonstrator
     start-to-goal line with the same minimum-jerk timing; ``straight-fast`` peaks at the
     speed the simulation lets a position servo's target move (the arm's 1 m/s times the
     servo margin), its IK at the joints' own limit."""
-    from legible_il.robots.limits import XARM6_LIMITS
+    from legible_il.arm.limits import XARM6_LIMITS
 
     straight = PlannerConfig(amplitudes=(0.0,), skews=(1.0,))
     if name == "straight":
