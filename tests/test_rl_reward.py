@@ -1,5 +1,6 @@
 """The reward SAC learns from: Eq. 1 in the episode's viewpoint projection, plus shaping."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -161,7 +162,12 @@ def test_the_default_reward_is_the_variant_that_meets_the_bar(tmp_path: Path):
     """The shortest command trains the measured winner; flags override single terms."""
     cfg = RLTrainConfig(output=tmp_path)
     assert cfg.reward_terms() == ShapingConfig(
-        reach3d=10.0, success_bonus=30.0, precision=5.0, potential=True, sure=30.0
+        reach3d=10.0,
+        success_bonus=30.0,
+        precision=5.0,
+        potential=True,
+        sure=30.0,
+        distractor_ramp=20_000,
     )
     assert cfg.updates_per_step == 1.0
     assert RLTrainConfig(output=tmp_path, reward="paper").reward_terms() == ShapingConfig()
@@ -170,7 +176,12 @@ def test_the_default_reward_is_the_variant_that_meets_the_bar(tmp_path: Path):
     )
     tuned = RLTrainConfig(output=tmp_path, shaping=ShapingFlags(success_bonus=5.0, potential=False))
     assert tuned.reward_terms() == ShapingConfig(
-        reach3d=10.0, success_bonus=5.0, precision=5.0, potential=False, sure=30.0
+        reach3d=10.0,
+        success_bonus=5.0,
+        precision=5.0,
+        potential=False,
+        sure=30.0,
+        distractor_ramp=20_000,
     )
     env = make_env(cfg)
     assert env.shaping == cfg.reward_terms()
@@ -307,6 +318,13 @@ def test_the_observer_preset_adds_the_sure_term(tmp_path: Path):
     cfg = RLTrainConfig(output=tmp_path, reward="observer")
     assert cfg.reward_terms().sure > 0.0
     assert cfg.reward_terms().reach3d == RLTrainConfig(output=tmp_path).reward_terms().reach3d
+
+
+def test_the_default_preset_is_observer_with_the_distractor_term_ramped_in(tmp_path: Path):
+    default = RLTrainConfig(output=tmp_path).reward_terms()
+    observer = RLTrainConfig(output=tmp_path, reward="observer").reward_terms()
+    assert default.distractor_ramp > 0 and observer.distractor_ramp == 0
+    assert replace(default, distractor_ramp=0) == observer
 
 
 def test_the_distractor_weight_scales_eq1s_distractor_term():

@@ -1,10 +1,11 @@
 """Typed configuration of ``legible-il rl train``: the reward variant and the SAC settings.
 
 The reward is a preset (``--reward``) whose shaping terms each flag may override:
-``observer`` (the default) reaches the goal and is read by the observer earlier along the
-path than the demonstrations, ``legible`` reaches the goal as legibly as they are (see
-docs/results/rl.md), ``paper`` is Eq. 1 exactly as the paper writes it, which never reaches
-the goal.
+``curriculum`` (the default) is ``observer`` with Eq. 1's distractor term ramped in once the
+arm reaches, which every seed tried meets the success bar with; ``observer`` reaches the goal
+and is read by the observer earlier along the path than the demonstrations (four seeds of
+five); ``legible`` reaches the goal as legibly as they are (see docs/results/rl.md);
+``paper`` is Eq. 1 exactly as the paper writes it, which never reaches the goal.
 """
 
 from __future__ import annotations
@@ -87,7 +88,7 @@ class ShapingConfig:
     along the path, not for hurrying."""
 
 
-RewardPreset = Literal["legible", "paper", "observer"]
+RewardPreset = Literal["curriculum", "observer", "legible", "paper"]
 
 REWARD_PRESETS: dict[str, ShapingConfig] = {
     "legible": ShapingConfig(reach3d=10.0, success_bonus=30.0, precision=5.0, potential=True),
@@ -95,12 +96,22 @@ REWARD_PRESETS: dict[str, ShapingConfig] = {
     "observer": ShapingConfig(
         reach3d=10.0, success_bonus=30.0, precision=5.0, potential=True, sure=30.0
     ),
+    "curriculum": ShapingConfig(
+        reach3d=10.0,
+        success_bonus=30.0,
+        precision=5.0,
+        potential=True,
+        sure=30.0,
+        distractor_ramp=20_000,
+    ),
 }
 """The shaping of each ``--reward`` preset. ``legible``: Eq. 1 plus potential-based 3D reach
 (10 per m) and precision (5) terms and a success bonus of 30, which reaches the goal
 (docs/results/rl.md); ``observer``: ``legible`` plus the ``sure`` term (30), which pays for
 the observer being sure of the goal early along the path, what the pace-fair score reads;
-``paper``: nothing added."""
+``curriculum``: ``observer`` with the distractor term at 0 until validation first reaches the
+bar, then ramped to its weight over 20K steps (from the start, the term walls off a farther
+goal for some seeds); ``paper``: nothing added."""
 
 _W = tyro.conf.arg(metavar="FLOAT")
 
@@ -168,9 +179,10 @@ class RLTrainConfig:
     torque_scale: float = 1.0
     """Torque of action 1.0 as a fraction of the xArm6's effort limits (the environment's
     scale, 50 N m at the shoulder, when 1.0)."""
-    reward: RewardPreset = "observer"
-    """Reward preset: 'observer' (the default: Eq. 1, the shaping that reaches the goal and a
-    reward for the observer being sure of the goal early along the path), 'legible' (Eq. 1
+    reward: RewardPreset = "curriculum"
+    """Reward preset: 'curriculum' (the default: 'observer', with Eq. 1's distractor term
+    ramped in once the arm reaches), 'observer' (Eq. 1, the shaping that reaches the goal and
+    a reward for the observer being sure of the goal early along the path), 'legible' (Eq. 1
     and the shaping that reaches the goal) or 'paper' (Eq. 1 exactly as the paper writes
     it); the flags below override its terms."""
     shaping: tyro.conf.OmitArgPrefixes[ShapingFlags] = field(default_factory=ShapingFlags)
