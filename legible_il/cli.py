@@ -56,7 +56,7 @@ def json_safe(value: Any) -> Any:
     return value
 
 
-def _train(result: dict[str, Any]) -> dict[str, Any] | None:
+def _train(result: dict[str, Any], cfg: TrainConfig) -> dict[str, Any] | None:
     # Under `accelerate launch` every process runs the command; one summary is enough.
     return result if os.environ.get("RANK", "0") == "0" else None
 
@@ -80,9 +80,8 @@ class Entry:
     run: str
     """``module:function`` that runs it, imported only when it does (``--help`` stays
     instant): the function takes the config and returns what is printed as JSON."""
-    result: Callable[..., Any] | None = None
-    """What to print instead of the function's return (given it and, if it takes two
-    arguments, the config)."""
+    result: Callable[[Any, Any], Any] | None = None
+    """What to print instead of the function's return, given it and the config."""
 
 
 COMMANDS: tuple[Entry, ...] = (
@@ -91,7 +90,9 @@ COMMANDS: tuple[Entry, ...] = (
     Entry("generate", GenerateConfig, "legible_il.datasets.generate:generate"),
     Entry("train", TrainConfig, "legible_il.bc.train:train", _train),
     Entry("eval", EvalConfig, "legible_il.eval.evaluate:evaluate"),
-    Entry("record", RecordConfig, "legible_il.teleop.panel:record", lambda d: {"dataset": str(d)}),
+    Entry(
+        "record", RecordConfig, "legible_il.teleop.panel:record", lambda d, _: {"dataset": str(d)}
+    ),
     Entry("rollout", RolloutConfig, "legible_il.deploy.rollout:run_rollout"),
     Entry("emulate-xarm", EmulatorConfig, "legible_il.emulator.server:run"),
     Entry("dataset push", DatasetPushConfig, "legible_il.hub.dataset:push_dataset"),
@@ -108,13 +109,16 @@ COMMANDS: tuple[Entry, ...] = (
     Entry("policy pull", PolicyPullConfig, "legible_il.hub.policy:pull_policy"),
     Entry("rl train", RLTrainConfig, "legible_il.rl.train:train"),
     Entry(
-        "rl export", RLExportConfig, "legible_il.rl.export:export_run", lambda p: {"policy": str(p)}
+        "rl export",
+        RLExportConfig,
+        "legible_il.rl.export:export_run",
+        lambda p, _: {"policy": str(p)},
     ),
     Entry(
         "rl sweep",
         RLSweepConfig,
         "legible_il.sweep.runner:sweep",
-        lambda folder: {"summary": str(folder / "summary.md")},
+        lambda folder, _: {"summary": str(folder / "summary.md")},
     ),
     Entry("study create", CreateConfig, "legible_il.study.create:create_study"),
     Entry("study serve", ServeConfig, "legible_il.study.serve:serve"),
@@ -159,15 +163,13 @@ def command_type() -> Any:
 def _run(cfg: Any) -> Any:
     """Run the command ``cfg`` is the config of; what it prints."""
     import importlib
-    import inspect
 
     entry = next(e for e in COMMANDS if type(cfg) is e.config)
     module, _, function = entry.run.partition(":")
     result = getattr(importlib.import_module(module), function)(cfg)
     if entry.result is None:
         return result
-    takes = len(inspect.signature(entry.result).parameters)
-    return entry.result(result, cfg) if takes == 2 else entry.result(result)
+    return entry.result(result, cfg)
 
 
 class Terminated(KeyboardInterrupt):

@@ -11,7 +11,7 @@ from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 
 from legible_il.errors import UserError
 from legible_il.rl.config import ShapingFlags
-from legible_il.rl.curriculum import DistractorRamp, shaped_reward
+from legible_il.rl.curriculum import DistractorRamp
 from legible_il.rl.export import export_policy
 from legible_il.rl.train import build_model, make_env, make_vec_env, train
 from legible_il.rl.validation import Validation
@@ -28,7 +28,7 @@ class _Collected(BaseCallback):
         self.weights: list[float] = []
 
     def _on_step(self) -> bool:
-        w = shaped_reward(self.training_env.envs[0]).distractor_weight  # type: ignore[attr-defined]
+        w = self.training_env.get_attr("distractor_weight")[0]
         terms = np.array([i["reward_terms"].distractor for i in self.locals["infos"]])
         self.base.append(self.locals["rewards"] - w * terms)
         self.weights.append(w)
@@ -76,7 +76,7 @@ def test_every_stored_reward_is_valued_at_the_weight_of_the_moment(tmp_path):
     resumed = DistractorRamp(target=1.0, steps=800)
     again.learn(8, callback=resumed, reset_num_timesteps=False)
     assert resumed.start == 800
-    assert shaped_reward(env.envs[0]).distractor_weight == 1.0  # type: ignore[attr-defined]
+    assert env.get_attr("distractor_weight") == [1.0] * cfg.n_envs
     env.close()
 
 

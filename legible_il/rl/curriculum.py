@@ -21,23 +21,11 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
-from legible_il.rl.reward import ShapedReward
-
-__all__ = ["DistractorRamp", "shaped_reward"]
+__all__ = ["DistractorRamp"]
 
 _TERMS = "legible_distractor_terms"
 _WEIGHT = "legible_distractor_weight"
 _START = "legible_ramp_start"
-
-
-def shaped_reward(env: Any) -> ShapedReward:
-    """The :class:`ShapedReward` inside ``env``'s wrappers (a Monitor's, in a vec env)."""
-    e = env
-    while not isinstance(e, ShapedReward):
-        if not hasattr(e, "env"):
-            raise TypeError(f"no ShapedReward wrapper in {env!r}")
-        e = e.env
-    return e
 
 
 class DistractorRamp(BaseCallback):
@@ -71,7 +59,6 @@ class DistractorRamp(BaseCallback):
         if self.start is None:
             self.start = step
             self._buffer_state()[_START] = step
-            self._next = step
 
     @property
     def _buffer(self) -> Any:
@@ -84,10 +71,9 @@ class DistractorRamp(BaseCallback):
 
     def _on_training_start(self) -> None:
         state = self._buffer_state()
-        if _TERMS not in state:  # a new run (or a checkpoint from before the ramp)
-            buf = self._buffer
-            state[_TERMS] = np.zeros_like(buf.rewards)
-            state[_WEIGHT] = 0.0 if state.get("pos", 0) == 0 and not buf.full else self.target
+        if _TERMS not in state:  # a new run: what is stored was paid at the envs' full weight
+            state[_TERMS] = np.zeros_like(self._buffer.rewards)
+            state[_WEIGHT] = self.target
             state[_START] = None
         self.start = state[_START]
         self._next = self.num_timesteps
@@ -105,8 +91,8 @@ class DistractorRamp(BaseCallback):
             if now is not None:
                 now += (delta * terms).astype(now.dtype)
             state[_WEIGHT] = weight
-        for env in self.training_env.envs:  # type: ignore[attr-defined]
-            shaped_reward(env).distractor_weight = weight
+        # Through the wrappers, to ShapedReward's attribute (Gymnasium's set_wrapper_attr).
+        self.training_env.env_method("set_wrapper_attr", "distractor_weight", weight)
         self.logger.record("train/distractor_weight", weight)
 
     def _on_step(self) -> bool:

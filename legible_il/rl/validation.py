@@ -89,21 +89,16 @@ def run_scenes(
     return successes, steps
 
 
-def _full_weight(output: Path, ramp: DistractorRamp | None) -> bool:
-    """Whether ``output/policy`` was validated with the distractor term at full weight."""
-    if ramp is None:
-        return True
-    record = json.loads((output / "policy" / "validation.json").read_text())
-    return float(record.get("distractor_weight", 0.0)) >= ramp.target
+def _chosen(output: Path) -> dict[str, Any] | None:
+    """``output/policy/validation.json``: the record of the policy validation chose, if any."""
+    path = output / "policy" / "validation.json"
+    return json.loads(path.read_text()) if path.is_file() else None
 
 
 def best_so_far(output: Path) -> tuple[float, float] | None:
     """(worst view, mean) success of the policy in ``output/policy``, if validation chose it."""
-    path = output / "policy" / "validation.json"
-    if not path.is_file():
-        return None
-    record = json.loads(path.read_text())
-    return float(record["worst"]), float(record["mean"])
+    record = _chosen(output)
+    return None if record is None else (float(record["worst"]), float(record["mean"]))
 
 
 class Validation(BaseCallback):
@@ -129,8 +124,10 @@ class Validation(BaseCallback):
         self.ramp = ramp
         self.reached: int | None = None
         """The step at which every view reached ``stop_at``, if it did."""
-        self.best = best_so_far(cfg.output)
-        self.best_full = self.best is not None and _full_weight(cfg.output, ramp)
+        record = _chosen(cfg.output)
+        self.best = None if record is None else (float(record["worst"]), float(record["mean"]))
+        weight = 0.0 if record is None else float(record.get("distractor_weight", 0.0))
+        self.best_full = record is not None and (ramp is None or weight >= ramp.target)
         """Whether the best policy so far was trained with the reward at full weight (a
         policy from before the curriculum's end gives way to any after it)."""
         self._given = scenes
