@@ -124,6 +124,8 @@ class FakeHub:
         self._counter = 0
         self._server: ThreadingHTTPServer | None = None
         self._thread: threading.Thread | None = None
+        self._connections: set[Any] = set()
+        """Open client connections: closed on stop, so none outlives its server."""
 
     # -- lifecycle --------------------------------------------------------------------------
 
@@ -153,10 +155,22 @@ class FakeHub:
         return self
 
     def stop(self) -> None:
+        """Stop serving, and end every kept-alive connection: left open, a daemon handler
+        thread would go on serving the client's pooled connection, and a later FakeHub on
+        the same port would find requests answered by this one, or cut off mid-request.
+        huggingface_hub's pooled client is closed too, so the next test starts afresh."""
+        from huggingface_hub import close_session
+
         if self._server is not None:
             self._server.shutdown()
             self._server.server_close()
             self._server = None
+        with self._lock:
+            connections, self._connections = list(self._connections), set()
+        for conn in connections:
+            with contextlib.suppress(OSError):
+                conn.shutdown(socket.SHUT_RDWR)
+        close_session()
 
     # -- state helpers used by the handler and by tests ---------------------------------------
 
@@ -192,6 +206,16 @@ class _Handler(BaseHTTPRequestHandler):
 
     def log_message(self, format: str, *args: Any) -> None:  # keep test output clean
         pass
+
+    def setup(self) -> None:
+        super().setup()
+        with self.fake._lock:
+            self.fake._connections.add(self.connection)
+
+    def finish(self) -> None:
+        with self.fake._lock:
+            self.fake._connections.discard(self.connection)
+        super().finish()
 
     # -- plumbing ---------------------------------------------------------------------------
 
