@@ -17,18 +17,19 @@ from typing import Annotated, Any, Union
 
 import tyro
 
-from legible_il.bc.train import TrainConfig
-from legible_il.datasets.generate import GenerateConfig
-from legible_il.datasets.migrate import MigrateConfig
-from legible_il.datasets.validate import ValidateConfig
-from legible_il.deploy.rollout import RolloutConfig
+from legible_il.bc.config import TrainConfig
+from legible_il.datasets.config import GenerateConfig, MigrateConfig, ValidateConfig
+from legible_il.deploy.config import RolloutConfig
 from legible_il.emulator.config import EmulatorConfig
 from legible_il.errors import UserError
-from legible_il.eval.evaluate import EvalConfig
-from legible_il.eval.score import ScoreConfig
-from legible_il.hub.dataset import DatasetPullConfig, DatasetPushConfig
-from legible_il.hub.info import InfoConfig
-from legible_il.hub.policy import PolicyPullConfig, PolicyPushConfig
+from legible_il.eval.config import EvalConfig, ScoreConfig
+from legible_il.hub.config import (
+    DatasetPullConfig,
+    DatasetPushConfig,
+    InfoConfig,
+    PolicyPullConfig,
+    PolicyPushConfig,
+)
 from legible_il.render import RenderConfig
 from legible_il.rl.config import RLExportConfig, RLSweepConfig, RLTrainConfig
 from legible_il.study.config import (
@@ -39,7 +40,7 @@ from legible_il.study.config import (
     ServeConfig,
     SimulateConfig,
 )
-from legible_il.teleop.panel import RecordConfig
+from legible_il.teleop.config import RecordConfig
 
 __all__ = ["COMMANDS", "GROUPS", "Entry", "command_type", "main"]
 

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 from legible_il.errors import UserError
+from legible_il.task.sampling import TaskConfig, sample_scene
+from legible_il.task.views import SIDE, ViewpointArg
 
 __all__ = ["RenderConfig", "render"]
 
@@ -15,7 +17,7 @@ __all__ = ["RenderConfig", "render"]
 class RenderConfig:
     """Render a sampled legible-reach scene to a PNG."""
 
-    viewpoint: str = "side"
+    viewpoint: ViewpointArg = SIDE
     """Observer viewpoint: ``top``, ``side`` or ``AZ,EL`` in degrees (elevation 0 to 90)."""
     output: Path = Path("scene.png")
     """PNG file to write."""
@@ -31,18 +33,12 @@ class RenderConfig:
 
 def render(cfg: RenderConfig) -> dict[str, Any]:
     """Write the picture; return what was drawn (viewpoint, goal, distractor, file)."""
-    from dataclasses import replace
-
     from PIL import Image
 
-    from legible_il.task.sampling import TaskConfig, sample_scene
+    # lazy: MuJoCo; --help imports this module
     from legible_il.task.simulation import Simulation, SimulationConfig
-    from legible_il.task.viewpoint import Viewpoint, ViewpointError
 
-    try:
-        viewpoint = Viewpoint.parse(cfg.viewpoint)
-    except ViewpointError as err:
-        raise UserError(f"--viewpoint: {err}") from None
+    viewpoint = cfg.viewpoint
     for name, value in (("width", cfg.width), ("height", cfg.height)):
         if not 16 <= value <= 4096:
             raise UserError(f"--{name} {value}: it must lie in [16, 4096] pixels")

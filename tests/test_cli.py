@@ -7,6 +7,8 @@ import sys
 
 import pytest
 
+from legible_il.task.views import TOP
+
 CLI = [sys.executable, "-m", "legible_il.cli"]
 
 
@@ -82,13 +84,26 @@ def test_render_command(tmp_path):
         (["render", "--viewpoint", "front"], "unknown viewpoint 'front'"),
         (["render", "--viewpoint", "10,95"], "elevation 95"),
         (["render", "--seed", "x"], "seed"),
+        (["eval", "--output", "o", "--demonstrator", "--viewpoints", "top", "front"],
+         "--viewpoints: unknown viewpoint 'front'"),
+        (["eval", "--output", "o", "--demonstrator", "--view-region", "0:9"],
+         "--view-region: view region '0:9': write it as AZMIN:AZMAX"),
+        (["eval", "--output", "o", "--demonstrator", "--observer-sets", "top+9"],
+         "--observer-sets: unknown viewpoint '9'"),
+        (["generate", "--dataset", "d", "--viewpoints", "random", "10,95"],
+         "--viewpoints: viewpoint elevation 95.0 is out of range"),
+        (["rollout", "--policy", "p", "--robot", "xarm7"], "--robot"),
     ],
-)
+)  # fmt: skip
 def test_bad_input_exits_non_zero_without_traceback(args, message, tmp_path):
+    """A bad value is refused where it enters, the command line, naming the flag; nothing
+    is written."""
     out = run(*args, cwd=tmp_path)
-    assert out.returncode != 0
-    assert message in out.stderr
+    said = " ".join(out.stderr.replace("│", " ").split())  # tyro's box wraps long lines
+    assert out.returncode == 2
+    assert message in said
     assert "Traceback" not in out.stderr
+    assert not list(tmp_path.iterdir())
 
 
 def test_score_command_with_repeated_viewpoints(tmp_path):
@@ -141,7 +156,7 @@ def test_eval_prints_pure_json_and_never_overwrites_results_unasked(tmp_path):
     assert result["source"]["kind"] == "policy"
     before = (tmp_path / "ev" / "eval.json").read_bytes()
     cfg = EvalConfig(
-        output=tmp_path / "ev", policy=str(policy), viewpoints=("top",), episodes=1,
+        output=tmp_path / "ev", policy=str(policy), viewpoints=(TOP,), episodes=1,
         max_seconds=0.3, seed=5, progress=False,
     )  # fmt: skip
     with pytest.raises(UserError, match=r"already holds earlier results \(eval\.json"):

@@ -62,7 +62,14 @@ def write_dataset(root: Path, fps: int, episodes: list[tuple[np.ndarray, Viewpoi
 
 
 def eval_dataset(root: Path, out: Path, views: tuple[str, ...] = ("top",)) -> dict:
-    return evaluate(EvalConfig(output=out, dataset=str(root), viewpoints=views, progress=False))
+    return evaluate(
+        EvalConfig(
+            output=out,
+            dataset=str(root),
+            viewpoints=tuple(map(Viewpoint.parse, views)),
+            progress=False,
+        )
+    )
 
 
 def test_a_long_hold_at_the_goal_scores_the_same_in_score_eval_and_info(tmp_path) -> None:
@@ -72,7 +79,7 @@ def test_a_long_hold_at_the_goal_scores_the_same_in_score_eval_and_info(tmp_path
     np.save(npy, held.astype(np.float32))
     root = write_dataset(tmp_path / "ds", fps, [(held, TOP)])
 
-    by_score = score(ScoreConfig(npy, tuple(GOAL), tuple(DISTRACTOR), ("top",)))["viewpoints"]
+    by_score = score(ScoreConfig(npy, tuple(GOAL), tuple(DISTRACTOR), (TOP,)))["viewpoints"]
     by_eval = eval_dataset(root, tmp_path / "eval")["conditions"][0]
     by_info = dataset_summary(root)["per_viewpoint"]["top"]["legibility"]
 
@@ -133,7 +140,7 @@ def test_every_result_names_its_observer(tmp_path) -> None:
     custom = tmp_path / "observer.json"
     custom.write_text('{"beta": 25, "threshold": 0.9, "reaction_time": 0.25}')
     expected = ObserverConfig(beta=25, threshold=0.9, reaction_time=0.25).to_dict()
-    out = score(ScoreConfig(npy, tuple(GOAL), tuple(DISTRACTOR), ("top",), observer=custom))
+    out = score(ScoreConfig(npy, tuple(GOAL), tuple(DISTRACTOR), (TOP,), observer=custom))
     assert out["observer"] == expected
     root = write_dataset(tmp_path / "ds", 30, [(path, TOP)])
     ev = evaluate(
@@ -142,5 +149,5 @@ def test_every_result_names_its_observer(tmp_path) -> None:
     assert ev["observer"] == expected
     assert "reaction time 0.25 s" in (tmp_path / "e" / "report.md").read_text()
     # The custom observer changes the verdict: it pauses later than the default one.
-    default = score(ScoreConfig(npy, tuple(GOAL), tuple(DISTRACTOR), ("top",)))
+    default = score(ScoreConfig(npy, tuple(GOAL), tuple(DISTRACTOR), (TOP,)))
     assert out["viewpoints"]["top"]["t_pause"] > default["viewpoints"]["top"]["t_pause"]

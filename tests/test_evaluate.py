@@ -17,6 +17,7 @@ from legible_il.legibility.results import cross_view_drops, read_runs
 from legible_il.task.sampling import TaskConfig, sample_scene
 from legible_il.task.simulation import Simulation
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.views import TOP
 
 STAT_KEYS = {"mean", "sem"}
 
@@ -108,7 +109,7 @@ def test_same_seed_same_table(tmp_path):
                 output=tmp_path / k,
                 demonstrator=True,
                 episodes=3,
-                viewpoints=("top",),
+                viewpoints=(TOP,),
                 progress=False,
             )
         )
@@ -120,7 +121,7 @@ def test_same_seed_same_table(tmp_path):
             output=tmp_path / "c",
             demonstrator=True,
             episodes=3,
-            viewpoints=("top",),
+            viewpoints=(TOP,),
             seed=7,
             progress=False,
         )
@@ -204,10 +205,6 @@ def test_bad_input(tmp_path):
             "'nonesuch' policy: no installed LeRobot plugin provides it",
         ),
         (EvalConfig(output=tmp_path / "o", policy=str(tmp_path)), "no config.json"),
-        (
-            EvalConfig(output=tmp_path / "o", demonstrator=True, viewpoints=("front",)),
-            "unknown viewpoint 'front'",
-        ),
         (EvalConfig(output=tmp_path / "o", demonstrator=True, episodes=0), "--episodes 0"),
         (EvalConfig(output=tmp_path / "o"), "exactly one of"),
         (EvalConfig(output=tmp_path / "o", demonstrator=True, dataset="x"), "exactly one of"),

@@ -11,8 +11,10 @@ import numpy as np
 import pytest
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-from legible_il.datasets.generate import GenerateConfig, episode_plan, generate
+from legible_il.datasets.config import GenerateConfig
+from legible_il.datasets.generate import episode_plan, generate
 from legible_il.errors import UserError
+from legible_il.task.views import ViewsConfig
 
 
 def frame_at(ds: LeRobotDataset, i: int) -> dict:
@@ -28,7 +30,7 @@ def test_generate_records_demonstrations_that_reload(tmp_path):
         GenerateConfig(
             dataset=root,
             episodes=4,
-            viewpoints=("top", "side"),
+            views=ViewsConfig.parse(("top", "side")),
             video=True,
             width=64,
             height=48,
@@ -119,8 +121,8 @@ def test_generate_refuses_bad_targets_and_overwrites_nothing(tmp_path):
     assert (junk / "thesis.tex").read_text() == "precious" and len(list(junk.iterdir())) == 1
     with pytest.raises(UserError, match="--episodes 0"):
         generate(GenerateConfig(dataset=tmp_path / "x", episodes=0))
-    with pytest.raises(UserError, match="unknown viewpoint 'front'"):
-        generate(GenerateConfig(dataset=tmp_path / "x", viewpoints=("front",)))
+    with pytest.raises(UserError, match="--viewpoints: give at least one"):
+        generate(GenerateConfig(dataset=tmp_path / "x", views=ViewsConfig(viewpoints=())))
 
 
 def test_generate_cli_error_has_no_traceback(tmp_path):
@@ -166,9 +168,7 @@ def test_random_views_resume_the_same_sequence(tmp_path):
     from legible_il.task.viewregion import ViewRegion, nearest_angle
 
     settings = {
-        "viewpoints": ("random", "side"),
-        "view_region": "-180:180,10:80",
-        "hold_out_grid": (90.0, 35.0),
+        "views": ViewsConfig.parse(("random", "side"), "-180:180,10:80", (90.0, 35.0)),
         "seed": 4,
         "video": False,
         "progress": False,

@@ -18,6 +18,8 @@ from legible_il.hub.policy import (
     pull_policy,
     push_policy,
 )
+from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.views import TOP
 
 # huggingface_hub's LFS upload hands httpx a file object (its way, not ours to change).
 pytestmark = pytest.mark.filterwarnings("ignore:Use 'content=<...>':DeprecationWarning")
@@ -40,7 +42,7 @@ def run(trained_policy, tmp_path):
     shutil.copytree(trained_policy[0], out)
     evaluate(
         EvalConfig(
-            policy=str(out), output=out / "eval", viewpoints=("top",), episodes=2, progress=False
+            policy=str(out), output=out / "eval", viewpoints=(TOP,), episodes=2, progress=False
         )
     )
     return out
@@ -74,7 +76,7 @@ def test_push_then_pull_and_evaluate_by_repo_id(hub, run, tmp_path):
         EvalConfig(
             policy="alice/bc",
             output=tmp_path / "ev",
-            viewpoints=("top",),
+            viewpoints=(TOP,),
             episodes=2,
             progress=False,
         )
@@ -169,7 +171,7 @@ def test_a_sac_run_pushes_with_its_own_card_and_pulls_into_eval(hub, tmp_path):
         EvalConfig(
             policy="alice/sac",
             output=tmp_path / "ev",
-            viewpoints=("side",),
+            viewpoints=(Viewpoint.side(),),
             episodes=1,
             max_seconds=0.5,
             progress=False,

@@ -247,3 +247,63 @@ def test_the_floor_check_finds_a_lazy_import_up_and_one_across(tmp_path: Path) -
         "stray has no floor",
         "pkg.high.b -> pkg.side (floor 1 -> 1)",
     ]
+
+
+MAX_LAZY = 60
+"""At most this many function-level imports of the package's own modules."""
+
+
+def lazy_imports(root: Path = PACKAGE) -> list[tuple[str, int, bool]]:
+    """Every import of the package's own modules inside a function: (file, line, whether a
+    ``# lazy:`` comment stands on the line above it or above the block of imports it is in)."""
+    found = []
+    for path in sorted(root.rglob("*.py")):
+        text = path.read_text()
+        lines = text.splitlines()
+        tree = ast.parse(text, filename=str(path))
+        eager = {id(n) for n in _module_level_imports(tree)}
+        every = _module_level_imports(tree, lazy=True)
+        in_imports = {i for n in every for i in range(n.lineno - 1, (n.end_lineno or n.lineno))}
+        for node in every:
+            if id(node) in eager:
+                continue
+            named = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module]
+            own = isinstance(node, ast.ImportFrom) and node.level > 0
+            if not (own or any((n or "").split(".")[0] == root.name for n in named)):
+                continue
+            above = node.lineno - 2  # the line above, 0-based
+            while above >= 0 and above in in_imports:
+                above -= 1  # up the block of imports
+            reason = above >= 0 and lines[above].strip().startswith("# lazy:")
+            found.append((str(path.relative_to(root.parent)), node.lineno, reason))
+    return sorted(found)
+
+
+def test_lazy_imports_are_few_and_each_says_why() -> None:
+    found = lazy_imports()
+    assert len(found) <= MAX_LAZY, f"{len(found)} function-level imports; at most {MAX_LAZY}"
+    unexplained = [f"{path}:{line}" for path, line, reason in found if not reason]
+    assert not unexplained, "a lazy import without a '# lazy: why' above it: " + ", ".join(
+        unexplained
+    )
+
+
+def test_the_lazy_import_count_sees_reasons_and_their_absence(tmp_path: Path) -> None:
+    package = _write(
+        tmp_path,
+        {
+            "__init__.py": "",
+            "a.py": (
+                "import pkg.b\n\n\ndef f():\n    # lazy: heavy\n    from pkg import b\n"
+                "    from pkg.b import (\n        c,\n    )\n    from pkg import b\n\n\n"
+                "def g():\n    import json\n    from . import b\n"
+            ),
+            "b.py": "",
+        },
+    )
+    assert lazy_imports(package) == [
+        ("pkg/a.py", 6, True),
+        ("pkg/a.py", 7, True),  # the same block
+        ("pkg/a.py", 10, True),
+        ("pkg/a.py", 15, False),  # json is not the package's, and says no more
+    ]

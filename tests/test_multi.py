@@ -13,6 +13,7 @@ from legible_il.legibility.episode import score_episode
 from legible_il.legibility.observer import ObserverConfig
 from legible_il.task.sampling import TaskConfig, sample_scene_for_all
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.views import TOP_AND_SIDE, ViewsConfig
 
 START = np.array([0.207, 0.0, 0.112])
 TOP, SIDE, OBLIQUE = Viewpoint.top(), Viewpoint.side(), Viewpoint(30, 40)
@@ -67,9 +68,9 @@ def test_eval_reports_what_each_observer_gives_up(tmp_path):
         EvalConfig(
             output=tmp_path / "ev",
             demonstrator=True,
-            viewpoints=("top",),
+            viewpoints=(TOP,),
             episodes=2,
-            observer_sets=("top+side",),
+            observer_sets=(TOP_AND_SIDE,),
             progress=False,
         )
     )
@@ -107,7 +108,7 @@ def test_a_policy_trained_on_observer_sets_is_told_one(trained_policy, tmp_path)
         GenerateConfig(
             dataset=root,
             episodes=6,
-            viewpoints=("top+side", "top", "side"),
+            views=ViewsConfig.parse(("top+side", "top", "side")),
             video=False,
             progress=False,
         )
@@ -121,9 +122,9 @@ def test_a_policy_trained_on_observer_sets_is_told_one(trained_policy, tmp_path)
         EvalConfig(
             output=tmp_path / "ev",
             policy=str(run),
-            viewpoints=("top",),
+            viewpoints=(TOP,),
             episodes=1,
-            observer_sets=("top+side",),
+            observer_sets=(TOP_AND_SIDE,),
             progress=False,
         )
     )
@@ -135,9 +136,9 @@ def test_a_policy_trained_on_observer_sets_is_told_one(trained_policy, tmp_path)
             EvalConfig(
                 output=tmp_path / "ev2",
                 policy=str(single),
-                viewpoints=("top",),
+                viewpoints=(TOP,),
                 episodes=1,
-                observer_sets=("top+side",),
+                observer_sets=(TOP_AND_SIDE,),
                 progress=False,
             )
         )

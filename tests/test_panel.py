@@ -89,7 +89,7 @@ def panel(tmp_path: Path, request: pytest.FixtureRequest) -> Iterator[Panel]:
         port=free_port(),
         width=64,
         height=48,
-        viewpoint="top",
+        viewpoint=Viewpoint.top(),
         **overrides,
     )
     p = Panel(cfg)

@@ -1,5 +1,6 @@
-"""The teleop panel's pieces that need no browser: the workspace clamp, the settings, the
-overlay's projection, and ``legible-il record`` as a user runs it (Ctrl-C finalises)."""
+"""The teleop panel's pieces that need no browser: the settings, the overlay's projection, and
+``legible-il record`` as a user runs it (Ctrl-C finalises). The workspace clamp is in
+test_workspace.py."""
 
 from __future__ import annotations
 
@@ -18,37 +19,11 @@ import pytest
 from legible_il.errors import UserError
 from legible_il.teleop.panel import RecordConfig, exposure_warning, validate
 
-SHOULDER = np.array([0.0, 0.0, 0.267])
-
-
-def test_clamp_keeps_reachable_targets_and_reports_the_rest() -> None:
-    from legible_il.teleop.panel_app import Workspace, clamp_target
-
-    ws = Workspace()
-    inside = np.array([0.4, 0.1, 0.15])
-    p, why = clamp_target(inside, ws)
-    np.testing.assert_array_equal(p, inside)
-    assert why is None
-
-    far, why = clamp_target([2.0, 0.0, 0.1], ws)
-    assert why is not None and "beyond" in why
-    assert np.linalg.norm(far - SHOULDER) == pytest.approx(ws.max_reach)
-
-    low, why = clamp_target([0.4, 0.0, -0.3], ws)
-    assert why is not None and "height" in why and low[2] == ws.z[0]
-
-    near, why = clamp_target([0.0, 0.0, 0.2], ws)
-    assert why is not None and np.hypot(near[0], near[1]) == pytest.approx(ws.min_radius)
-
-    nan, why = clamp_target([np.nan, 0.0, 0.1], ws)
-    assert why is not None and np.isfinite(nan).all()
-
 
 def test_settings_are_checked_and_exposure_warned() -> None:
     for bad, word in (
-        (RecordConfig(robot="xarm"), "--robot"),
+        (RecordConfig(robot="xarm"), "--robot"),  # pyright: ignore[reportArgumentType]
         (RecordConfig(episodes=0), "--episodes"),
-        (RecordConfig(viewpoint="front"), "--viewpoint"),
         (RecordConfig(fps=0), "--fps"),
         (RecordConfig(width=8), "--width"),
     ):
@@ -104,7 +79,7 @@ def test_record_command_serves_until_ctrl_c(tmp_path: Path) -> None:
     assert not (tmp_path / ".demos.legible-il").exists()
 
 
-def test_bad_record_settings_exit_with_one_line() -> None:
+def test_bad_record_settings_exit_naming_the_flag_and_its_choices() -> None:
     out = subprocess.run(
         [sys.executable, "-m", "legible_il.cli", "record", "--robot", "xarm"],
         capture_output=True,
@@ -112,9 +87,9 @@ def test_bad_record_settings_exit_with_one_line() -> None:
         timeout=60,
     )
     assert out.returncode == 2
-    assert out.stderr.strip().splitlines() == [
-        "legible-il: error: --robot 'xarm': choose 'sim' or 'xarm6' (a real arm)"
-    ]
+    said = " ".join(out.stderr.replace("│", " ").split())  # tyro's box wraps long lines
+    assert "invalid choice 'xarm' for argument '--robot'" in said
+    assert "'sim'" in said and "'xarm6'" in said and "Traceback" not in out.stderr
 
 
 def test_joint_jog_is_rate_limited_and_the_session_ends_after_its_episodes(

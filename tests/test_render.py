@@ -4,14 +4,19 @@ from PIL import Image
 
 from legible_il.errors import UserError
 from legible_il.render import RenderConfig, render
+from legible_il.task.viewpoint import Viewpoint
 
 
 def test_render_writes_the_scene_from_the_viewpoint(tmp_path):
     top = render(
-        RenderConfig(viewpoint="top", output=tmp_path / "top.png", seed=3, width=160, height=120)
+        RenderConfig(
+            viewpoint=Viewpoint.top(), output=tmp_path / "top.png", seed=3, width=160, height=120
+        )
     )
     side = render(
-        RenderConfig(viewpoint="side", output=tmp_path / "side.png", seed=3, width=160, height=120)
+        RenderConfig(
+            viewpoint=Viewpoint.side(), output=tmp_path / "side.png", seed=3, width=160, height=120
+        )
     )
     a = np.asarray(Image.open(tmp_path / "top.png"))
     b = np.asarray(Image.open(tmp_path / "side.png"))
@@ -25,7 +30,11 @@ def test_same_seed_same_picture(tmp_path):
     for name in ("a", "b"):
         render(
             RenderConfig(
-                viewpoint="-45,30", output=tmp_path / f"{name}.png", seed=1, width=64, height=48
+                viewpoint=Viewpoint(-45, 30),
+                output=tmp_path / f"{name}.png",
+                seed=1,
+                width=64,
+                height=48,
             )
         )
     assert (tmp_path / "a.png").read_bytes() == (tmp_path / "b.png").read_bytes()
@@ -34,7 +43,6 @@ def test_same_seed_same_picture(tmp_path):
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"viewpoint": "front"}, "unknown viewpoint"),
         ({"width": 4}, "--width 4"),
         ({"output": "x.jpg"}, "must end in .png"),
         ({"output": "nope/x.png"}, "does not exist"),

@@ -17,6 +17,7 @@ from legible_il.task.reward import legibility_reward
 from legible_il.task.sampling import Scene
 from legible_il.task.simulation import Simulation, SimulationConfig
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.views import TOP, ViewsConfig
 
 GOAL = np.array([0.50, 0.12, 0.05])
 DISTRACTOR = np.array([0.45, -0.02, 0.05])
@@ -132,7 +133,7 @@ def test_success_bonus_on_the_step_that_reaches_the_goal():
 
 
 def test_the_paper_preset_passes_eq1_through(tmp_path: Path):
-    env = make_env(RLTrainConfig(output=tmp_path, viewpoints=("top",), reward="paper"))
+    env = make_env(RLTrainConfig(output=tmp_path, views=ViewsConfig((TOP,)), reward="paper"))
     env.reset(seed=1)
     _, r, _, _, info = env.step(np.full(6, 0.2, np.float32))
     assert r == info["reward_terms"].reward

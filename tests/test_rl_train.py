@@ -102,12 +102,15 @@ def test_update_schedule():
         ({"steps": 0}, "--steps 0"),
         ({"n_envs": 0}, "--n-envs 0"),
         ({"updates_per_step": 0.0}, "--updates-per-step"),
-        ({"viewpoints": ("front",)}, "unknown viewpoint 'front'"),
         ({"viewpoints": ()}, "at least one viewpoint"),
+        ({"viewpoints": ("top", "top+side")}, "--viewpoints top\\+side: rl train draws one"),
         ({"hidden": ()}, "--hidden"),
         ({"gamma": 1.5}, "--gamma"),
-        ({"viewpoints": ("random",), "view_region": "0:400,0:90"}, "--view-region"),
         ({"viewpoints": ("random",), "hold_out_grid": (0.0, 30.0)}, "--hold-out-grid"),
+        (
+            {"viewpoints": ("random",), "view_region": "0:10,0:10", "hold_out_grid": (5, 5)},
+            "--view-region / --hold-out-grid",
+        ),
     ],
 )
 def test_bad_input(tmp_path, change, message):

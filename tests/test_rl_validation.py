@@ -49,7 +49,9 @@ def test_random_views_are_spread_over_the_runs_region(tmp_path):
     assert len({str(v) for v in views}) == 8
     assert all(10 <= v.azimuth <= 40 and 20 <= v.elevation <= 50 for v in views)
     # By default a region gets validate_region_views scenes, named views validate_episodes.
-    mixed_cfg = replace(cfg, viewpoints=("random", "top"), validate_region_views=12)
+    mixed_cfg = tiny(
+        tmp_path, viewpoints=("random", "top"), view_region="10:40,20:50", validate_region_views=12
+    )
     mixed = validation_scenes(mixed_cfg, 3)
     assert len(mixed["random"]) == 12 and len(mixed["top"]) == 3
 

@@ -27,6 +27,7 @@ from test_panel import (
 
 from legible_il.errors import UserError
 from legible_il.robots.safety import FaultKind
+from legible_il.task.viewpoint import Viewpoint
 from legible_il.teleop.panel import RecordConfig, validate
 from legible_il.teleop.panel_app import Panel
 
@@ -42,7 +43,12 @@ def make_panel(tmp_path: Path, name: str, arm: EmulatedArm | None, **overrides: 
         # WebGL in software and the emulator beside it for more.
         overrides.setdefault("max_late", 1.5)
     cfg = RecordConfig(
-        dataset=tmp_path / name, port=free_port(), width=64, height=48, viewpoint="top", **overrides
+        dataset=tmp_path / name,
+        port=free_port(),
+        width=64,
+        height=48,
+        viewpoint=Viewpoint.top(),
+        **overrides,
     )
     panel = Panel(cfg)
     panel.start()

@@ -9,6 +9,7 @@ from legible_il.errors import UserError
 from legible_il.eval.evaluate import EvalConfig, evaluate
 from legible_il.eval.viewmap import training_views, write_viewmap
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.views import ViewsConfig
 
 GRID = (180.0, 45.0)  # azimuths -180 and 0 at elevations 0 and 45, and the top view: 5 views
 VIEWS = [(-180.0, 0.0), (0.0, 0.0), (-180.0, 45.0), (0.0, 45.0), (-90.0, 90.0)]
@@ -141,7 +142,7 @@ def test_rl_runs_drawing_random_views_count_their_region_as_trained(tmp_path):
     from legible_il.rl.train import _saved
 
     cfg = RLTrainConfig(
-        output=tmp_path, viewpoints=("random",), view_region="-180:0,0:90", hold_out_grid=(90, 45)
+        output=tmp_path, views=ViewsConfig.parse(("random",), "-180:0,0:90", (90, 45))
     )
     (tmp_path / "train_config.json").write_text(json.dumps(_saved(cfg)))
     seen = training_views(tmp_path / "policy")
@@ -157,10 +158,6 @@ def test_bad_grid_requests(tmp_path):
         (
             EvalConfig(tmp_path, demonstrator=True, viewpoint_grid=(45, 30), cross_view=True),
             "--cross-view",
-        ),
-        (
-            EvalConfig(tmp_path, demonstrator=True, viewpoint_grid=(45, 30), view_region="0:9"),
-            "AZMIN:AZMAX",
         ),
         (EvalConfig(tmp_path, demonstrator=True, reference=tmp_path), "--viewpoint-grid"),
     ):

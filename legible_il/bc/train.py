@@ -6,51 +6,27 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
+from legible_il.bc.config import TrainConfig
 from legible_il.errors import UserError
+from legible_il.hub.resolve import resolve_dataset
 from legible_il.outputs import check_output_folder
+from legible_il.policies.augment import jitter_joints
+from legible_il.policies.data import load_demonstrations
+from legible_il.policies.mlp import (
+    INPUT_KEYS,
+    OPTIONAL_INPUT_KEYS,
+    LegibleMLPConfig,
+    LegibleMLPPolicy,
+    default_input_features,
+    make_legible_mlp_pre_post_processors,
+)
+from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["TrainConfig", "train"]
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    """Train the behaviour-cloning MLP on legible demonstrations."""
-
-    dataset: str
-    """Dataset folder (a LeRobotDataset recorded by legible-il), or a Hub repo id
-    (user/name), pulled on demand into $HF_LEROBOT_HOME/REPO_ID."""
-    output: Path
-    """Run folder: the policy (safetensors + config.json), train_log.jsonl, loss.png."""
-    steps: int = 1000
-    """Optimiser steps."""
-    batch_size: int = 256
-    """Frames per step (per process under accelerate)."""
-    lr: float = 1e-3
-    """Adam learning rate."""
-    hidden: tuple[int, ...] = (256, 256)
-    """Hidden layer widths."""
-    joint_noise: float = 0.0
-    """Std of the noise, rad, on the joint positions of jittered copies of the training
-    frames, which keep the recorded action so the policy learns to steer back onto the
-    demonstrations (legible_il.policies.augment); 0 trains on the frames as recorded."""
-    noise_copies: int = 4
-    """Jittered copies of each training frame, with --joint-noise above 0."""
-    val_episodes: int = 6
-    """Whole episodes held out for validation."""
-    seed: int = 0
-    """Seed of the split, the initial weights and the batches."""
-    device: Literal["auto", "cpu", "cuda"] = "auto"
-    """Where to train; auto takes a GPU when there is one."""
-    log_every: int = 25
-    """Steps between log lines (with a validation loss)."""
-    overwrite: bool = False
-    """Replace a previous run in the output folder."""
-    progress: bool = True
-    """Show a progress bar."""
 
 
 def _check_output(cfg: TrainConfig) -> None:
@@ -117,8 +93,6 @@ def _training_views(demos: Any) -> list[list[float]]:
     view counts as shown if any episode of the dataset used it)."""
     import numpy as np
 
-    from legible_il.task.viewpoint import Viewpoint
-
     first = np.unique(demos.episode_index, return_index=True)[1].tolist()
     pairs = [demos.columns["episode.viewpoint"][i] for i in first]
     if "episode.observers" in demos.columns:  # both observers of an observer-set episode
@@ -137,17 +111,6 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
     from lerobot.configs.types import FeatureType, PolicyFeature
     from torch.utils.data import DataLoader, TensorDataset
     from tqdm import tqdm
-
-    from legible_il.hub.resolve import resolve_dataset
-    from legible_il.policies.data import load_demonstrations
-    from legible_il.policies.mlp import (
-        INPUT_KEYS,
-        OPTIONAL_INPUT_KEYS,
-        LegibleMLPConfig,
-        LegibleMLPPolicy,
-        default_input_features,
-        make_legible_mlp_pre_post_processors,
-    )
 
     root = resolve_dataset(cfg.dataset, progress=cfg.progress)
     # A dataset recorded for observer sets trains a policy that reads their encoding too.
@@ -193,8 +156,6 @@ def train(cfg: TrainConfig) -> dict[str, Any]:
     val_batch = {k: v[torch.as_tensor(np.flatnonzero(is_val))] for k, v in tensors.items()}
     train_full = train_recorded = {k: v[train_idx] for k, v in tensors.items()}
     if cfg.joint_noise > 0:
-        from legible_il.policies.augment import jitter_joints
-
         copies = jitter_joints(
             {k: v.numpy() for k, v in train_full.items()},
             cfg.joint_noise,

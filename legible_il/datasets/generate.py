@@ -4,64 +4,25 @@ the browser panel uses."""
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
-from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
+from legible_il.arm.xarm6 import JOINT_LIMITS
+from legible_il.datasets.config import GenerateConfig
+from legible_il.datasets.recorder import Recorder, RecorderConfig
+from legible_il.datasets.schema import EpisodeInfo, Source, as_point
+from legible_il.demonstrator.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
 from legible_il.errors import UserError
 from legible_il.outputs import check_output_folder
-from legible_il.task.viewregion import DEFAULT_REGION
-
-if TYPE_CHECKING:
-    from legible_il.task.viewregion import ViewRegion
+from legible_il.robots.sim import SimCameraConfig, XArm6Sim, XArm6SimConfig
+from legible_il.task.reward import success as reached
+from legible_il.task.sampling import TaskConfig, sample_scene_for_all
+from legible_il.task.sampling import episode_plan as plan
+from legible_il.task.viewpoint import ViewpointError
+from legible_il.task.viewregion import ViewRegion
 
 __all__ = ["GenerateConfig", "episode_plan", "generate", "view_region"]
-
-
-@dataclass(frozen=True)
-class GenerateConfig:
-    """Record scripted legible demonstrations into a LeRobotDataset."""
-
-    dataset: Path
-    """Dataset folder: created if missing, resumed if it is a legible-il dataset."""
-    episodes: int = 60
-    """Episodes to add, spread evenly over the viewpoints."""
-    viewpoints: tuple[str, ...] = ("top", "side")
-    """Observer viewpoints, taken in turn: each 'top', 'side', 'AZ,EL' in degrees, 'random'
-    (a fresh view per episode from --view-region, uniform over its area on the sphere), or a
-    set of two observers watching together, VIEW+VIEW (e.g. top+side: the demonstrator plans
-    for both; the dataset then records the observer-set features for every episode)."""
-    view_region: str = DEFAULT_REGION
-    """Where 'random' views come from: AZMIN:AZMAX,ELMIN:ELMAX in degrees (default: every
-    observer above the table)."""
-    hold_out_grid: tuple[float, float] | None = None
-    """AZ_STEP EL_STEP: keep 'random' views at least --hold-out-radius from every view of this
-    grid over --view-region, so that `eval --viewpoint-grid AZ_STEP EL_STEP` measures views no
-    episode used. Named and AZ,EL views are recorded as given."""
-    hold_out_radius: float = 10.0
-    """Least angle between a random view and every held-out grid view, degrees."""
-    seed: int = 0
-    """Seed of the scenes and random views: episode k's come from (seed, k); a resumed run
-    continues the same sequence."""
-    video: bool = True
-    """Record the observer's view as the video ``observation.images.observer``."""
-    width: int = 320
-    """Observer video width, pixels."""
-    height: int = 240
-    """Observer video height, pixels."""
-    fps: int = 30
-    """Control and recording rate."""
-    max_seconds: float = 12.0
-    """Time limit of an episode, s."""
-    action_noise: float = 0.03
-    """Std of Gaussian noise added to the joint targets the arm executes, rad; the dataset
-    records the demonstrator's clean targets. This is DART (Laskey et al., 2017): behaviour
-    cloning then sees states off the ideal path labelled with the way back, which it needs
-    to recover from its own errors (docs/training.md). 0 records noise-free motion."""
-    progress: bool = True
-    """Show a progress bar."""
 
 
 def episode_plan(
@@ -70,8 +31,6 @@ def episode_plan(
     """Viewpoint and scene seed of episode ``index`` (round robin over the viewpoints; a
     ``random`` entry drawn from ``region``, resumably): see
     :func:`legible_il.task.sampling.episode_plan`."""
-    from legible_il.task.sampling import episode_plan as plan
-
     return plan(seed, index, viewpoints, region)
 
 
@@ -80,22 +39,13 @@ _MAX_TASKS_SHOWN = 8
 
 def view_region(cfg: GenerateConfig) -> ViewRegion:
     """The region 'random' views come from, with the held-out grid views taken out."""
-    from legible_il.task.viewregion import ViewRegion
-
-    region = ViewRegion.parse(cfg.view_region)
-    if cfg.hold_out_grid is not None:
-        region = region.holding_out(region.grid(*cfg.hold_out_grid), cfg.hold_out_radius)
-    return region
+    return cfg.views.region()
 
 
 def _validate(cfg: GenerateConfig) -> tuple[list[Any], ViewRegion]:
-    from legible_il.task.observers import parse_observer_set
-    from legible_il.task.viewpoint import ViewpointError
-    from legible_il.task.viewregion import parse_viewpoints
-
     if cfg.episodes < 1:
         raise UserError(f"--episodes {cfg.episodes}: record at least 1 episode")
-    if not cfg.viewpoints:
+    if not cfg.views.viewpoints:
         raise UserError("--viewpoints: give at least one of 'top', 'side' or 'AZ,EL'")
     if not (0.0 <= cfg.action_noise <= 0.2):
         raise UserError(f"--action-noise {cfg.action_noise}: it must lie in [0, 0.2] rad")
@@ -104,15 +54,10 @@ def _validate(cfg: GenerateConfig) -> tuple[list[Any], ViewRegion]:
     for name, value in (("width", cfg.width), ("height", cfg.height)):
         if not 16 <= value <= 1920:
             raise UserError(f"--{name} {value}: it must lie in [16, 1920] pixels")
-    try:
-        views: list[Any] = [
-            parse_observer_set(v) if "+" in v else parse_viewpoints([v])[0] for v in cfg.viewpoints
-        ]
-    except ViewpointError as err:
-        raise UserError(f"--viewpoints: {err}") from None
+    views = list(cfg.views.viewpoints)
     try:
         region = view_region(cfg)
-        if cfg.hold_out_grid is not None and views.count("random"):
+        if cfg.views.hold_out_grid is not None and cfg.views.draws_random:
             region.sample(np.random.default_rng(0))  # a region left empty fails here, not later
     except ViewpointError as err:
         raise UserError(f"--view-region / --hold-out-grid: {err}") from None
@@ -124,14 +69,6 @@ def generate(cfg: GenerateConfig) -> dict[str, Any]:
     viewpoints, region = _validate(cfg)
     check_output_folder(cfg.dataset, "--dataset")
     from tqdm import tqdm
-
-    from legible_il.arm.xarm6 import JOINT_LIMITS
-    from legible_il.datasets.recorder import Recorder, RecorderConfig
-    from legible_il.datasets.schema import EpisodeInfo, Source, as_point
-    from legible_il.demonstrator.scripted import ScriptedDemonstrator, ScriptedDemonstratorConfig
-    from legible_il.robots.sim import SimCameraConfig, XArm6Sim, XArm6SimConfig
-    from legible_il.task.reward import success as reached
-    from legible_il.task.sampling import TaskConfig, sample_scene_for_all
 
     image_size = (cfg.height, cfg.width) if cfg.video else None
     with_sets = any(isinstance(v, tuple) for v in viewpoints)

@@ -16,8 +16,14 @@ from typing import Any
 
 import numpy as np
 
+from legible_il.datasets.schema import Source
+from legible_il.datasets.validate import require_sound
 from legible_il.errors import UserError
+from legible_il.legibility.episode import score_episode
+from legible_il.legibility.motion import motion_stats
 from legible_il.legibility.observer import DEFAULT_OBSERVER, ObserverConfig
+from legible_il.legibility.results import EpisodeScore, summarise
+from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["dataset_summary"]
 
@@ -49,13 +55,6 @@ def dataset_summary(
     legibility, clearance, time to goal); ``observer`` the observer's parameters.
     """
     import pyarrow.parquet as pq
-
-    from legible_il.datasets.schema import Source
-    from legible_il.datasets.validate import require_sound
-    from legible_il.legibility.episode import score_episode
-    from legible_il.legibility.motion import motion_stats
-    from legible_il.legibility.results import EpisodeScore, summarise
-    from legible_il.task.viewpoint import Viewpoint
 
     info_path = root / "meta" / "info.json"
     if not root.exists():

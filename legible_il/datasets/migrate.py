@@ -17,32 +17,34 @@ The source is never modified, and a source with any other fault is refused.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Any
 
 import numpy as np
-import tyro
 
+from legible_il.datasets.config import MigrateConfig
+from legible_il.datasets.recorder import Recorder, RecorderConfig
+from legible_il.datasets.schema import (
+    ENVIRONMENT_STATE,
+    OBSERVER_IMAGE,
+    EpisodeInfo,
+    Source,
+    as_point,
+    environment_state,
+)
+from legible_il.datasets.validate import (
+    LAYOUT_CURRENT,
+    LAYOUT_LEROBOT_RECORD,
+    LAYOUT_OLDER,
+    dataset_layout,
+    find_faults,
+)
 from legible_il.errors import UserError
+from legible_il.task.reward import success as reached
+from legible_il.task.sampling import TaskConfig
+from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["MigrateConfig", "migrate"]
-
-
-@dataclass(frozen=True)
-class MigrateConfig:
-    """Write a copy of an older legible-il dataset, or of one lerobot-record recorded with the
-    simulated xArm6, in the current legible-il layout (observation.environment_state added)."""
-
-    source: Annotated[Path, tyro.conf.Positional]
-    """Dataset folder to migrate (left unchanged)."""
-    output: Annotated[Path, tyro.conf.Positional]
-    """New dataset folder for the copy (must not exist or be empty)."""
-    demonstrator: Literal["scripted", "human", "policy"] | None = None
-    """Who drove the arm, for a lerobot-record dataset (it does not say): the scripted
-    demonstrator (``--teleop.type=legible_il_scripted``), a human, or a policy."""
-    progress: bool = True
-    """Show a progress bar."""
 
 
 def _columns(table: Any, name: str) -> np.ndarray:
@@ -87,26 +89,6 @@ def migrate(cfg: MigrateConfig) -> dict[str, Any]:
 
     import pyarrow.parquet as pq
     from tqdm import tqdm
-
-    from legible_il.datasets.recorder import Recorder, RecorderConfig
-    from legible_il.datasets.schema import (
-        ENVIRONMENT_STATE,
-        OBSERVER_IMAGE,
-        EpisodeInfo,
-        Source,
-        as_point,
-        environment_state,
-    )
-    from legible_il.datasets.validate import (
-        LAYOUT_CURRENT,
-        LAYOUT_LEROBOT_RECORD,
-        LAYOUT_OLDER,
-        dataset_layout,
-        find_faults,
-    )
-    from legible_il.task.reward import success as reached
-    from legible_il.task.sampling import TaskConfig
-    from legible_il.task.viewpoint import Viewpoint
 
     src, out = Path(cfg.source), Path(cfg.output)
     if not (src / "meta" / "info.json").is_file():

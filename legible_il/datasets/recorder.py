@@ -52,6 +52,7 @@ from legible_il.datasets.schema import (
     frame_values,
     task_string,
 )
+from legible_il.datasets.validate import template_faults
 from legible_il.datasets.writer_lock import WriterLock
 from legible_il.errors import UserError
 
@@ -213,8 +214,6 @@ class Recorder:
 
     def _check_existing(self) -> bool:
         """Whether ``root`` holds a dataset to resume; refuses anything else, touching nothing."""
-        from legible_il.datasets.validate import template_faults
-
         root = self.root
         if root.exists() and not root.is_dir():
             raise UserError(f"dataset path {root} is a file; give a folder (new or a dataset)")

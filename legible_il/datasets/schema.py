@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from legible_il.arm.xarm6 import JOINT_NAMES
+from legible_il.task.observers import set_encoding
 from legible_il.task.viewpoint import Viewpoint
 
 __all__ = [
@@ -219,8 +220,6 @@ def observation_values(obs: dict[str, Any], info: EpisodeInfo) -> dict[str, np.n
     }
     values[ENVIRONMENT_STATE] = environment_state(values)
     if info.observers:
-        from legible_il.task.observers import set_encoding
-
         values[OBSERVERS] = set_encoding(info.observers)
     return values
 

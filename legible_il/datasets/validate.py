@@ -30,11 +30,21 @@ import json
 import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Any
 
 import numpy as np
-import tyro
 
+from legible_il.arm.xarm6 import JOINT_NAMES
+from legible_il.datasets.config import ValidateConfig
+from legible_il.datasets.finite import non_finite
+from legible_il.datasets.schema import (
+    ENVIRONMENT_STATE,
+    ENVIRONMENT_STATE_PARTS,
+    OBSERVER_IMAGE,
+    OBSERVERS,
+    dataset_features,
+    features_mismatch,
+)
 from legible_il.errors import UserError
 
 __all__ = [
@@ -62,8 +72,6 @@ _HOME_TOLERANCE = 1e-3
 def lerobot_record_state_names() -> list[str]:
     """``observation.state`` of a lerobot-record dataset of the simulated xArm6 with
     ``auto_scene``: its observation features, in order."""
-    from legible_il.arm.xarm6 import JOINT_NAMES
-
     return [
         *(f"{j}.pos" for j in JOINT_NAMES),
         *(f"{j}.vel" for j in JOINT_NAMES),
@@ -80,12 +88,6 @@ def lerobot_record_state_names() -> list[str]:
 
 def dataset_layout(features: dict[str, Any]) -> str | None:
     """Which layout a dataset's features (info.json) are in; None for none of them."""
-    from legible_il.datasets.schema import (
-        ENVIRONMENT_STATE,
-        ENVIRONMENT_STATE_PARTS,
-        OBSERVER_IMAGE,
-    )
-
     if ENVIRONMENT_STATE in features:
         return LAYOUT_CURRENT
     if all(k in features for k in ENVIRONMENT_STATE_PARTS):
@@ -95,14 +97,6 @@ def dataset_layout(features: dict[str, Any]) -> str | None:
     if list(state.get("names") or []) == lerobot_record_state_names() and not extra:
         return LAYOUT_LEROBOT_RECORD
     return None
-
-
-@dataclass(frozen=True)
-class ValidateConfig:
-    """Check a legible-il dataset: schema, indices, videos against data rows, stats."""
-
-    dataset: Annotated[Path, tyro.conf.Positional]
-    """Dataset folder (a LeRobotDataset v3.0)."""
 
 
 @dataclass(frozen=True)
@@ -211,14 +205,6 @@ def template_faults(info: dict[str, Any]) -> list[str]:
 
 
 def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
-    from legible_il.datasets.schema import (
-        ENVIRONMENT_STATE,
-        OBSERVER_IMAGE,
-        OBSERVERS,
-        dataset_features,
-        features_mismatch,
-    )
-
     path = root / "meta" / "info.json"
     try:
         info = json.loads(path.read_text())
@@ -270,8 +256,6 @@ def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
 
 
 def _check_lerobot_record_features(feats: dict[str, Any], faults: list[Fault]) -> None:
-    from legible_il.arm.xarm6 import JOINT_NAMES
-
     state = feats["observation.state"]
     n = len(lerobot_record_state_names())
     if state.get("dtype") != "float32" or tuple(state.get("shape", ())) != (n,):
@@ -546,8 +530,6 @@ def _check_rows(
 
 def _check_finite(data: Any, info: dict[str, Any], faults: list[Fault]) -> None:
     """No NaN or infinity in a float feature: one would train, score and average as NaN."""
-    from legible_il.datasets.finite import non_finite
-
     names = [
         name
         for name, spec in info["features"].items()
@@ -569,8 +551,6 @@ def _columns(data: Any, name: str) -> np.ndarray:
 def _check_scenes(data: Any, layout: str | None, faults: list[Fault]) -> None:
     """One scene per episode; the environment state is what it is made of; a lerobot-record
     episode starts at home (else the robot did not start a scene between two episodes)."""
-    from legible_il.datasets.schema import ENVIRONMENT_STATE, ENVIRONMENT_STATE_PARTS
-
     names = data.column_names
     if layout == LAYOUT_LEROBOT_RECORD and "observation.state" in names:
         state = _columns(data, "observation.state")

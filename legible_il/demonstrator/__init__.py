@@ -15,6 +15,7 @@ __all__ = ["ScriptedDemonstrator"]  # pyright: ignore[reportUnsupportedDunderAll
 
 def __getattr__(name: str) -> Any:
     if name == "ScriptedDemonstrator":
+        # lazy: torch, LeRobot; importing the package stays cheap
         from legible_il.demonstrator.scripted import ScriptedDemonstrator
 
         return ScriptedDemonstrator

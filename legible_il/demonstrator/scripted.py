@@ -22,9 +22,11 @@ from lerobot.teleoperators.teleoperator import Teleoperator
 from lerobot.utils.errors import DeviceAlreadyConnectedError, DeviceNotConnectedError
 from numpy.typing import ArrayLike
 
+from legible_il.arm.limits import XARM6_LIMITS
 from legible_il.arm.xarm6 import JOINT_NAMES
 from legible_il.demonstrator.ik import IKConfig, IKFollower
 from legible_il.demonstrator.planner import LegiblePath, PlannerConfig, plan_legible_path
+from legible_il.robots.sim import auto_scene_robot
 from legible_il.task.sampling import Scene
 from legible_il.task.viewpoint import Viewpoint
 
@@ -57,8 +59,6 @@ def baseline_config(name: str, control_hz: float = 30.0) -> ScriptedDemonstrator
     start-to-goal line with the same minimum-jerk timing; ``straight-fast`` peaks at the
     speed the simulation lets a position servo's target move (the arm's 1 m/s times the
     servo margin), its IK at the joints' own limit."""
-    from legible_il.arm.limits import XARM6_LIMITS
-
     straight = PlannerConfig(amplitudes=(0.0,), skews=(1.0,))
     if name == "straight":
         return ScriptedDemonstratorConfig(control_hz=control_hz, planner=straight)
@@ -148,8 +148,6 @@ class ScriptedDemonstrator(Teleoperator):
 
     def _follow(self) -> None:
         """Plan for the auto-scene robot's current scene when it has started a new one."""
-        from legible_il.robots.sim import auto_scene_robot
-
         robot = auto_scene_robot()
         index, scene = robot.scene
         if scene is None:

@@ -49,6 +49,7 @@ from legible_il.arm.limits import XARM6_LIMITS
 from legible_il.emulator.config import EmulatorConfig
 from legible_il.emulator.protocol import Flag
 from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
+from legible_il.task.simulation import Simulation, SimulationConfig
 
 if TYPE_CHECKING:
     from legible_il.task.simulation import Simulation
@@ -221,7 +222,6 @@ class Controller:
     # -- life cycle ----------------------------------------------------------------------
 
     def start(self) -> None:
-        from legible_il.task.simulation import Simulation, SimulationConfig
 
         self.sim = Simulation.build(SimulationConfig(control_hz=self.cfg.servo_hz))
         model = self.sim.model

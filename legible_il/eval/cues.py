@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from legible_il.task.sampling import goal_is_farther
+from legible_il.task.scene import DISTRACTOR_BODY, GOAL_BODY, OBSERVER_CAMERA
 
 if TYPE_CHECKING:
     from legible_il.task.simulation import Simulation
@@ -61,8 +62,6 @@ def render_brightness_cue(
     distractor's, rendered from each scene's observer (objects hidden from view in a scene
     leave it out)."""
     import mujoco
-
-    from legible_il.task.scene import DISTRACTOR_BODY, GOAL_BODY, OBSERVER_CAMERA
 
     model = sim.model
     ids = {

@@ -23,88 +23,41 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 
+from legible_il.datasets.validate import require_sound
 from legible_il.errors import UserError
+from legible_il.eval.adaptation import adaptation
+from legible_il.eval.config import EvalConfig
+from legible_il.eval.cues import farther_guess_score, scene_cues
+from legible_il.eval.multi import score_observers, set_rows
+from legible_il.eval.report import write_plots, write_report, write_videos
 from legible_il.eval.rollouts import load_policy, rollout_demonstrator, rollout_policy
-from legible_il.legibility.results import EpisodeScore, Run, summarise, write_runs
+from legible_il.eval.viewmap import (
+    generalisation,
+    grid_rows,
+    paired_scores,
+    training_views,
+    write_viewmap,
+)
+from legible_il.hub.resolve import resolve_dataset, resolve_policy
+from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
+from legible_il.legibility.episode import score_episode
+from legible_il.legibility.motion import motion_stats
+from legible_il.legibility.observer import load_observer
+from legible_il.legibility.results import EpisodeScore, Run, read_runs, summarise, write_runs
 from legible_il.outputs import check_output_folder
-from legible_il.task.viewregion import DEFAULT_REGION
+from legible_il.robots.sim import XArm6SimConfig
+from legible_il.task.observers import set_label
+from legible_il.task.sampling import TaskConfig, ambiguous_for, sample_scene
+from legible_il.task.viewpoint import Viewpoint, ViewpointError
+from legible_il.task.views import choice_text
 
 __all__ = ["EvalConfig", "evaluate"]
-
-
-@dataclass(frozen=True)
-class EvalConfig:
-    """Evaluate the legibility of a policy, the scripted demonstrator or a dataset."""
-
-    output: Path
-    """Folder for eval.json, report.md and the plots."""
-    policy: str | None = None
-    """A trained policy, any LeRobot policy type (legible_mlp, legible_sac, act, diffusion,
-    ...): the run folder of legible-il train or lerobot-train, a policy folder, or a Hub
-    repo id (user/name), pulled on demand."""
-    dataset: str | None = None
-    """A recorded dataset (a folder or a Hub repo id): its episodes are scored as they were
-    recorded."""
-    demonstrator: bool = False
-    """Evaluate the scripted legible demonstrator."""
-    baseline: Literal["straight", "straight-fast"] | None = None
-    """Evaluate a straight-line control, the baseline that should lose: a minimum-jerk
-    straight reach at the demonstrator's pace (straight) or at the arm's top speed
-    (straight-fast), driven like the demonstrator."""
-    viewpoints: tuple[str, ...] = ("top", "side")
-    """Viewpoints to evaluate: each 'top', 'side' or 'AZ,EL'."""
-    episodes: int = 20
-    """Episodes per query viewpoint (for a dataset: at most this many per viewpoint)."""
-    cross_view: bool = False
-    """Also score every motion from every other viewpoint (the paper's Mix ablation)."""
-    adaptation: bool = True
-    """With --cross-view: also roll each scene out told every other viewpoint, and report
-    how far apart the paths told different viewpoints are on the same scenes (eval.json
-    `adaptation`; 0 for a source that ignores the viewpoint)."""
-    video: bool = False
-    """Write an mp4 per condition of its first episode, from the observer's camera."""
-    seed: int = 2024
-    """Seed of the held-out scenes (generate uses seed 0 by default)."""
-    scenes: Literal["balanced", "between"] = "balanced"
-    """How the held-out scenes are drawn: balanced (a straight reach fools the observer
-    whichever object is the goal, which a coin picks) or between (the earlier sampler: the
-    distractor on the way to a goal that is always the farther object)."""
-    max_seconds: float = 8.0
-    """Time limit of a rollout, s."""
-    batch: int = 16
-    """Policy rollouts run in lockstep with one batched forward pass per step."""
-    viewpoint_grid: tuple[float, float] | None = None
-    """AZ_STEP EL_STEP: evaluate on a grid of views over --view-region instead of --viewpoints,
-    each on its own held-out scenes, and write viewmap.png and one row per grid view in
-    eval.json (`grid`), a policy beside the demonstrator on the same scenes."""
-    view_region: str = DEFAULT_REGION
-    """The grid's region, AZMIN:AZMAX,ELMIN:ELMAX in degrees (default: every observer above
-    the table)."""
-    reference: Path | None = None
-    """With --viewpoint-grid and --policy: the output folder of an earlier
-    `eval --demonstrator --viewpoint-grid` with the same grid, seed and episodes, read instead
-    of running the demonstrator on the same scenes again."""
-    hold_out_radius: float = 10.0
-    """A grid view at least this many degrees from every view the policy was trained on
-    counts as held out (the generalisation summary pools those)."""
-    observer_sets: tuple[str, ...] = ()
-    """Observers watching together, each VIEW+VIEW (for example top+side): on scenes ambiguous
-    for every view of a set, the motion made for the set (the demonstrator plans for it; a
-    policy conditioned on observer sets is told it) is scored by each observer, beside the
-    motion made for each observer alone on the same scenes (eval.json `observer_sets`)."""
-    observer: Path | None = None
-    """JSON file of the automatic observer's parameters (beta, threshold, reaction_time),
-    as ``legible-il study fit`` writes; default: the built-in observer."""
-    overwrite: bool = False
-    """Write into an output folder that already holds files (an earlier evaluation's)."""
-    progress: bool = True
-    """Show a progress bar."""
 
 
 def _canonical(p2: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarray:
@@ -116,9 +69,6 @@ def _canonical(p2: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarra
 
 
 def _score_run(run: Run, observer_view: Any, observer: Any) -> EpisodeScore:
-    from legible_il.legibility.episode import score_episode
-    from legible_il.legibility.motion import motion_stats
-
     r = score_episode(run.ee_path, run.goal, run.distractor, observer_view, run.dt, observer)
     motion = motion_stats(run.ee_path, run.qpos, run.dt)
     grid = np.interp(np.linspace(0, 1, 50), np.linspace(0, 1, len(r.posterior)), r.posterior)
@@ -137,8 +87,6 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
     """``n`` held-out scenes for ``query``: ambiguous for it and, with ``cross_view``, for
     every viewpoint evaluated, with the objects ``min_separation`` apart in every one of
     those views' image planes (so each observer can tell them apart)."""
-    from legible_il.task.sampling import TaskConfig, ambiguous_for, sample_scene
-
     task = TaskConfig(sampler=cfg.scenes)
     # sample_scene already made the scene ambiguous for the query (as far as its view
     # allows) with the objects apart in its image: only the other observers are checked.
@@ -164,10 +112,6 @@ def _scenes(cfg: EvalConfig, query: Any, views: list[Any], n: int) -> list[Any]:
 
 def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
     import pyarrow.parquet as pq
-
-    from legible_il.datasets.validate import require_sound
-    from legible_il.hub.resolve import resolve_dataset
-    from legible_il.task.viewpoint import Viewpoint
 
     root = resolve_dataset(cfg.dataset or "", progress=cfg.progress)
     if not (root / "meta" / "info.json").is_file():
@@ -226,9 +170,6 @@ def _dataset_episodes(cfg: EvalConfig, views: list[Any]) -> list[Run]:
 
 
 def _grid_views(cfg: EvalConfig) -> list[Any]:
-    from legible_il.task.viewpoint import ViewpointError
-    from legible_il.task.viewregion import ViewRegion
-
     if cfg.cross_view:
         raise UserError(
             "--viewpoint-grid with --cross-view: a grid view is watched from itself; evaluate "
@@ -244,7 +185,7 @@ def _grid_views(cfg: EvalConfig) -> list[Any]:
         raise UserError(f"--hold-out-radius {cfg.hold_out_radius}: it must be >= 0 degrees")
     try:
         assert cfg.viewpoint_grid is not None
-        return ViewRegion.parse(cfg.view_region).grid(*cfg.viewpoint_grid)
+        return cfg.view_region.grid(*cfg.viewpoint_grid)
     except ViewpointError as err:
         raise UserError(f"--viewpoint-grid / --view-region: {err}") from None
 
@@ -279,8 +220,6 @@ def _read_reference(cfg: EvalConfig, views: list[Any]) -> list[dict[str, Any]]:
 
 def _reference_episodes(folder: Path) -> list[tuple[str, str, bool, float]]:
     """(view, scene origin, arrived, score) of each episode of a saved reference map."""
-    from legible_il.legibility.results import read_runs
-
     path = folder / "runs.jsonl" if folder.is_dir() else folder.parent / "runs.jsonl"
     try:
         rows = read_runs(path)
@@ -310,8 +249,6 @@ def _adaptation(
     from dataclasses import replace
 
     from tqdm import tqdm
-
-    from legible_il.eval.adaptation import adaptation
 
     views = list(told)
     out = []
@@ -345,8 +282,6 @@ def _cues(
     """Per query viewpoint: how often simple rules about the objects' places would pick the
     goal (0.5 is chance), and the Eq. 3 score of a viewer who clicks the farther object at
     once (:mod:`legible_il.eval.cues`)."""
-    from legible_il.eval.cues import farther_guess_score, scene_cues
-
     out = {}
     for view in views:
         mine = [r for r in runs if str(r.query) == str(view)]
@@ -366,19 +301,14 @@ def _cues(
 
 
 def _observer_sets(cfg: EvalConfig) -> list[tuple[str, tuple[Any, ...]]]:
-    from legible_il.task.observers import parse_observer_set, set_label
-    from legible_il.task.viewpoint import ViewpointError
-
     if cfg.observer_sets and cfg.dataset:
         raise UserError("--observer-sets: give --policy or --demonstrator, not --dataset")
     out = []
-    for text in cfg.observer_sets:
-        try:
-            views = parse_observer_set(text)
-        except ViewpointError as err:
-            raise UserError(f"--observer-sets: {err}") from None
+    for views in cfg.observer_sets:
         if len(views) < 2:
-            raise UserError(f"--observer-sets {text}: a set needs two observers, e.g. top+side")
+            raise UserError(
+                f"--observer-sets {choice_text(views)}: a set needs two observers, e.g. top+side"
+            )
         out.append((set_label(views), views))
     return out
 
@@ -388,9 +318,6 @@ def _evaluate_sets(
 ) -> list[dict[str, Any]]:
     """Each set's motion and each member's own motion on the same scenes, scored by all."""
     from dataclasses import replace as with_
-
-    from legible_il.eval.multi import score_observers, set_rows
-    from legible_il.robots.sim import XArm6SimConfig
 
     dt = 1.0 / XArm6SimConfig().control_hz
     rows = []
@@ -427,8 +354,6 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     """Run the evaluation; write ``cfg.output``; return the eval.json content."""
     from tqdm import tqdm
 
-    from legible_il.task.viewpoint import Viewpoint, ViewpointError
-
     sources = [s for s in (cfg.policy, cfg.dataset, cfg.demonstrator or None, cfg.baseline) if s]
     if len(sources) != 1:
         raise UserError(
@@ -437,10 +362,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         )
     if cfg.episodes < 1:
         raise UserError(f"--episodes {cfg.episodes}: evaluate at least 1 episode")
-    try:
-        views = [Viewpoint.parse(v) for v in cfg.viewpoints]
-    except ViewpointError as err:
-        raise UserError(f"--viewpoints: {err}") from None
+    views = list(cfg.viewpoints)
     if not views:
         raise UserError("--viewpoints: give at least one viewpoint")
     check_output_folder(cfg.output, "--output")
@@ -454,8 +376,6 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         views = _grid_views(cfg)
     elif cfg.reference is not None:
         raise UserError("--reference: it compares a --viewpoint-grid evaluation; add one")
-    from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
-    from legible_il.legibility.observer import load_observer
 
     sets = _observer_sets(cfg)
     observer = load_observer(cfg.observer)
@@ -471,17 +391,16 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     if cfg.dataset:
         episodes = _dataset_episodes(cfg, views)
         if not episodes:
-            raise UserError(f"--dataset {cfg.dataset}: no episodes for viewpoints {cfg.viewpoints}")
+            raise UserError(
+                f"--dataset {cfg.dataset}: no episodes for viewpoints {' '.join(map(str, views))}"
+            )
         runs = episodes
         source = {"kind": "dataset", "path": cfg.dataset}
     else:
         if cfg.policy:
-            from legible_il.hub.resolve import resolve_policy
-
             policy = load_policy(str(resolve_policy(cfg.policy, progress=cfg.progress)))
         else:
             policy = None
-        from legible_il.robots.sim import XArm6SimConfig
 
         dt = 1.0 / XArm6SimConfig().control_hz
         runs = []
@@ -551,13 +470,6 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         result["adaptation"] = _adaptation(told, roller, cfg.progress)
     training = None
     if grid:
-        from legible_il.eval.viewmap import (
-            generalisation,
-            grid_rows,
-            paired_scores,
-            training_views,
-        )
-
         assert cfg.viewpoint_grid is not None
         training = training_views(cfg.policy) if cfg.policy else None
         pairs = None
@@ -571,7 +483,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
         result["grid"] = {
             "az_step": cfg.viewpoint_grid[0],
             "el_step": cfg.viewpoint_grid[1],
-            "view_region": cfg.view_region,
+            "view_region": str(cfg.view_region),
             "hold_out_radius": cfg.hold_out_radius,
             "training_views": training.description if training is not None else None,
             "reference": (
@@ -587,7 +499,6 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     result["seconds"] = round(time.perf_counter() - t0, 2)
     cfg.output.mkdir(parents=True, exist_ok=True)
     (cfg.output / "eval.json").write_text(json.dumps(result, indent=2, allow_nan=False))
-    from legible_il.eval.report import write_plots, write_report
 
     write_runs(runs, scores, cfg.output / "runs.jsonl")
     if reference_runs:  # the demonstrator's episodes on the same scenes
@@ -595,11 +506,7 @@ def evaluate(cfg: EvalConfig) -> dict[str, Any]:
     write_report(result, cfg.output / "report.md")
     write_plots(scores, conditions, cfg.output, threshold=observer.threshold)
     if grid:
-        from legible_il.eval.viewmap import write_viewmap
-
         write_viewmap(result, cfg.output / "viewmap.png", training)
     if cfg.video:
-        from legible_il.eval.report import write_videos
-
         write_videos(runs, views, cfg.cross_view, cfg.output)
     return result

@@ -7,7 +7,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from legible_il.legibility.clip import clip_of
 from legible_il.legibility.results import MIN_SUCCESS, cross_view_drops
+from legible_il.task.simulation import Simulation
 
 if TYPE_CHECKING:
     from legible_il.legibility.results import EpisodeScore, Run
@@ -370,9 +372,6 @@ def write_videos(runs: list[Run], views: list[Any], cross_view: bool, out: Path)
     """One mp4 per condition: its first episode's clip replayed from the observer's camera."""
     import av
     import mujoco
-
-    from legible_il.legibility.clip import clip_of
-    from legible_il.task.simulation import Simulation
 
     sim = Simulation.build()
     try:

@@ -9,7 +9,25 @@ from typing import Any
 
 import numpy as np
 
+from legible_il.datasets.schema import (
+    EpisodeInfo,
+    Source,
+    as_point,
+    dataset_features,
+    observation_values,
+    task_string,
+)
+from legible_il.demonstrator.scripted import (
+    ScriptedDemonstrator,
+    ScriptedDemonstratorConfig,
+    baseline_config,
+)
 from legible_il.errors import UserError
+from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
+from legible_il.policies.kinds import policy_folder
+from legible_il.policies.rollout import clip_command, policy_actuation, reads_observers
+from legible_il.policies.runner import UnknownPolicyType, load_runner
+from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 
 __all__ = ["load_policy", "rollout_demonstrator", "rollout_policy"]
 
@@ -17,8 +35,6 @@ __all__ = ["load_policy", "rollout_demonstrator", "rollout_policy"]
 def load_policy(path: str) -> Any:
     """Any LeRobot policy (``legible_mlp``, ``legible_sac``, ACT, Diffusion, ...) with its
     processors, checked against the observation features the simulation provides."""
-    from legible_il.policies.kinds import policy_folder
-
     folder = policy_folder(path)
     config = folder / "config.json"
     if not config.is_file():
@@ -30,8 +46,6 @@ def load_policy(path: str) -> Any:
         kind = json.loads(config.read_text()).get("type")
     except json.JSONDecodeError as err:
         raise UserError(f"{config} is not valid JSON ({err})") from None
-    from legible_il.datasets.schema import dataset_features
-    from legible_il.policies.runner import UnknownPolicyType, load_runner
 
     try:
         runner = load_runner(folder)
@@ -74,17 +88,6 @@ def rollout_policy(
     ``observers``: the set a policy trained on observer sets is told (default: each scene's
     viewpoint alone); a policy that reads one viewpoint cannot be told a set."""
     import torch
-
-    from legible_il.datasets.schema import (
-        EpisodeInfo,
-        Source,
-        as_point,
-        observation_values,
-        task_string,
-    )
-    from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
-    from legible_il.policies.rollout import clip_command, policy_actuation, reads_observers
-    from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
 
     # Joint targets for BC, torques for SAC: the robot takes what the policy outputs.
     actuation = policy_actuation(policy)
@@ -160,13 +163,6 @@ def rollout_demonstrator(
     """The scripted demonstrator, noise-free, exactly as generate drives it (planning for
     ``observers`` together, when given, instead of each scene's viewpoint), or the
     straight-line control ``baseline`` driven the same way."""
-    from legible_il.demonstrator.scripted import (
-        ScriptedDemonstrator,
-        ScriptedDemonstratorConfig,
-        baseline_config,
-    )
-    from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-
     robot = XArm6Sim(XArm6SimConfig())
     teleop = ScriptedDemonstrator(
         baseline_config(baseline) if baseline else ScriptedDemonstratorConfig()

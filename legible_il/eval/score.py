@@ -11,14 +11,16 @@ from __future__ import annotations
 import csv
 import math
 import pathlib
-from dataclasses import dataclass
-from typing import Annotated, Any
+from typing import Any
 
 import numpy as np
-import tyro
 from numpy.typing import NDArray
 
 from legible_il.errors import UserError
+from legible_il.eval.config import ScoreConfig
+from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
+from legible_il.legibility.episode import score_episode
+from legible_il.legibility.observer import load_observer
 from legible_il.task.viewpoint import Viewpoint, ViewpointError
 
 __all__ = ["CSV_COLUMNS", "MAX_STEP_RATIO", "ScoreConfig", "load_trajectory", "score"]
@@ -34,50 +36,6 @@ and straight-line interpolation would invent it.
 _UNIFORM_RTOL = 1e-6
 DEFAULT_VIEWPOINTS = ("top", "side")
 """Viewpoints scored when none are given."""
-
-
-def _parse_point(args: list[str]) -> tuple[float, float, float]:
-    """``X,Y,Z`` as one command-line word."""
-    parts = args[0].split(",")
-    if len(parts) != 3:
-        raise ValueError(f"{args[0]!r}: give a point as X,Y,Z in metres, e.g. 0.5,0.1,0.05")
-    x, y, z = (float(p) for p in parts)
-    return (x, y, z)
-
-
-Point = Annotated[
-    tuple[float, float, float],
-    tyro.constructors.PrimitiveConstructorSpec(
-        nargs=1,
-        metavar="X,Y,Z",
-        instance_from_str=_parse_point,
-        is_instance=lambda v: isinstance(v, tuple) and len(v) == 3,
-        str_from_instance=lambda p: [",".join(f"{v:g}" for v in p)],
-    ),
-]
-"""A point in metres, written ``X,Y,Z`` on the command line."""
-
-
-@dataclass(frozen=True)
-class ScoreConfig:
-    """Score a recorded reach: how legible it is to observers at the given viewpoints."""
-
-    trajectory: pathlib.Path
-    """End-effector path: ``.npy`` of shape (T, 3) in metres, or ``.csv`` with header t,x,y,z."""
-    goal: Point
-    """Position (x, y, z) of the object the robot reaches for, metres."""
-    distractor: Point
-    """Position (x, y, z) of the other object, metres."""
-    viewpoints: Annotated[
-        tuple[str, ...], tyro.conf.arg(name="viewpoint"), tyro.conf.UseAppendAction
-    ] = ()
-    """Observer viewpoints, each 'top', 'side' or 'AZ,EL' in degrees (for example '-45,30');
-    repeat ``--viewpoint`` for several. None given: top and side."""
-    fps: float = 30.0
-    """Samples per second of a ``.npy`` trajectory (a ``.csv`` gives its own times in column t)."""
-    observer: pathlib.Path | None = None
-    """JSON file of the automatic observer's parameters (beta, threshold, reaction_time), as
-    ``legible-il study fit`` writes; default: the built-in observer."""
 
 
 # -- loading ---------------------------------------------------------------------------------
@@ -267,17 +225,22 @@ def _positive(field: str, value: Any, fix: str) -> float:
     return out
 
 
-def _viewpoints(texts: tuple[str, ...]) -> list[Viewpoint]:
+def _viewpoints(given: tuple[Viewpoint | str, ...]) -> list[Viewpoint]:
+    """The command line gives viewpoints; a caller in Python may give their text."""
     out: list[Viewpoint] = []
-    for text in texts:
-        if not isinstance(text, str):
+    for text in given:
+        if isinstance(text, Viewpoint):
+            vp = text
+        elif not isinstance(text, str):
             raise UserError(f"viewpoints: {text!r} is not text; use 'top', 'side' or 'AZ,EL'")
-        try:
-            vp = Viewpoint.parse(text)
-        except ViewpointError as exc:
-            raise UserError(f"viewpoints: {exc}") from None
+        else:
+            try:
+                vp = Viewpoint.parse(text)
+            except ViewpointError as exc:
+                raise UserError(f"viewpoints: {exc}") from None
         if any(v.label == vp.label for v in out):
-            raise UserError(f"viewpoints: {text!r} is given twice; list each viewpoint once")
+            shown = text if isinstance(text, str) else str(vp)
+            raise UserError(f"viewpoints: {shown!r} is given twice; list each viewpoint once")
         out.append(vp)
     return out
 
@@ -300,10 +263,6 @@ def score(cfg: ScoreConfig) -> dict[str, Any]:
     Raises:
         UserError: for a missing or malformed file or an invalid field, naming it and the fix.
     """
-    from legible_il.legibility.clip import ARRIVAL_RADIUS, HOLD_AFTER_ARRIVAL
-    from legible_il.legibility.episode import score_episode
-    from legible_il.legibility.observer import load_observer
-
     fps = _positive("fps", cfg.fps, "samples per second of the .npy trajectory, e.g. 30")
     observer = load_observer(cfg.observer)
     goal = _point("goal", cfg.goal)

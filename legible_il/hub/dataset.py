@@ -15,14 +15,25 @@ once it is complete and passes ``legible-il dataset validate``.
 from __future__ import annotations
 
 import contextlib
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Any
 
-import tyro
-
+from legible_il.datasets.info import dataset_summary
+from legible_il.datasets.validate import find_faults
 from legible_il.errors import UserError
-from legible_il.hub.transfer import check_repo_id
+from legible_il.hub.config import DatasetPullConfig, DatasetPushConfig
+from legible_il.hub.transfer import (
+    atomic_download,
+    card_validation_at_endpoint,
+    check_repo_id,
+    folder_size,
+    hub_errors,
+    lerobot_home,
+    previous_pull,
+    progress_bars,
+    pull_lock,
+)
+from legible_il.task.viewpoint import Viewpoint
 
 __all__ = [
     "DatasetPullConfig",
@@ -62,53 +73,12 @@ _HOW_RECORDED = {
 }
 
 
-@dataclass(frozen=True)
-class DatasetPushConfig:
-    """Push a legible-il dataset to the Hugging Face Hub (LeRobot's push_to_hub, v3.0 tag)."""
-
-    dataset: Annotated[Path, tyro.conf.Positional]
-    """Dataset folder (validated first: a dataset with faults is not pushed)."""
-    repo_id: Annotated[str, tyro.conf.Positional]
-    """Hub repo id, ``user/name`` (HF_TOKEN or `hf auth login` must allow writing to it)."""
-    private: bool = False
-    """Create the repo private (an existing repo keeps its visibility)."""
-    branch: str | None = None
-    """Push to this branch (created if missing) instead of main. LeRobot then moves the
-    v3.0 tag to it, so default pulls get this branch."""
-    tags: tuple[str, ...] = ()
-    """Extra tags for the dataset card (``LeRobot`` and ``legible-il`` are always there)."""
-    license: str = "apache-2.0"
-    """License identifier for the card."""
-    videos: bool = True
-    """Upload the videos too."""
-    progress: bool = True
-    """Show upload progress bars."""
-
-
-@dataclass(frozen=True)
-class DatasetPullConfig:
-    """Pull a legible-il dataset from the Hugging Face Hub (LeRobot's version resolution)."""
-
-    repo_id: Annotated[str, tyro.conf.Positional]
-    """Hub repo id, ``user/name``."""
-    path: Annotated[Path | None, tyro.conf.Positional] = None
-    """Where to put it (default: $HF_LEROBOT_HOME/REPO_ID, where LeRobotDataset(REPO_ID)
-    looks). Replaced atomically if it holds an earlier pull of the same repo."""
-    revision: str | None = None
-    """Branch, tag or commit; a version such as v3.0 goes through LeRobot's resolution.
-    Default: the newest v3.x version tag this LeRobot can read."""
-    progress: bool = True
-    """Show download progress bars."""
-
-
 def _first_faults(faults: list[Any]) -> str:
     """The first five validation faults, one line: kind, where, what."""
     return "; ".join(f"{f.kind} {f.where}: {f.message}" for f in faults[:5])
 
 
 def _counts_table(summary: dict[str, Any]) -> str:
-    from legible_il.task.viewpoint import Viewpoint
-
     lines = [
         "| viewpoint | azimuth, elevation (deg) | episodes | frames | success "
         "| pace-fair score, arrived | Eq. 3 score, arrived | right guesses |",
@@ -197,9 +167,6 @@ legible-il train --dataset {repo_id} --output outputs/bc
 
 
 def _validated_summary(root: Path) -> dict[str, Any]:
-    from legible_il.datasets.info import dataset_summary
-    from legible_il.datasets.validate import find_faults
-
     if not (root / "meta" / "info.json").is_file():
         raise UserError(f"{root}: not a LeRobot dataset (no meta/info.json); give a dataset folder")
     faults = find_faults(root)
@@ -257,13 +224,6 @@ def push_dataset(cfg: DatasetPushConfig) -> dict[str, Any]:
     from lerobot.datasets.dataset_metadata import CODEBASE_VERSION
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
     from lerobot.datasets.utils import create_lerobot_dataset_card
-
-    from legible_il.hub.transfer import (
-        card_validation_at_endpoint,
-        folder_size,
-        hub_errors,
-        progress_bars,
-    )
 
     dataset = LeRobotDataset(cfg.repo_id, root=root)  # reads the local folder, no network
     with (
@@ -349,16 +309,6 @@ def pull_dataset(cfg: DatasetPullConfig) -> dict[str, Any]:
     """Pull the dataset into ``cfg.path`` (default $HF_LEROBOT_HOME/REPO_ID); returns where,
     which revision and commit, and whether it was already up to date."""
     check_repo_id(cfg.repo_id)
-    from legible_il.datasets.validate import find_faults
-    from legible_il.hub.transfer import (
-        atomic_download,
-        folder_size,
-        hub_errors,
-        lerobot_home,
-        previous_pull,
-        progress_bars,
-        pull_lock,
-    )
 
     target = Path(cfg.path) if cfg.path is not None else lerobot_home() / cfg.repo_id
     revision = cfg.revision

@@ -16,14 +16,23 @@ from __future__ import annotations
 import json
 import shutil
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
-
-import tyro
+from typing import Any
 
 from legible_il.errors import UserError
-from legible_il.hub.transfer import check_repo_id
+from legible_il.hub.config import PolicyPullConfig, PolicyPushConfig
+from legible_il.hub.transfer import (
+    atomic_download,
+    card_validation_at_endpoint,
+    check_repo_id,
+    hub_errors,
+    is_repo_id,
+    lerobot_home,
+    previous_pull,
+    progress_bars,
+    pull_lock,
+)
+from legible_il.policies.kinds import POLICY_CLASSES, policy_folder
 
 __all__ = [
     "PolicyPullConfig",
@@ -43,47 +52,12 @@ _RUN_FILES = {
 _RUN_MARKERS = ("train_summary.json", "train_config.json")
 
 
-@dataclass(frozen=True)
-class PolicyPushConfig:
-    """Push a trained policy (a legible-il train or rl train run) to the Hugging Face Hub."""
-
-    run: Annotated[Path, tyro.conf.Positional]
-    """Run folder of legible-il train or rl train (or its policy/ folder)."""
-    repo_id: Annotated[str, tyro.conf.Positional]
-    """Hub repo id, ``user/name`` (a model repo)."""
-    private: bool = False
-    """Create the repo private (an existing repo keeps its visibility)."""
-    branch: str | None = None
-    """Push to this branch (created from main if missing) instead of main."""
-    progress: bool = True
-    """Show upload progress bars."""
-
-
-@dataclass(frozen=True)
-class PolicyPullConfig:
-    """Pull a trained legible-il policy from the Hugging Face Hub."""
-
-    repo_id: Annotated[str, tyro.conf.Positional]
-    """Hub repo id, ``user/name``."""
-    output: Annotated[Path | None, tyro.conf.Positional] = None
-    """Folder to put it in (default: $HF_LEROBOT_HOME/policies/REPO_ID). Replaced atomically
-    if it holds an earlier pull of the same repo."""
-    revision: str | None = None
-    """Branch, tag or commit (default main)."""
-    progress: bool = True
-    """Show download progress bars."""
-
-
 def _kinds() -> str:
-    from legible_il.policies.kinds import POLICY_CLASSES
-
     return " or ".join(repr(k) for k in POLICY_CLASSES)
 
 
 def policy_kind(policy: Path) -> str:
     """The ``type`` of the legible-il policy in ``policy`` (its config.json)."""
-    from legible_il.policies.kinds import POLICY_CLASSES
-
     config = policy / "config.json"
     try:
         kind = json.loads(config.read_text()).get("type")
@@ -96,8 +70,6 @@ def policy_kind(policy: Path) -> str:
 
 def find_policy_files(run: Path) -> tuple[Path, Path, Path | None]:
     """(run folder, policy folder, latest eval.json or None) of a run or a policy folder."""
-    from legible_il.policies.kinds import policy_folder
-
     run = Path(run)
     policy = policy_folder(run)
     if policy == run and any((run.parent / m).is_file() for m in _RUN_MARKERS):
@@ -157,8 +129,6 @@ def _eval_table(result: dict[str, Any]) -> str:
 
 def _bc_training(summary: dict[str, Any] | None) -> tuple[str, str | None]:
     """(the card's Training section, the dataset's Hub id if it came from the Hub)."""
-    from legible_il.hub.transfer import is_repo_id
-
     dataset = str((summary or {}).get("dataset") or "unknown")
     on_hub = is_repo_id(dataset) and not Path(dataset).exists()
     if summary:
@@ -293,8 +263,6 @@ def push_policy(cfg: PolicyPushConfig) -> dict[str, Any]:
     run, policy, latest_eval = find_policy_files(cfg.run)
     from huggingface_hub import HfApi, constants
 
-    from legible_il.hub.transfer import card_validation_at_endpoint, hub_errors, progress_bars
-
     kind = policy_kind(policy)
     run_files = _read_run_files(run, kind)
     evaluation = json.loads(latest_eval.read_text()) if latest_eval else None
@@ -365,8 +333,6 @@ def _is_policy(folder: Path) -> bool:
 
 
 def _check_policy(folder: Path) -> None:
-    from legible_il.policies.kinds import POLICY_CLASSES
-
     config = folder / "config.json"
     try:
         kind = json.loads(config.read_text()).get("type")
@@ -384,15 +350,6 @@ def pull_policy(cfg: PolicyPullConfig) -> dict[str, Any]:
     """Pull the policy into ``cfg.output``; returns where, the revision and its commit."""
     check_repo_id(cfg.repo_id)
     from huggingface_hub import HfApi
-
-    from legible_il.hub.transfer import (
-        atomic_download,
-        hub_errors,
-        lerobot_home,
-        previous_pull,
-        progress_bars,
-        pull_lock,
-    )
 
     target = cfg.output if cfg.output is not None else lerobot_home() / "policies" / cfg.repo_id
     revision = cfg.revision or "main"

@@ -19,6 +19,10 @@ from pathlib import Path
 from typing import Any
 
 from legible_il.errors import UserError
+from legible_il.hub.dataset import DatasetPullConfig, pull_dataset
+from legible_il.hub.policy import PolicyPullConfig, pull_policy
+from legible_il.hub.transfer import is_repo_id, lerobot_home, read_provenance
+from legible_il.policies.kinds import policy_folder
 
 __all__ = ["hub_source", "resolve_dataset", "resolve_policy"]
 
@@ -32,8 +36,6 @@ def _offline() -> bool:
 def _is_local(kind: str, value: str) -> bool:
     """Whether ``value`` names a local path (True) or a Hub repo id (False); raises "no such
     folder" for a missing path whose first component exists here (a typo, not a repo id)."""
-    from legible_il.hub.transfer import is_repo_id
-
     if Path(value).exists() or not is_repo_id(value):
         return True
     first = value.split("/", 1)[0]
@@ -48,8 +50,6 @@ def _is_local(kind: str, value: str) -> bool:
 
 def hub_source(folder: str | Path) -> str | None:
     """ "repo id at revision (commit ...)" for a folder pulled from the Hub, else None."""
-    from legible_il.hub.transfer import read_provenance
-
     record = read_provenance(Path(folder))
     if not record or not record.get("repo_id"):
         return None
@@ -59,8 +59,6 @@ def hub_source(folder: str | Path) -> str | None:
 
 def _pull_on_demand(kind: str, repo_id: str, target: Path, pull: Callable[[], Any]) -> Path:
     """``target`` after pulling ``repo_id`` into it (or, offline, an earlier pull there)."""
-    from legible_il.hub.transfer import read_provenance
-
     if _offline():
         if (read_provenance(target) or {}).get("repo_id") == repo_id:
             print(
@@ -99,12 +97,9 @@ def resolve_dataset(
     version tag). Raises UserError (missing repo, private without a token, network, offline
     without an earlier pull).
     """
-    from legible_il.hub.transfer import lerobot_home
-
     value = str(path_or_repo_id)
     if _is_local("dataset", value):
         return Path(value)
-    from legible_il.hub.dataset import DatasetPullConfig, pull_dataset
 
     return _pull_on_demand(
         "dataset",
@@ -126,13 +121,9 @@ def resolve_policy(
     wrong with it); a missing one whose first component exists is refused; a Hub repo id is
     pulled (``revision``: branch, tag or commit, default main). Raises UserError.
     """
-    from legible_il.hub.transfer import lerobot_home
-    from legible_il.policies.kinds import policy_folder
-
     value = str(path_or_repo_id)
     if _is_local("policy", value):
         return policy_folder(value)
-    from legible_il.hub.policy import PolicyPullConfig, pull_policy
 
     return _pull_on_demand(
         "policy",

@@ -12,6 +12,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
+from legible_il import durable
 from legible_il.errors import UserError
 
 __all__ = [
@@ -31,7 +32,7 @@ __all__ = [
 ]
 
 # A Hub repo id: namespace/name, letters, digits, '-', '_', '.' (no '--' or '..', as the Hub).
-_REPO_ID = re.compile(r"^[A-Za-z0-9][\w.-]{0,95}/[A-Za-z0-9][\w.-]{0,95}$")
+_REPO_ID = re.compile(r"[A-Za-z0-9][\w.-]{0,95}/[A-Za-z0-9][\w.-]{0,95}", re.ASCII)
 
 PROVENANCE = Path(".cache") / "huggingface" / "legible-il-pull.json"
 """Where a pulled folder records what it was pulled from. ``.cache/huggingface`` is the folder
@@ -41,7 +42,7 @@ pushed again does not carry it."""
 
 def is_repo_id(value: str) -> bool:
     """Whether ``value`` reads as a Hub repo id (``namespace/name``)."""
-    return bool(_REPO_ID.match(value)) and ".." not in value and "--" not in value
+    return bool(_REPO_ID.fullmatch(value)) and ".." not in value and "--" not in value
 
 
 def check_repo_id(repo_id: str) -> None:
@@ -207,8 +208,6 @@ def _publish(staging: Path, target: Path) -> None:
     """Put the finished ``staging`` folder at ``target`` durably: every file and folder of it
     fsynced, then one atomic swap (or the crash-safe fallback), then the parent fsynced;
     the old copy goes."""
-    from legible_il import durable
-
     durable.fsync_tree(staging)
     replaced = durable.swap_in(staging, target, _aside(target))
     if replaced is not None:
@@ -218,8 +217,6 @@ def _publish(staging: Path, target: Path) -> None:
 def recover_interrupted_pull(target: Path) -> None:
     """After a crash inside the fallback swap: put the previous copy back if ``target`` is
     missing, or remove the stale one if the new copy made it in (call under the pull lock)."""
-    from legible_il import durable
-
     aside = _aside(target)
     try:
         durable.recover_swap(target, aside, lambda p: read_provenance(p) is not None)
@@ -279,8 +276,6 @@ def atomic_download(
     Once this returns, the new copy survives a power cut.
     """
     from huggingface_hub import snapshot_download
-
-    from legible_il import durable
 
     durable.make_dirs(target.parent)
     recover_interrupted_pull(target)

@@ -33,6 +33,8 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from legible_il.errors import UserError
+
 __all__ = [
     "DEFAULT_OBSERVER",
     "ObserverConfig",
@@ -118,8 +120,6 @@ def load_observer(path: Path | str | None) -> ObserverConfig:
     Raises:
         legible_il.errors.UserError: naming the file, the field and the fix.
     """
-    from legible_il.errors import UserError
-
     if path is None:
         return DEFAULT_OBSERVER
     path = Path(path)

@@ -31,6 +31,7 @@ def register_robots() -> list[str]:
     """``legible_il_xarm6_sim`` and ``legible_il_xarm6_real`` as LeRobot robot types."""
     from lerobot.robots.config import RobotConfig
 
+    # lazy: each kind loads only its own part (LeRobot plugin discovery)
     from legible_il.robots.real import ROBOT_TYPE as REAL
     from legible_il.robots.real import XArm6RealConfig
     from legible_il.robots.sim import ROBOT_TYPE as SIM
@@ -45,6 +46,7 @@ def register_teleoperators() -> list[str]:
     """``legible_il_scripted``, the scripted legible demonstrator, as a teleoperator type."""
     from lerobot.teleoperators.config import TeleoperatorConfig
 
+    # lazy: each kind loads only its own part (LeRobot plugin discovery)
     from legible_il.demonstrator.scripted import TELEOP_TYPE, ScriptedDemonstratorConfig
 
     TeleoperatorConfig.register_subclass(TELEOP_TYPE, ScriptedDemonstratorConfig)
@@ -53,6 +55,7 @@ def register_teleoperators() -> list[str]:
 
 def register_policies() -> list[str]:
     """``legible_mlp`` (behaviour cloning) and ``legible_sac`` (the SAC actor)."""
+    # lazy: each kind loads only its own part (LeRobot plugin discovery)
     from legible_il.policies.kinds import register_policies as register
 
     return register()
@@ -63,6 +66,7 @@ def register_env() -> list[str]:
     registered when LeRobot makes it)."""
     from lerobot.envs.configs import EnvConfig
 
+    # lazy: each kind loads only its own part (LeRobot plugin discovery)
     from legible_il.plugins.env import LegibleReachEnvConfig
 
     EnvConfig.register_subclass(ENV_TYPE, LegibleReachEnvConfig)

@@ -23,6 +23,8 @@ from lerobot.envs.configs import EnvConfig
 from numpy.typing import NDArray
 
 from legible_il.arm.xarm6 import EFFORT_LIMITS, Actuation
+from legible_il.datasets.schema import task_string
+from legible_il.task.env import ENV_ID, register_envs
 from legible_il.task.observation import LAYOUT
 
 __all__ = ["OBSERVATION_SLICES", "LeRobotObservation", "LegibleReachEnvConfig"]
@@ -73,8 +75,6 @@ class LeRobotObservation(gym.Wrapper):
     @property
     def task_description(self) -> str:
         """The episode's task, as legible-il datasets store it (it names the viewpoint)."""
-        from legible_il.datasets.schema import task_string
-
         scene = self.env.get_wrapper_attr("scene")
         return "" if scene is None else task_string(scene.viewpoint)
 
@@ -136,8 +136,6 @@ class LegibleReachEnvConfig(EnvConfig):
 
     @property
     def gym_id(self) -> str:
-        from legible_il.task.env import ENV_ID
-
         return ENV_ID
 
     @property
@@ -155,8 +153,6 @@ class LegibleReachEnvConfig(EnvConfig):
 
     def make_one(self) -> gym.Env:
         """One environment, as each of LeRobot's vectorised copies is made."""
-        from legible_il.task.env import register_envs
-
         register_envs()
         env = gym.make(self.gym_id, disable_env_checker=self.disable_env_checker, **self.gym_kwargs)
         return LeRobotObservation(env)

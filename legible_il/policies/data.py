@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from legible_il.datasets.schema import dataset_features
+from legible_il.datasets.validate import require_sound
 from legible_il.errors import UserError
 
 __all__ = ["Demonstrations", "load_demonstrations"]
@@ -49,9 +51,6 @@ def _column(table: Any, name: str) -> np.ndarray:
 def load_demonstrations(source: str | Path, keys: tuple[str, ...]) -> Demonstrations:
     """Read ``keys`` of the dataset at ``source`` (a local LeRobotDataset folder)."""
     import pyarrow.parquet as pq
-
-    from legible_il.datasets.schema import dataset_features
-    from legible_il.datasets.validate import require_sound
 
     root = Path(source)
     if not (root / "meta" / "info.json").is_file():

@@ -78,6 +78,7 @@ def register_policies() -> list[str]:
     """``legible_mlp`` (behaviour cloning) and ``legible_sac`` (the SAC actor)."""
     from lerobot.configs.policies import PreTrainedConfig
 
+    # lazy: torch; this module stays light (Hub and CLI checks)
     from legible_il.policies.mlp import POLICY_TYPE as MLP
     from legible_il.policies.mlp import LegibleMLPConfig
     from legible_il.policies.sac import POLICY_TYPE as SAC

@@ -18,6 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
+import numpy as np
 import torch
 from lerobot.configs.policies import PreTrainedConfig
 from lerobot.configs.types import FeatureType, PolicyFeature
@@ -26,6 +27,7 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from torch import Tensor, nn
 
 from legible_il.arm.xarm6 import Actuation
+from legible_il.policies.data import load_demonstrations
 
 __all__ = [
     "INPUT_KEYS",
@@ -176,10 +178,6 @@ class LegibleMLPPolicy(PreTrainedPolicy):
     def fit_normalization(self, dataset: Any, episodes: Any = None) -> None:
         """Statistics from a dataset folder: its own stats for the recorded features, the
         frames of ``episodes`` (all when None) for the relative positions and the steps."""
-        import numpy as np
-
-        from legible_il.policies.data import load_demonstrations
-
         keys = self.config.input_keys
         demos = load_demonstrations(dataset, (*keys, ACTION_KEY))
         rows = (

@@ -18,6 +18,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from legible_il.arm.xarm6 import JOINT_NAMES
+from legible_il.policies.rollout import rollout
+from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
+from legible_il.task.reward import success
+from legible_il.task.sampling import TaskConfig
 
 __all__ = ["STREAM_MARGIN", "Streamed", "retime", "simulate_joints", "stream_policy"]
 
@@ -56,9 +60,6 @@ def simulate_joints(
     """The joint positions (T, 6) of ``policy`` run on ``scene`` in the simulated xArm6
     (torque actuation, the arm's limits), one per control step from home, whether it reached
     the goal, and the control period, s."""
-    from legible_il.policies.rollout import rollout
-    from legible_il.robots.sim import XArm6Sim, XArm6SimConfig
-
     sim = XArm6Sim(XArm6SimConfig(seed=seed, actuation="torque"))
     sim.connect()
     joints: list[NDArray[np.float64]] = []
@@ -103,9 +104,6 @@ def stream_policy(
     """Run the torque ``policy`` on ``scene`` in simulation, then stream its joint path to
     ``robot`` (a position-actuated arm, home first) re-timed to ``max_speed`` rad/s.
     ``on_step(obs, action)`` sees each streamed step (a recorder's frame)."""
-    from legible_il.task.reward import success
-    from legible_il.task.sampling import TaskConfig
-
     joints, sim_success, dt = simulate_joints(policy, scene, max_seconds, seed)
     targets, slowdown = retime(joints, dt, max_speed)
     hold = np.repeat(targets[-1:], round(SETTLE_S / dt), axis=0)

@@ -20,9 +20,16 @@ from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.robots.robot import Robot
 
 from legible_il.arm.xarm6 import EFFORT_LIMITS, JOINT_LIMITS, Actuation
-from legible_il.datasets.schema import EpisodeInfo, Source, as_point, observation_values
+from legible_il.datasets.schema import (
+    OBSERVERS,
+    EpisodeInfo,
+    Source,
+    as_point,
+    observation_values,
+)
 from legible_il.errors import UserError
 from legible_il.policies.kinds import POLICY_CLASSES
+from legible_il.policies.runner import PolicyRunner
 from legible_il.task.reward import success
 from legible_il.task.sampling import Scene, TaskConfig
 
@@ -81,8 +88,6 @@ def policy_actuation(policy: Any) -> Actuation:
     legible-il datasets, whose ``action`` is joint position targets, outputs positions. Raises
     ValueError for a config that says otherwise (a config field never decides how the arm is
     driven)."""
-    from legible_il.policies.runner import PolicyRunner
-
     inner = policy.policy if isinstance(policy, PolicyRunner) else policy
     declared_by_class = getattr(type(inner), "actuation", None)
     actuation = (
@@ -99,8 +104,6 @@ def policy_actuation(policy: Any) -> Actuation:
 
 def reads_observers(policy: Any) -> bool:
     """Whether the policy was trained on observer sets (it reads ``observation.observers``)."""
-    from legible_il.datasets.schema import OBSERVERS
-
     return OBSERVERS in (getattr(policy.config, "input_features", None) or {})
 
 

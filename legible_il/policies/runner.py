@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from legible_il.errors import LegibleILError
+from legible_il.policies.kinds import register_policies
 
 __all__ = ["PolicyRunner", "UnknownPolicyType", "load_runner", "policy_config_type"]
 
@@ -77,8 +78,6 @@ def load_runner(folder: Path, device: str = "cpu") -> PolicyRunner:
     from lerobot.configs.policies import PreTrainedConfig
     from lerobot.policies.factory import get_policy_class, make_pre_post_processors
     from lerobot.utils.import_utils import register_third_party_plugins
-
-    from legible_il.policies.kinds import register_policies
 
     register_policies()
     kind = policy_config_type(folder)

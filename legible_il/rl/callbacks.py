@@ -16,6 +16,7 @@ from typing import Any, TextIO
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
+from legible_il.durable import fsync_dir, fsync_file
 from legible_il.rl.checkpoints import checkpoint_path
 
 __all__ = ["EPISODE_FIELDS", "PROGRESS_FIELDS", "TrainingLog", "append_csv"]
@@ -149,8 +150,6 @@ class TrainingLog(BaseCallback):
 
     def save_checkpoint(self) -> Path:
         """The model and its replay buffer (SB3's zip and pickle files, for resuming here only)."""
-        from legible_il.durable import fsync_dir, fsync_file
-
         folder = self.output / "checkpoints"
         folder.mkdir(exist_ok=True)
         path = checkpoint_path(folder, self.num_timesteps)

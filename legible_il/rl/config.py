@@ -12,12 +12,12 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import tyro
 
-if TYPE_CHECKING:
-    from legible_il.task.viewregion import ViewRegion
+from legible_il.task.viewregion import ViewRegion
+from legible_il.task.views import ViewsConfig
 
 __all__ = [
     "REWARD_PRESETS",
@@ -160,16 +160,8 @@ class RLTrainConfig:
     steps: int = 200_000
     """Environment steps in total (summed over the vectorised environments), at most: the
     run stops earlier when it reaches --stop-at."""
-    viewpoints: tuple[str, ...] = ("top", "side")
-    """Viewpoints sampled per episode: each 'top', 'side', 'AZ,EL' or 'random' (a fresh view
-    from --view-region, uniform over its area on the sphere)."""
-    view_region: str = "-180:180,0:90"
-    """Where 'random' views come from: AZMIN:AZMAX,ELMIN:ELMAX in degrees."""
-    hold_out_grid: tuple[float, float] | None = None
-    """AZ_STEP EL_STEP: keep 'random' views at least --hold-out-radius from every view of this
-    grid (as generate does), so `eval --viewpoint-grid` measures views the run never drew."""
-    hold_out_radius: float = 10.0
-    """Least angle between a random view and every held-out grid view, degrees."""
+    views: tyro.conf.OmitArgPrefixes[ViewsConfig] = field(default_factory=ViewsConfig)
+    """The viewpoints drawn per episode (no observer sets), and where random ones come from."""
     seed: int = 0
     """Seed of the networks, the exploration and the scenes."""
     n_envs: int = 4
@@ -247,12 +239,12 @@ class RLTrainConfig:
 
     def region(self) -> ViewRegion:
         """The region 'random' views come from, with the held-out grid views taken out."""
-        from legible_il.task.viewregion import ViewRegion
+        return self.views.region()
 
-        region = ViewRegion.parse(self.view_region)
-        if self.hold_out_grid is not None:
-            region = region.holding_out(region.grid(*self.hold_out_grid), self.hold_out_radius)
-        return region
+    def settings(self) -> dict[str, Any]:
+        """Every setting by its flag's name, as plain values (train_config.json's layout)."""
+        out = {k: v for k, v in asdict(self).items() if k != "views"}
+        return {**out, **self.views.flat()}
 
     def reward_terms(self) -> ShapingConfig:
         """The shaping the run trains with: the preset, overridden by the flags set."""

@@ -10,6 +10,8 @@ from typing import Any
 
 import numpy as np
 
+from legible_il.task.viewpoint import Viewpoint, ViewpointError
+
 __all__ = ["plot_learning_curve"]
 
 
@@ -24,8 +26,6 @@ _BANDS = ((0.0, 30.0), (30.0, 60.0), (60.0, 90.0))
 def _pooled(by_view: dict[str, list[tuple[int, float, int]]]) -> dict[str, list]:
     """Views drawn at random (each seen in a few episodes) pooled into elevation bands; a view
     that recurs (a named one) keeps its own curve."""
-    from legible_il.task.viewpoint import Viewpoint, ViewpointError
-
     total = sum(len(rows) for rows in by_view.values())
     if len(by_view) <= 6:
         return by_view

@@ -14,6 +14,8 @@ from typing import Any
 import numpy as np
 
 from legible_il.errors import UserError
+from legible_il.rl.algos import actor_layers, algo_class, limit_jax_threads
+from legible_il.rl.checkpoints import latest_checkpoint
 from legible_il.rl.config import RLExportConfig
 
 __all__ = ["export_policy", "export_run"]
@@ -31,13 +33,13 @@ def export_policy(
     """
     import torch
 
+    # lazy: torch, LeRobot, MuJoCo; rl.train imports this module and stays light
     from legible_il.arm.xarm6 import EFFORT_LIMITS
     from legible_il.policies.sac import (
         LegibleSACConfig,
         LegibleSACPolicy,
         make_legible_sac_pre_post_processors,
     )
-    from legible_il.rl.algos import actor_layers
     from legible_il.task.env import OBS_SIZE
     from legible_il.task.observation import OFFSETS_SIZE, VIEWPOINT
 
@@ -106,9 +108,6 @@ def _check_output(cfg: RLExportConfig, out: Path) -> None:
 
 def export_run(cfg: RLExportConfig) -> Path:
     """``legible-il rl export``: the actor of a checkpoint into a policy folder."""
-    from legible_il.rl.algos import algo_class, limit_jax_threads
-    from legible_il.rl.checkpoints import latest_checkpoint
-
     ckpt = cfg.checkpoint or latest_checkpoint(cfg.run)
     if ckpt is None or not ckpt.is_file():
         raise UserError(

@@ -17,8 +17,13 @@ from typing import Any
 
 from legible_il.errors import UserError
 from legible_il.outputs import check_output_folder
+from legible_il.rl.algos import algo_class, check_algo, limit_jax_threads
 from legible_il.rl.checkpoints import latest_checkpoint
 from legible_il.rl.config import RLTrainConfig, ShapingConfig
+from legible_il.rl.curve import plot_learning_curve
+from legible_il.rl.export import export_policy
+from legible_il.task.viewpoint import ViewpointError
+from legible_il.task.views import choice_text
 
 __all__ = [
     "build_model",
@@ -38,9 +43,6 @@ def check_config(cfg: RLTrainConfig) -> None:
 
 def _validate(cfg: RLTrainConfig) -> None:
     import numpy as np
-
-    from legible_il.task.viewpoint import Viewpoint, ViewpointError
-    from legible_il.task.viewregion import is_random
 
     for name in ("steps", "n_envs", "batch_size", "buffer_size"):
         if getattr(cfg, name) < 1:
@@ -84,35 +86,34 @@ def _validate(cfg: RLTrainConfig) -> None:
         raise UserError(f"--gamma {cfg.gamma}: it must be in (0, 1]")
     if not cfg.hidden or min(cfg.hidden) < 1:
         raise UserError(f"--hidden {cfg.hidden}: give one or more positive layer widths")
-    if not cfg.viewpoints:
+    if not cfg.views.viewpoints:
         raise UserError("--viewpoints: give at least one viewpoint")
-    try:
-        for v in cfg.viewpoints:
-            if not is_random(v):
-                Viewpoint.parse(v)
-    except ViewpointError as err:
-        raise UserError(f"--viewpoints: {err}") from None
+    sets = [choice_text(v) for v in cfg.views.viewpoints if isinstance(v, tuple)]
+    if sets:
+        raise UserError(
+            f"--viewpoints {sets[0]}: rl train draws one observer an episode; observer sets "
+            "are for generate"
+        )
     try:
         region = cfg.region()
-        if any(is_random(v) for v in cfg.viewpoints):
+        if cfg.views.draws_random:
             region.sample(np.random.default_rng(0))  # a region left empty fails here
     except ViewpointError as err:
         raise UserError(f"--view-region / --hold-out-grid: {err}") from None
     check_output_folder(cfg.output, "--output")
-    from legible_il.rl.algos import check_algo
-
     check_algo(cfg.algo)  # an unknown one, or a JAX one without JAX: refused before any work
 
 
 def make_env(cfg: RLTrainConfig) -> Any:
     """One training environment: LegibleReach in torque mode, reward Eq. 1 plus shaping."""
+    # lazy: gymnasium, MuJoCo; check_config (the sweep's driver) keeps this module light
     from legible_il.rl.reward import ScaledTorque, ShapedReward
     from legible_il.task.env import LegibleReachEnv
     from legible_il.task.observation import BlindViewpoint, OffsetObservation
 
     env = LegibleReachEnv(
         actuation="torque",
-        viewpoints=cfg.viewpoints,
+        viewpoints=[v for v in cfg.views.viewpoints if not isinstance(v, tuple)],
         view_region=cfg.region(),
         episode_seconds=cfg.episode_seconds,
     )
@@ -161,8 +162,6 @@ def update_schedule(n_envs: int, updates_per_step: float) -> tuple[int, int]:
 
 
 def build_model(cfg: RLTrainConfig, env: Any) -> Any:
-    from legible_il.rl.algos import algo_class, limit_jax_threads
-
     limit_jax_threads(cfg.torch_threads)
     train_freq, gradient_steps = update_schedule(cfg.n_envs, cfg.updates_per_step)
     return algo_class(cfg.algo)(
@@ -189,11 +188,9 @@ def train(cfg: RLTrainConfig) -> dict[str, Any]:
     from stable_baselines3.common.callbacks import CallbackList
     from stable_baselines3.common.logger import configure
 
-    from legible_il.rl.algos import algo_class, limit_jax_threads
+    # lazy: torch, SB3; check_config (the sweep's driver) keeps this module light
     from legible_il.rl.callbacks import TrainingLog
     from legible_il.rl.curriculum import DistractorRamp
-    from legible_il.rl.curve import plot_learning_curve
-    from legible_il.rl.export import export_policy
     from legible_il.rl.validation import Validation
 
     torch.set_num_threads(cfg.torch_threads)
@@ -293,7 +290,7 @@ def _validation_summary(out: Path, validation: Any) -> dict[str, Any]:
 def _saved(cfg: RLTrainConfig) -> dict[str, Any]:
     """train_config.json: the settings, with ``shaping`` the terms trained with (the preset
     overridden by the flags set), so the file says what the reward was."""
-    out = _jsonable(asdict(cfg))
+    out = _jsonable(cfg.settings())
     out["shaping"] = _jsonable(asdict(cfg.reward_terms()))
     return out
 

@@ -27,6 +27,9 @@ from stable_baselines3.common.callbacks import BaseCallback
 from legible_il.rl.callbacks import append_csv
 from legible_il.rl.config import RLTrainConfig
 from legible_il.rl.curriculum import DistractorRamp
+from legible_il.task.sampling import TaskConfig, sample_scene
+from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.views import choice_text
 
 __all__ = ["VALIDATION_FIELDS", "Validation", "best_so_far", "validation_scenes"]
 
@@ -41,21 +44,19 @@ def validation_scenes(
     """``episodes`` fixed scenes for each named training viewpoint and, for 'random', one
     scene from each of ``region_views`` views spread evenly over the run's region (default
     ``cfg.validate_region_views``), keyed by the viewpoint as the run names it."""
-    from legible_il.task.sampling import TaskConfig, sample_scene
-    from legible_il.task.viewpoint import Viewpoint
-    from legible_il.task.viewregion import is_random
-
     task, region = TaskConfig(), cfg.region()
     scenes: dict[str, list[Any]] = {}
-    for i, name in enumerate(dict.fromkeys(cfg.viewpoints)):
-        if is_random(name):
+    for i, view in enumerate(dict.fromkeys(cfg.views.viewpoints)):
+        name = choice_text(view)
+        if isinstance(view, str):  # random
             views = region.spread(region_views or cfg.validate_region_views)
         else:
-            views = [Viewpoint.parse(name)] * episodes
+            assert isinstance(view, Viewpoint)  # check_config refuses observer sets
+            views = [view] * episodes
         scenes[name] = []
-        for k, view in enumerate(views):
+        for k, one in enumerate(views):
             seq = np.random.SeedSequence([cfg.seed, _SCENE_TAG, i, k])
-            scenes[name].append(sample_scene(task, view, np.random.default_rng(seq)))
+            scenes[name].append(sample_scene(task, one, np.random.default_rng(seq)))
     return scenes
 
 

@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
 from legible_il.robots.arm_stream import (
     ArmConnectionError,
     ArmNotReadyError,
@@ -37,6 +38,7 @@ from legible_il.robots.arm_stream import (
     StreamSettings,
 )
 from legible_il.robots.safety import Fault, FaultKind
+from legible_il.robots.xarm_sdk import sdk_api
 
 __all__ = ["ArmProcess"]
 
@@ -60,9 +62,6 @@ def _serve(
     # exit, multiprocessing ends a daemon child with SIGTERM: stop the arm first (finally).
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _exit_on_term)
-    from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
-    from legible_il.robots.xarm_sdk import sdk_api
-
     arm = ArmStream(settings, sdk_api)
     sending = threading.Lock()  # faults can trip on any of the child's threads
 
@@ -104,8 +103,6 @@ def _exit_on_term(signum: int, frame: object) -> None:
 
 
 def _serve_stops(arm: ArmStream, stops: Connection) -> None:
-    from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
-
     if arm.config.realtime:
         promote_current_thread(CONTROL_PRIORITY + 1)
     while True:

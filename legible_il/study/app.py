@@ -23,6 +23,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from legible_il.study.analysis import analyse
+from legible_il.study.export import COLUMNS
 from legible_il.study.folder import Study
 from legible_il.study.store import Store, StoreError
 
@@ -232,15 +234,11 @@ def make_app(
     @app.get("/r/{token}/summary.json")
     def summary(token: str) -> dict[str, Any]:
         results(token)
-        from legible_il.study.analysis import analyse
-
         return {"progress": store.progress(), "results": analyse(study, store.rows(), bootstrap=0)}
 
     @app.get("/r/{token}/responses.csv")
     def responses(token: str) -> Response:
         results(token)
-        from legible_il.study.export import COLUMNS
-
         out = io.StringIO()
         writer = csv.DictWriter(out, fieldnames=COLUMNS, extrasaction="ignore")
         writer.writeheader()
@@ -254,8 +252,6 @@ def make_app(
     @app.get("/r/{token}/", response_class=HTMLResponse)
     def results_page(token: str) -> HTMLResponse:
         results(token)
-        from legible_il.study.analysis import analyse
-
         progress = store.progress()
         analysed = analyse(study, store.rows(), bootstrap=0)
         return HTMLResponse(

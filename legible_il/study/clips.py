@@ -18,11 +18,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from legible_il.task.scene import SceneConfig
 from legible_il.task.viewpoint import Viewpoint
 
 if TYPE_CHECKING:
     from legible_il.task.sampling import TaskConfig
-    from legible_il.task.scene import SceneConfig
     from legible_il.task.simulation import Simulation
 
 __all__ = ["CODEC", "object_boxes", "pixel", "render_clip", "study_scene"]
@@ -38,8 +38,6 @@ def study_scene(scene: SceneConfig | None = None) -> SceneConfig:
     Raises:
         ValueError: when the two objects would differ in colour.
     """
-    from legible_il.task.scene import SceneConfig
-
     scene = scene or SceneConfig()
     if tuple(scene.goal_rgba) != tuple(scene.distractor_rgba):
         raise ValueError(

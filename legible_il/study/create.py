@@ -26,6 +26,13 @@ from typing import Any
 import numpy as np
 
 from legible_il.errors import UserError
+from legible_il.eval.cues import farther_guess_score, scene_cues
+from legible_il.legibility.clip import clip_of
+from legible_il.legibility.episode import GUESS_NAMES, score_episode
+from legible_il.legibility.observer import ObserverConfig
+from legible_il.legibility.pace import DEFAULT_PACE, retime_with
+from legible_il.legibility.results import read_runs
+from legible_il.study.clips import object_boxes, render_clip, study_scene
 from legible_il.study.config import CreateConfig
 from legible_il.study.folder import (
     DEFAULT_CONSENT,
@@ -35,6 +42,9 @@ from legible_il.study.folder import (
     STUDY_FILE,
     load_study,
 )
+from legible_il.task.sampling import TaskConfig
+from legible_il.task.simulation import Simulation, SimulationConfig
+from legible_il.task.viewpoint import Viewpoint, ViewpointError
 
 __all__ = ["create_study"]
 
@@ -61,9 +71,6 @@ def _label(source: dict[str, Any]) -> str:
 
 
 def _load_source(folder: Path) -> _Source:
-    from legible_il.legibility.observer import ObserverConfig
-    from legible_il.legibility.results import read_runs
-
     where = f"--eval {folder}"
     if not folder.is_dir():
         raise UserError(f"{where}: no such folder; give the --output folder of legible-il eval")
@@ -235,9 +242,6 @@ def _cues(trials: list[dict[str, Any]], sources: list[_Source]) -> dict[str, flo
     """What simple rules about the objects' places would score on the trial clips: the
     share of clips whose goal is the farther object (0.5 is chance), and the Eq. 3 score of a
     participant who clicks the farther object as soon as each clip starts."""
-    from legible_il.eval.cues import farther_guess_score, scene_cues
-    from legible_il.task.viewpoint import Viewpoint
-
     if not trials:
         return {}
     reaction = sources[0].observer.reaction_time if sources else 0.0
@@ -254,9 +258,6 @@ def _cues(trials: list[dict[str, Any]], sources: list[_Source]) -> dict[str, flo
 
 
 def _scene_summary(cfg: CreateConfig) -> dict[str, Any]:
-    from legible_il.study.clips import study_scene
-    from legible_il.task.sampling import TaskConfig
-
     scene, task = study_scene(), TaskConfig()
     return {
         "width": cfg.width,
@@ -277,13 +278,6 @@ def _render_all(
     out: Path,
 ) -> list[dict[str, Any]]:
     from tqdm import tqdm
-
-    from legible_il.legibility.clip import clip_of
-    from legible_il.legibility.episode import GUESS_NAMES, score_episode
-    from legible_il.legibility.pace import DEFAULT_PACE, retime_with
-    from legible_il.study.clips import object_boxes, render_clip, study_scene
-    from legible_il.task.simulation import Simulation, SimulationConfig
-    from legible_il.task.viewpoint import Viewpoint, ViewpointError
 
     scene = study_scene()
     sim = Simulation.build(SimulationConfig(scene=scene))

@@ -20,6 +20,8 @@ from typing import Any
 
 from legible_il.errors import UserError
 from legible_il.study.config import ExportConfig
+from legible_il.study.folder import load_study
+from legible_il.study.store import Store
 
 __all__ = ["COLUMNS", "export", "neutralised", "write_rows"]
 
@@ -118,9 +120,6 @@ def write_rows(rows: list[dict[str, Any]], output: Path) -> None:
 
 
 def export(cfg: ExportConfig) -> dict[str, Any]:
-    from legible_il.study.folder import load_study
-    from legible_il.study.store import Store
-
     if cfg.output.suffix.lower() not in (".csv", ".parquet"):
         raise UserError(f"--output {cfg.output}: name a .csv or a .parquet file")
     if not cfg.output.parent.is_dir():

@@ -25,8 +25,20 @@ from typing import Any
 import numpy as np
 
 from legible_il.errors import UserError
+from legible_il.legibility.observer import ObserverConfig
+from legible_il.study.analysis import analysed_rows
 from legible_il.study.config import FitConfig
-from legible_il.study.model import Answer, ClipEvidence, NoisyObserver, log_likelihood, prepare
+from legible_il.study.folder import load_study
+from legible_il.study.model import (
+    Answer,
+    ClipEvidence,
+    NoisyObserver,
+    answers_of,
+    clip_evidence,
+    log_likelihood,
+    prepare,
+)
+from legible_il.study.store import Store
 
 __all__ = ["fit", "fit_answers"]
 
@@ -156,12 +168,6 @@ def fit_warnings(participants: int, answers: int, paused: int) -> list[str]:
 
 def fit(cfg: FitConfig) -> dict[str, Any]:
     """Fit the study's people (or simulated participants); write ``cfg.output``."""
-    from legible_il.legibility.observer import ObserverConfig
-    from legible_il.study.analysis import analysed_rows
-    from legible_il.study.folder import load_study
-    from legible_il.study.model import answers_of, clip_evidence
-    from legible_il.study.store import Store
-
     if cfg.output.suffix.lower() != ".json":
         raise UserError(f"--output {cfg.output}: name a .json file (an observer config)")
     if not cfg.output.parent.is_dir():

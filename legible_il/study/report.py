@@ -10,7 +10,11 @@ import json
 from pathlib import Path
 from typing import Any
 
+from legible_il.errors import UserError
+from legible_il.study.analysis import analyse
 from legible_il.study.config import ReportConfig
+from legible_il.study.folder import load_study
+from legible_il.study.store import Store
 
 __all__ = ["report", "write_plot", "write_report"]
 
@@ -213,11 +217,6 @@ def plot_scores(results: dict[str, Any]) -> Any:
 
 
 def report(cfg: ReportConfig) -> dict[str, Any]:
-    from legible_il.errors import UserError
-    from legible_il.study.analysis import analyse
-    from legible_il.study.folder import load_study
-    from legible_il.study.store import Store
-
     if cfg.bootstrap < 0:
         raise UserError(f"--bootstrap {cfg.bootstrap}: it must be 0 or more")
     study = load_study(cfg.study, check_videos=False)

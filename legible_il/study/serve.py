@@ -16,8 +16,10 @@ from pathlib import Path
 from typing import Any
 
 from legible_il.errors import UserError
+from legible_il.study.app import make_app
 from legible_il.study.config import ServeConfig
 from legible_il.study.folder import Study, load_study
+from legible_il.study.store import Store, safe_url
 
 __all__ = ["StudyServer", "is_loopback", "serve"]
 
@@ -73,9 +75,6 @@ class StudyServer:
     def start(self, timeout: float = 30.0) -> StudyServer:
         """Open the database, bind, and serve on a thread; return once it answers."""
         import uvicorn
-
-        from legible_il.study.app import make_app
-        from legible_il.study.store import Store
 
         study = self._study if isinstance(self._study, Study) else load_study(self._study)
         self.store = Store(study, self.database).connect()
@@ -190,6 +189,4 @@ def serve(cfg: ServeConfig) -> dict[str, Any]:
 
 
 def _shown(url: str) -> str:
-    from legible_il.study.store import safe_url
-
     return safe_url(url)

@@ -19,7 +19,8 @@ from typing import Any
 from legible_il.errors import UserError
 from legible_il.rl.config import RLSweepConfig
 from legible_il.sweep.spec import SweepSpec, Trial, load_spec
-from legible_il.sweep.trial import read_done, write_done
+from legible_il.sweep.summary import write_summary
+from legible_il.sweep.trial import read_done, run_trial, write_done
 
 __all__ = ["sweep"]
 
@@ -45,8 +46,6 @@ def sweep(cfg: RLSweepConfig) -> Path:
             failed = _run(ray, spec, todo, records, cfg, len(trials) - len(todo))
     else:
         _write_state(out, cfg.spec, identity)
-    from legible_il.sweep.summary import write_summary
-
     done = [r for t in trials if (r := records[t.name]) is not None]
     write_summary(out, spec, done)
     if failed:
@@ -67,8 +66,6 @@ def _run(
     already: int,
 ) -> dict[str, str]:
     from tqdm import tqdm
-
-    from legible_il.sweep.trial import run_trial
 
     task = ray.remote(run_trial).options(num_cpus=1)
     limit = cfg.max_concurrent or len(todo)

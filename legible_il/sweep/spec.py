@@ -28,11 +28,22 @@ from typing import Any, get_type_hints
 
 from legible_il.errors import UserError
 from legible_il.rl.config import RLTrainConfig, ShapingFlags
+from legible_il.rl.train import check_config
+from legible_il.task.viewpoint import Viewpoint, ViewpointError
+from legible_il.task.views import ViewsConfig
 
 __all__ = ["EvalSpec", "SweepSpec", "Trial", "load_spec", "setting_names"]
 
-_SWEEP_OWNED = ("output", "seed", "resume", "progress", "shaping")
-"""RLTrainConfig fields the sweep sets itself (seeds come from ``seeds:``)."""
+_SWEEP_OWNED = ("output", "seed", "resume", "progress", "shaping", "views")
+"""RLTrainConfig fields the sweep sets itself (seeds come from ``seeds:``), or builds from
+settings named as their flags are (the shaping terms, the views)."""
+_VIEW_SETTINGS: dict[str, Any] = {
+    "viewpoints": tuple[str, ...],
+    "view_region": str,
+    "hold_out_grid": tuple[float, float] | None,
+    "hold_out_radius": float,
+}
+"""The views' settings, as a spec writes them (parsed into a ViewsConfig by ``_config``)."""
 _TOP = ("base", "grid", "variants", "seeds", "eval")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._=,+-]*$")
 
@@ -89,9 +100,9 @@ class SweepSpec:
             for seed in self.seeds:
                 name = f"{label}__seed{seed}"
                 cfg = _config(root / name, seed, {**self.base, **overrides})
-                terms = cfg.reward_terms()
+                terms, flat = cfg.reward_terms(), cfg.settings()
                 settings = {
-                    k: _plain(getattr(terms, k) if hasattr(terms, k) else getattr(cfg, k))
+                    k: _plain(getattr(terms, k) if hasattr(terms, k) else flat[k])
                     for k in self.varied()
                 }
                 out.append(Trial(name, label, seed, settings, cfg))
@@ -103,7 +114,7 @@ class SweepSpec:
         trials = self.trials(Path("."))
         return {
             "trials": {
-                t.name: {k: _plain(v) for k, v in asdict(t.config).items() if k not in ("output",)}
+                t.name: {k: _plain(v) for k, v in t.config.settings().items() if k != "output"}
                 for t in trials
             },
             "eval": _plain(asdict(self.eval)),
@@ -114,7 +125,7 @@ def setting_names() -> list[str]:
     """The settings a spec may name: rl train's, less those the sweep owns, plus the
     shaping terms."""
     top = [f.name for f in fields(RLTrainConfig) if f.name not in _SWEEP_OWNED]
-    return sorted([*top, *(f.name for f in fields(ShapingFlags))])
+    return sorted([*top, *(f.name for f in fields(ShapingFlags)), *_VIEW_SETTINGS])
 
 
 def load_spec(path: Path) -> SweepSpec:
@@ -156,7 +167,7 @@ def _variants(path: Path, raw: dict[str, Any]) -> tuple[tuple[str, dict[str, Any
         for k, values in grid.items():
             if not isinstance(values, list) or not values:
                 raise UserError(f"spec {path}: grid.{k}: give a non-empty list of values")
-        checked = {k: [_setting(path, f"grid.{k}", k, v)[1] for v in vs] for k, vs in grid.items()}
+        checked = {k: [_setting(path, "grid", k, v)[1] for v in vs] for k, vs in grid.items()}
         keys = [_canonical(k) for k in grid]
         points = [
             (
@@ -236,13 +247,16 @@ def _eval(path: Path, raw: Any) -> EvalSpec:
     spec = EvalSpec(**values)
     if spec.episodes < 1:
         raise UserError(f"spec {path}: eval.episodes {spec.episodes}: it must be >= 1")
+    for view in spec.viewpoints:  # refused here, not after every trial has trained
+        try:
+            Viewpoint.parse(view)
+        except ViewpointError as err:
+            raise UserError(f"spec {path}: eval.viewpoints: {err}") from None
     return spec
 
 
 def _check_trials(spec: SweepSpec) -> None:
     """Each trial's settings as ``rl train`` checks them, before any trial starts."""
-    from legible_il.rl.train import check_config
-
     for t in spec.trials(Path("trials")):
         try:
             check_config(replace(t.config, output=Path("/nonexistent-sweep-check")))
@@ -253,15 +267,21 @@ def _check_trials(spec: SweepSpec) -> None:
 def _config(output: Path, seed: int, settings: dict[str, Any]) -> RLTrainConfig:
     shaping_names = {f.name for f in fields(ShapingFlags)}
     shaping = {k: v for k, v in settings.items() if k in shaping_names}
-    top = {k: v for k, v in settings.items() if k not in shaping_names}
+    views = {k: v for k, v in settings.items() if k in _VIEW_SETTINGS}
+    top = {k: v for k, v in settings.items() if k not in shaping_names and k not in views}
     base = RLTrainConfig(output=output, seed=seed, progress=False)
-    return replace(base, **top, shaping=ShapingFlags(**shaping))
+    try:
+        parsed = ViewsConfig.parse(**{**base.views.flat(), **views})
+    except ViewpointError as err:
+        raise UserError(f"{', '.join(views)}: {err}") from None
+    return replace(base, **top, shaping=ShapingFlags(**shaping), views=parsed)
 
 
 def _hints() -> dict[str, Any]:
     top = get_type_hints(RLTrainConfig)
     out = {k: v for k, v in top.items() if k not in _SWEEP_OWNED}
     out.update(get_type_hints(ShapingFlags))
+    out.update(_VIEW_SETTINGS)
     return out
 
 

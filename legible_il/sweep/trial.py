@@ -11,6 +11,10 @@ from pathlib import Path
 from typing import Any
 
 from legible_il.durable import fsync_dir
+from legible_il.eval.config import EvalConfig
+from legible_il.legibility.results import cross_view_drops
+from legible_il.rl.train import train
+from legible_il.task.viewpoint import Viewpoint
 
 __all__ = ["DONE", "read_done", "run_trial", "write_done"]
 
@@ -26,9 +30,8 @@ def run_trial(
     ``meta``: the trial's name, variant, seed and varied settings, copied into the record."""
     from dataclasses import replace
 
-    from legible_il.eval.evaluate import EvalConfig, evaluate
-    from legible_il.legibility.results import cross_view_drops
-    from legible_il.rl.train import train
+    # lazy: torch, MuJoCo; only a Ray worker runs a trial, the sweep's driver imports this
+    from legible_il.eval.evaluate import evaluate
 
     t0 = time.perf_counter()
     trained = train(replace(config, progress=progress))
@@ -38,7 +41,7 @@ def run_trial(
         EvalConfig(
             output=run / "eval",
             policy=str(run / "policy"),
-            viewpoints=eval_spec.viewpoints,
+            viewpoints=tuple(Viewpoint.parse(v) for v in eval_spec.viewpoints),
             episodes=eval_spec.episodes,
             cross_view=eval_spec.cross_view,
             seed=eval_spec.seed,

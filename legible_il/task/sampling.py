@@ -28,16 +28,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from legible_il.errors import UserError
 from legible_il.task.viewpoint import Viewpoint
-
-if TYPE_CHECKING:
-    from legible_il.task.viewregion import ViewRegion
+from legible_il.task.viewregion import ViewRegion, is_random
 
 __all__ = [
     "SAMPLERS",
@@ -269,8 +267,6 @@ def episode_plan(
     A ``random`` entry draws the view from ``region`` with a generator of (seed, index) alone,
     so a resumed run, which starts at the next index, continues the same sequence.
     """
-    from legible_il.task.viewregion import ViewRegion, is_random
-
     scene_seed = int(np.random.SeedSequence([seed, index]).generate_state(1, dtype=np.uint32)[0])
     view = viewpoints[index % len(viewpoints)]
     if isinstance(view, str) and is_random(view):

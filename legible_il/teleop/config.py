@@ -9,9 +9,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 from legible_il.errors import UserError
 from legible_il.robots.settings import validate_real_arm
+from legible_il.task.views import TOP, ViewpointArg
 
 __all__ = ["RecordConfig", "validate", "validate_real_arm"]
 
@@ -20,7 +22,7 @@ __all__ = ["RecordConfig", "validate", "validate_real_arm"]
 class RecordConfig:
     """Record legible demonstrations into a LeRobotDataset by driving the arm from a browser."""
 
-    robot: str = "sim"
+    robot: Literal["sim", "xarm6"] = "sim"
     """Robot to drive: 'sim' (the simulated xArm6) or 'xarm6' (a real one, at --robot-ip)."""
     robot_ip: str | None = None
     """The real xArm6 controller's address (--robot xarm6)."""
@@ -48,7 +50,7 @@ class RecordConfig:
     """Port to serve the panel on."""
     seed: int = 0
     """Seed of the sampled scenes: scene k of a session comes from (seed, k)."""
-    viewpoint: str = "top"
+    viewpoint: ViewpointArg = TOP
     """Observer viewpoint the panel opens on: 'top', 'side' or 'AZ,EL' in degrees."""
     video: bool = True
     """Record the observer's view as the video ``observation.images.observer``."""
@@ -69,8 +71,6 @@ class RecordConfig:
 
 def validate(cfg: RecordConfig) -> None:
     """Raise UserError, naming the option and its range, for bad settings."""
-    from legible_il.task.viewpoint import Viewpoint, ViewpointError
-
     if cfg.robot not in ("sim", "xarm6"):
         raise UserError(f"--robot {cfg.robot!r}: choose 'sim' or 'xarm6' (a real arm)")
     if cfg.robot == "xarm6":
@@ -86,7 +86,3 @@ def validate(cfg: RecordConfig) -> None:
     for name, value in (("width", cfg.width), ("height", cfg.height)):
         if not 16 <= value <= 1920:
             raise UserError(f"--{name} {value}: it must lie in [16, 1920] pixels")
-    try:
-        Viewpoint.parse(cfg.viewpoint)
-    except ViewpointError as err:
-        raise UserError(f"--viewpoint: {err}") from None

@@ -1,9 +1,8 @@
 """``legible-il record``: record legible demonstrations by teleoperating the arm from a web page.
 
-This module is light (no MuJoCo, viser, torch or LeRobot import), so the command line can
-parse its options at once; the options themselves live in :mod:`legible_il.teleop.config`
-(re-exported here), and :func:`record` imports the panel itself
-(:mod:`legible_il.teleop.panel_app`) only when it runs.
+The options live in :mod:`legible_il.teleop.config` (re-exported here), which the command
+line imports to parse them at once; the command line imports this module, and with it the
+panel itself (:mod:`legible_il.teleop.panel_app`), only when ``record`` runs.
 """
 
 from __future__ import annotations
@@ -16,8 +15,11 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
+from legible_il.datasets.process_recorder import RecorderProcessError
 from legible_il.errors import UserError
+from legible_il.legibility.observer import load_observer
 from legible_il.teleop.config import RecordConfig, validate, validate_real_arm
+from legible_il.teleop.panel_app import Panel
 
 __all__ = ["LOCAL_HOSTS", "RecordConfig", "record", "validate", "validate_real_arm"]
 
@@ -67,10 +69,6 @@ def record(cfg: RecordConfig) -> Path:
     """Serve the panel until ``cfg.episodes`` are saved, Escape in the panel, Ctrl-C or
     SIGTERM; the dataset is finalised on every way out. Returns the dataset folder."""
     validate(cfg)
-    from legible_il.datasets.process_recorder import RecorderProcessError
-    from legible_il.legibility.observer import load_observer
-    from legible_il.teleop.panel_app import Panel
-
     observer = load_observer(cfg.observer)
 
     warning = exposure_warning(cfg.host)

@@ -112,7 +112,7 @@ class Panel:
         self.session = EpisodeSession(cfg.episodes)
         self.tabs: Tabs[Page] = Tabs()
         self.scenes = Scenes(
-            Viewpoint.parse(cfg.viewpoint),
+            cfg.viewpoint,
             cfg.seed,
             self.task,
             self.workspace,

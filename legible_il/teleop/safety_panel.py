@@ -76,6 +76,7 @@ def real_arm_config(cfg: RecordConfig, *, pace_actions: bool = False) -> Any:
     """The XArm6RealConfig the panel's options describe."""
     from lerobot.cameras.opencv import OpenCVCameraConfig
 
+    # lazy: the xArm SDK (prints on import); only the real arm needs it
     from legible_il.robots.real import XArm6RealConfig
     from legible_il.robots.safety import SafetyConfig
 
@@ -107,6 +108,7 @@ def make_robot(
     the real arm. ``make_api`` replaces UFACTORY's ``XArmAPI`` (tests and benchmarks)."""
     if cfg.robot == "sim":
         return XArm6Sim(XArm6SimConfig(control_hz=cfg.fps, seed=cfg.seed)), None
+    # lazy: the xArm SDK (prints on import); only the real arm needs it
     from legible_il.robots.real import XArm6Real
 
     robot = XArm6Real(real_arm_config(cfg), make_api=make_api)
@@ -242,6 +244,7 @@ class RealArm:
 
     def observe(self) -> dict[str, Any] | None:
         """The robot's observation (the twin follows it), or None when the arm cannot be read."""
+        # lazy: the xArm SDK (prints on import); only the real arm needs it
         from legible_il.robots.real import ArmStoppedError
 
         try:
@@ -267,6 +270,7 @@ class RealArm:
     def command(self, action: dict[str, float], observed: bool) -> None:
         """Send this tick's target (kept, not sent, in shadow mode), follow the measured arm,
         draw the ghost, and report a new fault."""
+        # lazy: the xArm SDK (prints on import); only the real arm needs it
         from legible_il.robots.real import ArmStoppedError
 
         if self._check_fault():

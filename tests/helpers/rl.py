@@ -8,9 +8,16 @@ from legible_il.rl.config import RLTrainConfig, ShapingFlags
 from legible_il.task.env import LegibleReachEnv
 from legible_il.task.sampling import Scene
 from legible_il.task.viewpoint import Viewpoint
+from legible_il.task.views import ViewsConfig
+
+_VIEWS = ("viewpoints", "view_region", "hold_out_grid", "hold_out_radius")
 
 
 def tiny(output, **kw) -> RLTrainConfig:
+    """A run of a few hundred steps; the views may be given as their flags are written."""
+    views = {k: kw.pop(k) for k in _VIEWS if k in kw}
+    if views:
+        kw["views"] = ViewsConfig.parse(**views)
     base = RLTrainConfig(
         output=output,
         algo="sac",  # SB3's: no JAX compilation in each tiny run (test_rl_algos covers JAX)
