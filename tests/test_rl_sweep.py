@@ -1,5 +1,6 @@
 """legible-il rl sweep on a real local Ray: two tiny trials, one run folder each, resumed
-after a kill -9 (only the unfinished trial runs again), the summary; bad input refused."""
+after a kill -9 (only the unfinished trial runs again), the summary; bad input refused. (The
+spec file on its own: test_sweep_spec.py.)"""
 
 import json
 import os
@@ -13,7 +14,7 @@ import pytest
 import yaml
 
 from legible_il.errors import UserError
-from legible_il.rl.config import RLSweepConfig, RLTrainConfig
+from legible_il.rl.config import RLSweepConfig
 from legible_il.sweep.runner import sweep
 
 CLI = [sys.executable, "-m", "legible_il.cli"]
@@ -212,50 +213,6 @@ def test_output_holding_something_else_is_refused(tmp_path):
     with pytest.raises(UserError, match=r"not a sweep's \(notes.txt\)"):
         sweep(RLSweepConfig(spec=spec, output=out))
     assert [p.name for p in out.iterdir()] == ["notes.txt"]
-
-
-def test_grid_crossed_with_variants_and_seeds(tmp_path):
-    from legible_il.sweep.spec import load_spec
-
-    path = write_spec(
-        tmp_path / "spec.yaml",
-        grid={"success_bonus": [10, 30.0], "n-envs": [1, 2]},
-        variants=[{"name": "a", "reach3d": 2}, {"name": "b", "precision": 1}],
-        seeds=[0, 3],
-    )
-    spec = load_spec(path)
-    trials = spec.trials(tmp_path / "t")
-    assert len(trials) == 2 * 4 * 2
-    names = [t.name for t in trials]
-    assert names[:3] == [
-        "a,success_bonus=10,n_envs=1__seed0",
-        "a,success_bonus=10,n_envs=1__seed3",
-        "a,success_bonus=10,n_envs=2__seed0",
-    ]
-    assert len(set(names)) == len(names)
-    t = next(t for t in trials if t.name == "b,success_bonus=30,n_envs=2__seed3")
-    assert t.config.seed == 3 and t.config.n_envs == 2 and t.config.steps == 240
-    assert t.config.reward_terms().precision == 1 and t.config.reward_terms().success_bonus == 30
-    assert t.config.output == tmp_path / "t" / t.name
-    # The varied settings as each trial trains with them (b keeps the base's reach3d 1).
-    assert spec.varied() == ("reach3d", "success_bonus", "n_envs", "precision")
-    assert t.settings == {"reach3d": 1.0, "precision": 1.0, "success_bonus": 30.0, "n_envs": 2}
-
-
-def test_example_spec_is_valid():
-    from pathlib import Path
-
-    from legible_il.sweep.spec import load_spec
-
-    root = Path(__file__).resolve().parents[1]
-    spec = load_spec(root / "examples" / "sweeps" / "reward_variants.yaml")
-    trials = spec.trials(Path("out"))
-    assert len(trials) == 22 and {t.config.steps for t in trials} == {200_000}
-    best = next(t for t in trials if t.name == "potential10_bonus30__seed0")
-    # The legible preset (the default until the observer preset) is this variant's terms.
-    legible = RLTrainConfig(output=Path("x"), reward="legible").reward_terms()
-    assert best.config.reward_terms() == legible
-    assert best.config.updates_per_step == 1.0
 
 
 def test_without_ray_installed_says_how_to_install_it(tmp_path):

@@ -23,8 +23,8 @@ def non_finite(columns: Mapping[str, np.ndarray], episode_index: np.ndarray) -> 
     episode_index = np.asarray(episode_index)
     for name, values in columns.items():
         values = np.asarray(values)
-        if not np.issubdtype(values.dtype, np.floating):
-            continue
+        if not np.issubdtype(values.dtype, np.floating) or len(values) == 0:
+            continue  # (0, -1) is no shape numpy can make; no frames hold nothing bad
         bad = ~np.isfinite(values.reshape(len(values), -1)).all(axis=1)
         if not bad.any():
             continue

@@ -50,12 +50,12 @@ class Faults:
     def set_reports(self, drop: bool | None = None, delay: float | None = None) -> None:
         """``drop``: stop pushing reports (the sockets stay open); ``delay``: push each report
         ``delay`` s after it was taken (the first one is late by that much)."""
+        if delay is not None and not 0 <= delay <= 60:  # refused whole: nothing changes
+            raise ValueError(f"report delay {delay}: give 0 to 60 s")
         with self._lock:
             if drop is not None:
                 self._reports_dropped = bool(drop)
             if delay is not None:
-                if not 0 <= delay <= 60:
-                    raise ValueError(f"report delay {delay}: give 0 to 60 s")
                 self._report_delay = float(delay)
 
     def close_on(self, register: int | None, after: int, which: str) -> None:

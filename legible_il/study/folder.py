@@ -267,6 +267,14 @@ def load_study(root: Path | str, *, check_videos: bool = True) -> Study:
         isinstance(completion, str) and completion.startswith(("https://", "http://"))
     ):
         raise UserError(f"{where}: completion_url {completion!r} must be an http(s) URL or null")
+    seed = data.get("seed", 0)
+    if not isinstance(seed, int) or isinstance(seed, bool):
+        raise UserError(f"{where}: seed {seed!r} must be an integer")
+    for name, kind in (("scene", dict), ("sources", list)):
+        if data.get(name) is not None and not isinstance(data[name], kind):
+            raise UserError(
+                f"{where}: {name} must be a JSON {kind.__name__.replace('dict', 'object')}"
+            )
     study = Study(
         root=root,
         id=_need(data, "id", str, where),
@@ -274,7 +282,7 @@ def load_study(root: Path | str, *, check_videos: bool = True) -> Study:
         consent=str(data.get("consent") or DEFAULT_CONSENT),
         instructions=str(data.get("instructions") or DEFAULT_INSTRUCTIONS),
         completion_url=completion,
-        seed=int(data.get("seed", 0)),
+        seed=seed,
         conditions=conditions,
         clips=clips,
         scene=dict(data.get("scene") or {}),

@@ -50,7 +50,7 @@ def clamp_target(p: ArrayLike, ws: Workspace) -> tuple[NDArray[np.float64], str 
         direction = np.array([1.0, 0.0]) if radial < 1e-9 else q[:2] / radial
         q[:2] = direction * ws.min_radius
     reach = float(np.linalg.norm(q - SHOULDER))
-    if reach > ws.max_reach:
+    if reach > ws.max_reach + 1e-9:  # a point scaled onto the reach may land 1e-16 beyond it
         why.append(f"{reach:.2f} m from the shoulder, beyond the arm's {ws.max_reach:.2f} m")
         q = SHOULDER + (q - SHOULDER) * (ws.max_reach / reach)
         q[2] = max(q[2], lo)
