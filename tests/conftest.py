@@ -1,8 +1,14 @@
 """Shared test set-up: offscreen rendering through EGL, as the package does by default; the
 xArm controller emulator the real-arm tests drive through UFACTORY's SDK."""
 
+import fcntl
+import json
 import os
+import shutil
 import signal
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -16,31 +22,53 @@ if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
 import pytest
 
 
+def built_once(tmp_path_factory, name: str, build: Callable[[Path], Any]) -> tuple[Path, Any]:
+    """``build(folder)`` run once for the whole test run, and what it returned (JSON).
+
+    Under pytest-xdist each worker has its own session, so a session fixture is built once
+    per worker: the two workers would each spend a core on the same folder. The first to
+    need it builds it under a file lock in the run's shared temporary folder; the other
+    waits for the lock and reads it. A build that fails leaves no mark, so each asker fails
+    alike."""
+    base = tmp_path_factory.getbasetemp()
+    shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+    folder, done = shared / name, shared / f"{name}.json"
+    with open(shared / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes, or its holder dies
+        if not done.is_file():
+            shutil.rmtree(folder, ignore_errors=True)  # a build that died half-way
+            result = build(folder)
+            done.write_text(json.dumps(result))
+    return folder, json.loads(done.read_text())
+
+
 @pytest.fixture(scope="session")
 def demos_60(tmp_path_factory):
-    """60 scripted demonstrations over top and side (the paper's dataset size), no video."""
+    """60 scripted demonstrations over top and side (the paper's dataset size), no video;
+    shared by the workers: read it, never write into it."""
     from legible_il.datasets.generate import GenerateConfig, generate
 
-    root = tmp_path_factory.mktemp("demos") / "demos60"
-    generate(GenerateConfig(dataset=root, episodes=60, video=False, progress=False))
-    return root
+    def build(root: Path) -> None:
+        generate(GenerateConfig(dataset=root, episodes=60, video=False, progress=False))
+
+    return built_once(tmp_path_factory, "demos60", build)[0]
 
 
 @pytest.fixture(scope="session")
 def trained_policy(demos_60, tmp_path_factory):
-    """The behaviour-cloning MLP trained on demos_60 with the default 1000 steps."""
+    """The behaviour-cloning MLP trained on demos_60 with the default 1000 steps, and what
+    train returned; shared by the workers, like demos_60."""
     from legible_il.bc.train import TrainConfig, train
 
-    out = tmp_path_factory.mktemp("run") / "bc"
-    result = train(TrainConfig(dataset=str(demos_60), output=out, progress=False))
-    return out, result
+    def build(out: Path) -> dict[str, Any]:
+        return train(TrainConfig(dataset=str(demos_60), output=out, progress=False))
+
+    return built_once(tmp_path_factory, "bc", build)
 
 
 @pytest.fixture(scope="session")
 def demos_with_nan(demos_60, tmp_path_factory):
     """demos_60 with a NaN in one frame's observation.state (episode 5, frame 3)."""
-    import shutil
-
     from helpers.corrupt import put_nan
 
     root = tmp_path_factory.mktemp("nan") / "demos60nan"
