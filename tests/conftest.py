@@ -1,12 +1,9 @@
 """Shared test set-up: offscreen rendering through EGL, as the package does by default; the
 xArm controller emulator the real-arm tests drive through UFACTORY's SDK."""
 
-import fcntl
-import json
 import os
 import shutil
 import signal
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -20,26 +17,7 @@ if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
 
 
 import pytest
-
-
-def built_once(tmp_path_factory, name: str, build: Callable[[Path], Any]) -> tuple[Path, Any]:
-    """``build(folder)`` run once for the whole test run, and what it returned (JSON).
-
-    Under pytest-xdist each worker has its own session, so a session fixture is built once
-    per worker: the two workers would each spend a core on the same folder. The first to
-    need it builds it under a file lock in the run's shared temporary folder; the other
-    waits for the lock and reads it. A build that fails leaves no mark, so each asker fails
-    alike."""
-    base = tmp_path_factory.getbasetemp()
-    shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
-    folder, done = shared / name, shared / f"{name}.json"
-    with open(shared / f"{name}.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes, or its holder dies
-        if not done.is_file():
-            shutil.rmtree(folder, ignore_errors=True)  # a build that died half-way
-            result = build(folder)
-            done.write_text(json.dumps(result))
-    return folder, json.loads(done.read_text())
+from helpers.once import built_once
 
 
 @pytest.fixture(scope="session")

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 from helpers import pg
+from helpers.once import built_once
 
 from legible_il.study.folder import Study, load_study
 from legible_il.study.serve import StudyServer
@@ -23,21 +24,22 @@ def eval_demo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """legible-il eval of the demonstrator: 3 episodes per told view, scored from both views."""
     from legible_il.eval.evaluate import EvalConfig, evaluate
 
-    out = tmp_path_factory.mktemp("eval") / "demo"
     # The paper's scenes, the distractor on the way: every clip can be paused on, which the
     # fit needs (in a balanced scene whose goal is the nearer object nobody is sure early).
-    evaluate(
-        EvalConfig(
-            output=out,
-            demonstrator=True,
-            episodes=3,
-            cross_view=True,
-            adaptation=False,
-            scenes="between",
-            progress=False,
+    def build(out: Path) -> None:
+        evaluate(
+            EvalConfig(
+                output=out,
+                demonstrator=True,
+                episodes=3,
+                cross_view=True,
+                adaptation=False,
+                scenes="between",
+                progress=False,
+            )
         )
-    )
-    return out
+
+    return built_once(tmp_path_factory, "eval_demo", build)[0]
 
 
 @pytest.fixture(scope="session")
@@ -48,21 +50,22 @@ def study_template(eval_demo: Path, tmp_path_factory: pytest.TempPathFactory) ->
     from legible_il.study.config import CreateConfig
     from legible_il.study.create import create_study
 
-    out = tmp_path_factory.mktemp("studies") / "study"
-    summary = create_study(
-        CreateConfig(
-            eval=(eval_demo,),
-            output=out,
-            width=160,
-            height=120,
-            seed=3,
-            pace="recorded",
-            progress=False,
+    def build(folder: Path) -> None:
+        summary = create_study(
+            CreateConfig(
+                eval=(eval_demo,),
+                output=folder / "study",
+                width=160,
+                height=120,
+                seed=3,
+                pace="recorded",
+                progress=False,
+            )
         )
-    )
-    # What create printed, for the tests of its summary (beside the folder, not in it).
-    (out.parent / "summary.json").write_text(json.dumps(summary))
-    return out
+        # What create printed, for the tests of its summary (beside the folder, not in it).
+        (folder / "summary.json").write_text(json.dumps(summary))
+
+    return built_once(tmp_path_factory, "studies", build)[0] / "study"
 
 
 @pytest.fixture

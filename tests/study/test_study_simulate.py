@@ -15,6 +15,7 @@ from typing import Any, cast
 
 import pyarrow.parquet as pq
 import pytest
+from helpers.once import built_once
 
 from legible_il.errors import UserError
 from legible_il.legibility.observer import load_observer
@@ -40,30 +41,38 @@ TOLERANCE = {"threshold": 0.08, "decision_distance": 0.30, "reaction_time": 0.07
 
 @pytest.fixture(scope="module")
 def piloted(study_template: Path, tmp_path_factory: pytest.TempPathFactory):
-    """The study served on SQLite, taken by 10 simulated participants at once."""
+    """The study served on SQLite, taken by 10 simulated participants at once: taken once
+    for the run (the workers share it), then copied, so each module has its own to write
+    reports into."""
     import shutil
 
     from legible_il.study.serve import StudyServer
 
     if not CHROMIUM.exists():
         pytest.skip(f"{CHROMIUM} is missing: scripts/setup.sh installs Debian's chromium")
-    root = tmp_path_factory.mktemp("piloted") / "study"
-    shutil.copytree(study_template, root)
-    with StudyServer(root) as server:
-        done = simulate(
-            SimulateConfig(
-                study=root,
-                url=server.participant_url,
-                participants=10,
-                beta=TRUE["beta"],
-                threshold=TRUE["threshold"],
-                reaction_time=TRUE["reaction_time"],
-                reaction_sd=TRUE["reaction_sd"],
-                noise=TRUE["noise"],
-                seed=0,
-                timeout=400,
+
+    def build(folder: Path) -> dict[str, Any]:
+        root = folder / "study"
+        shutil.copytree(study_template, root)
+        with StudyServer(root) as server:
+            return simulate(
+                SimulateConfig(
+                    study=root,
+                    url=server.participant_url,
+                    participants=10,
+                    beta=TRUE["beta"],
+                    threshold=TRUE["threshold"],
+                    reaction_time=TRUE["reaction_time"],
+                    reaction_sd=TRUE["reaction_sd"],
+                    noise=TRUE["noise"],
+                    seed=0,
+                    timeout=400,
+                )
             )
-        )
+
+    shared, done = built_once(tmp_path_factory, "piloted", build)
+    root = tmp_path_factory.mktemp("piloted") / "study"
+    shutil.copytree(shared / "study", root)  # the server has stopped: its database is whole
     return root, done
 
 
