@@ -12,44 +12,13 @@ import time
 
 import pytest
 import yaml
+from helpers.sweep import TINY_BASE, TINY_EVAL, write_spec
 
 from legible_il.errors import UserError
 from legible_il.rl.config import RLSweepConfig
 from legible_il.sweep.runner import sweep
 
 CLI = [sys.executable, "-m", "legible_il.cli"]
-
-# A few seconds of training per trial: 1 s episodes, so a 240-step run logs episodes.
-TINY_BASE = {
-    "algo": "sac",
-    "steps": 240,
-    "n_envs": 1,
-    "hidden": [16, 16],
-    "batch_size": 16,
-    "learning_starts": 100,
-    "checkpoint_every": 120,
-    "log_every": 120,
-    "episode_seconds": 1.0,
-    "device": "cpu",
-    "reward": "paper",
-    "reach3d": 1.0,
-}
-TINY_EVAL = {"episodes": 2, "cross_view": True, "max_seconds": 1.0}
-
-
-def write_spec(path, **over):
-    spec = {
-        "base": TINY_BASE,
-        "variants": [
-            {"name": "bonus10", "success_bonus": 10},
-            {"name": "bonus30", "success_bonus": 30},
-        ],
-        "seeds": [0],
-        "eval": TINY_EVAL,
-        **over,
-    }
-    path.write_text(yaml.safe_dump(spec, sort_keys=False))
-    return path
 
 
 def cli(*args, timeout=120):

@@ -10,7 +10,7 @@ Light: NumPy and tyro only.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Annotated, Any
 
@@ -73,64 +73,46 @@ def choice_text(choice: ViewChoice) -> str:
     return str(choice)
 
 
-ViewpointArg = Annotated[
-    Viewpoint,
-    tyro.constructors.PrimitiveConstructorSpec(
+def _word(parse: Callable[[str], Any], kind: type, metavar: str) -> Any:
+    """How tyro reads a value from one command-line word, and shows it (``str``)."""
+    return tyro.constructors.PrimitiveConstructorSpec(
         nargs=1,
-        metavar="VIEW",
-        instance_from_str=lambda args: Viewpoint.parse(args[0]),
-        is_instance=lambda v: isinstance(v, Viewpoint),
+        metavar=metavar,
+        instance_from_str=lambda args: parse(args[0]),
+        is_instance=lambda v: isinstance(v, kind),
         str_from_instance=lambda v: [str(v)],
-    ),
-]
+    )
+
+
+def _words(parse: Callable[[str], Any], show: Callable[[Any], str], metavar: str) -> Any:
+    """How tyro reads a tuple of values, each from one command-line word, and shows one."""
+    return tyro.constructors.PrimitiveConstructorSpec(
+        nargs="*",
+        metavar=metavar,
+        instance_from_str=lambda args: tuple(parse(a) for a in args),
+        is_instance=lambda v: isinstance(v, tuple),
+        str_from_instance=lambda values: [show(v) for v in values],
+    )
+
+
+ViewpointArg = Annotated[Viewpoint, _word(Viewpoint.parse, Viewpoint, "VIEW")]
 """A viewpoint, written ``top``, ``side`` or ``AZ,EL`` in degrees."""
 
-ViewpointsArg = Annotated[
-    tuple[Viewpoint, ...],
-    tyro.constructors.PrimitiveConstructorSpec(
-        nargs="*",
-        metavar="VIEW [VIEW ...]",
-        instance_from_str=lambda args: tuple(Viewpoint.parse(a) for a in args),
-        is_instance=lambda v: isinstance(v, tuple),
-        str_from_instance=lambda vs: [str(v) for v in vs],
-    ),
-]
+ViewpointsArg = Annotated[tuple[Viewpoint, ...], _words(Viewpoint.parse, str, "VIEW [VIEW ...]")]
 """Viewpoints, each written ``top``, ``side`` or ``AZ,EL`` in degrees."""
 
 ViewChoicesArg = Annotated[
-    tuple[ViewChoice, ...],
-    tyro.constructors.PrimitiveConstructorSpec(
-        nargs="*",
-        metavar="VIEW [VIEW ...]",
-        instance_from_str=lambda args: tuple(parse_choice(a) for a in args),
-        is_instance=lambda v: isinstance(v, tuple),
-        str_from_instance=lambda cs: [choice_text(c) for c in cs],
-    ),
+    tuple[ViewChoice, ...], _words(parse_choice, choice_text, "VIEW [VIEW ...]")
 ]
 """Views to draw episodes from, each ``top``, ``side``, ``AZ,EL``, ``random`` or ``VIEW+VIEW``."""
 
 ObserverSetsArg = Annotated[
     tuple[ObserverSet, ...],
-    tyro.constructors.PrimitiveConstructorSpec(
-        nargs="*",
-        metavar="VIEW+VIEW [VIEW+VIEW ...]",
-        instance_from_str=lambda args: tuple(parse_observer_set(a) for a in args),
-        is_instance=lambda v: isinstance(v, tuple),
-        str_from_instance=lambda sets: [choice_text(s) for s in sets],
-    ),
+    _words(parse_observer_set, choice_text, "VIEW+VIEW [VIEW+VIEW ...]"),
 ]
 """Observer sets, each written ``VIEW+VIEW`` (for example ``top+side``)."""
 
-RegionArg = Annotated[
-    ViewRegion,
-    tyro.constructors.PrimitiveConstructorSpec(
-        nargs=1,
-        metavar="AZMIN:AZMAX,ELMIN:ELMAX",
-        instance_from_str=lambda args: ViewRegion.parse(args[0]),
-        is_instance=lambda v: isinstance(v, ViewRegion),
-        str_from_instance=lambda r: [str(r)],
-    ),
-]
+RegionArg = Annotated[ViewRegion, _word(ViewRegion.parse, ViewRegion, "AZMIN:AZMAX,ELMIN:ELMAX")]
 """A view region, written ``AZMIN:AZMAX,ELMIN:ELMAX`` in degrees."""
 
 
