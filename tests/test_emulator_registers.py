@@ -8,16 +8,16 @@ from __future__ import annotations
 
 import logging
 import math
-import queue
 import struct
 
 import pytest
+from helpers.sdk_port import sdk as sdk_over
 from xarm.core.config.x_config import XCONF
 from xarm.core.wrapper.uxbus_cmd_tcp import UxbusCmdTcp
 
 from legible_il.emulator.config import EmulatorConfig
 from legible_il.emulator.controller import Controller, Snapshot
-from legible_il.emulator.protocol import PRIVATE, Flag, Request, RequestReader, reply
+from legible_il.emulator.protocol import Flag, Request, reply
 from legible_il.emulator.registers import (
     FAILURE_DATA,
     IMPLEMENTED,
@@ -28,34 +28,6 @@ from legible_il.emulator.registers import (
 )
 
 R = XCONF.UxbusReg
-
-
-class EmulatorPort:
-    """The SDK's port interface, each request answered by :func:`handle` as the server does."""
-
-    def __init__(self, controller: Controller, ident: Identity) -> None:
-        self.controller, self.ident = controller, ident
-        self.reader = RequestReader()
-        self.requests: list[Request] = []
-        self.replies: queue.Queue[bytes] = queue.Queue()
-
-    def flush(self) -> int:
-        return 0
-
-    def write(self, data: bytes) -> int:
-        for request in self.reader.feed(data):
-            self.requests.append(request)
-            flags, body = handle(
-                self.controller, self.ident, request.register, request.payload, "test-peer"
-            )
-            self.replies.put(reply(request, flags, body))
-        return 0
-
-    def read(self, timeout: float | None = None) -> bytes | int:
-        try:
-            return self.replies.get(timeout=timeout)
-        except queue.Empty:
-            return -1
 
 
 @pytest.fixture
@@ -70,9 +42,13 @@ def ident() -> Identity:
 
 @pytest.fixture
 def sdk(controller: Controller, ident: Identity) -> UxbusCmdTcp:
-    cmd = UxbusCmdTcp(EmulatorPort(controller, ident))
-    cmd.set_protocol_identifier(PRIVATE)
-    return cmd
+    """The SDK, each request answered by :func:`handle` as the server does."""
+
+    def answer(request: Request) -> bytes:
+        flags, body = handle(controller, ident, request.register, request.payload, "test-peer")
+        return reply(request, flags, body)
+
+    return sdk_over(answer)[0]
 
 
 def _text(data: list[int]) -> str:

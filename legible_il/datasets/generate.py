@@ -22,7 +22,7 @@ from legible_il.task.sampling import episode_plan as plan
 from legible_il.task.viewpoint import ViewpointError
 from legible_il.task.viewregion import ViewRegion
 
-__all__ = ["GenerateConfig", "episode_plan", "generate", "view_region"]
+__all__ = ["GenerateConfig", "episode_plan", "generate"]
 
 
 def episode_plan(
@@ -35,11 +35,6 @@ def episode_plan(
 
 
 _MAX_TASKS_SHOWN = 8
-
-
-def view_region(cfg: GenerateConfig) -> ViewRegion:
-    """The region 'random' views come from, with the held-out grid views taken out."""
-    return cfg.views.region()
 
 
 def _validate(cfg: GenerateConfig) -> tuple[list[Any], ViewRegion]:
@@ -56,7 +51,7 @@ def _validate(cfg: GenerateConfig) -> tuple[list[Any], ViewRegion]:
             raise UserError(f"--{name} {value}: it must lie in [16, 1920] pixels")
     views = list(cfg.views.viewpoints)
     try:
-        region = view_region(cfg)
+        region = cfg.views.region()
         if cfg.views.hold_out_grid is not None and cfg.views.draws_random:
             region.sample(np.random.default_rng(0))  # a region left empty fails here, not later
     except ViewpointError as err:
