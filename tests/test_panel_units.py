@@ -237,11 +237,13 @@ def _children(pid: int) -> list[int]:
 
 
 def _recorder_child(pid: int) -> int:
-    """The recorder's spawned process among ``pid``'s children (not the resource tracker)."""
-    for kid in _children(pid):
-        cmdline = Path(f"/proc/{kid}/cmdline").read_bytes()
-        if b"spawn_main" in cmdline:
-            return kid
+    """The recorder's process: forked by the fork server among ``pid``'s children (not the
+    server itself, nor the resource tracker)."""
+    for server in _children(pid):
+        if b"forkserver" in Path(f"/proc/{server}/cmdline").read_bytes():
+            kids = _children(server)
+            if kids:
+                return kids[0]
     raise AssertionError(f"no recorder process among the children of {pid}")
 
 

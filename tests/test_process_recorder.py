@@ -9,6 +9,7 @@ import subprocess
 import sys
 import textwrap
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -296,6 +297,27 @@ if __name__ == "__main__":
     print(json.dumps(report), flush=True)
     # No close(): the interpreter's exit must not wait for the dead child to read them.
 """
+
+
+def test_a_sigterm_to_the_process_group_leaves_the_recorder_to_its_caller(tmp_path):
+    """A service manager's SIGTERM reaches every process of the group: the recorder's and the
+    fork server it came from. Both stay (the caller shuts the recorder down itself), so the
+    caller neither hears of a death nor loses the episode it saves next."""
+    root = tmp_path / "demos"
+    events: list[RecorderEvent] = []
+    with ProcessRecorder(RecorderConfig(root=root), on_event=events.append) as rec:
+        child = rec._process.pid
+        stat = Path(f"/proc/{child}/stat").read_text()
+        server = int(stat.rsplit(")", 1)[1].split()[1])  # the child's parent
+        assert server != os.getpid()  # forked by the fork server, not by this process
+        for pid in (server, child):
+            os.kill(pid, signal.SIGTERM)
+        time.sleep(1.0)  # the watch polls every 0.2 s
+        assert rec.failure is None, rec.failure
+        _frames(rec, Viewpoint.top(), 10)
+        assert rec.save_episode(success=True) == 0
+    assert [e.kind for e in events] == ["saved"]
+    assert LeRobotDataset("local/demos", root=root).num_episodes == 1
 
 
 def test_a_killed_child_is_noticed_at_once_and_cannot_hang_the_exit(tmp_path):

@@ -4,7 +4,9 @@
 parquet, statistics, video encoding, the atomic publish) on the caller's interpreter: even on
 a background thread it holds the GIL for most of a second with video, which stalls a 30 Hz
 control loop on the same interpreter. :class:`ProcessRecorder` has the same interface, but the
-``Recorder`` lives in a child process (``spawn``, so no inherited threads or EGL contexts):
+``Recorder`` lives in a child process, forked from a fork server that has imported LeRobot
+once (:mod:`legible_il.datasets.recorder_server`; a fresh interpreter, so no inherited threads
+or EGL contexts; ``spawn`` where the platform has no fork server):
 
 - every call returns at once: frames are validated here, then handed to a
   ``multiprocessing.Queue``, whose feeder thread pickles them to the child in the background
@@ -22,13 +24,16 @@ control loop on the same interpreter. :class:`ProcessRecorder` has the same inte
 - the child runs at a lower CPU priority (nice 10), so writing never starves the caller;
 - the child ignores SIGINT and SIGTERM (Ctrl-C, or a service manager stopping the whole
   process group, is the parent's to handle, which closes it cleanly) and, if
-  the parent dies (``kill -9``), finishes what it was sent and finalises the dataset itself.
+  the parent dies (``kill -9``), finishes what it was sent and finalises the dataset itself;
+- the child runs with the caller's environment as it is at ``open`` (variables read only on
+  import, such as ``MUJOCO_GL``, as they were when the fork server started).
 """
 
 from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
+import multiprocessing.connection
 import multiprocessing.util
 import os
 import queue
@@ -68,6 +73,16 @@ _CLOSE_TIMEOUT_S = 600.0  # the last save and finalising, on a loaded machine
 
 class RecorderProcessError(LegibleILError, RuntimeError):
     """The child failed or is gone; the message says how."""
+
+
+def _context() -> Any:
+    """Where children come from: the fork server (whose preload imports LeRobot once for
+    every recorder this process opens), else ``spawn``."""
+    if "forkserver" not in mp.get_all_start_methods():
+        return mp.get_context("spawn")
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(["legible_il.datasets.recorder_server"])  # no-op once running
+    return ctx
 
 
 @dataclass(frozen=True)
@@ -110,9 +125,13 @@ def _serve(
     render: SimulationConfig | None,
     inbox: Any,
     outbox: Any,
-    parent: int,
+    parent: multiprocessing.connection.Connection,
+    env: dict[str, str],
 ) -> None:
-    """The child: one Recorder, driven by messages until ``close`` or the parent's death."""
+    """The child: one Recorder, driven by messages until ``close`` or the parent's death
+    (``parent`` ends then: the parent holds its only other end)."""
+    os.environ.clear()  # forked from the server: its environment, not the caller's
+    os.environ.update(env)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)  # a service manager's stop, as Ctrl-C
     os.environ.setdefault("SVT_LOG", "2")  # SVT-AV1 prints its whole config per episode at info
@@ -147,7 +166,11 @@ def _serve(
 
 
 def _serve_messages(
-    recorder: Recorder, renderer: _StateRenderer | None, inbox: Any, outbox: Any, parent: int
+    recorder: Recorder,
+    renderer: _StateRenderer | None,
+    inbox: Any,
+    outbox: Any,
+    parent: multiprocessing.connection.Connection,
 ) -> None:
     """The child's loop: until ``close``, or the parent's death (nobody would send it)."""
     viewpoint: Viewpoint | None = None
@@ -155,7 +178,7 @@ def _serve_messages(
         try:
             msg = inbox.get(timeout=_ORPHAN_POLL_S)
         except queue.Empty:
-            if os.getppid() != parent:  # orphaned: nobody will send "close"
+            if parent.poll():  # the parent's end closed: orphaned, nobody will send "close"
                 return
             continue
         kind = msg[0]
@@ -219,6 +242,7 @@ class ProcessRecorder:
         self.repo_id = cfg.repo_id or f"local/{cfg.root.name}"
         self.features = dataset_features(cfg.image_size)
         self._process: Any = None
+        self._alive: multiprocessing.connection.Connection | None = None
         self._inbox: Any = None
         self._outbox: Any = None
         self._reader: threading.Thread | None = None
@@ -243,16 +267,18 @@ class ProcessRecorder:
         """Start the child and open (or resume) the dataset there; raises its UserError."""
         if self._process is not None:
             raise RuntimeError("recorder is already open")
-        ctx = mp.get_context("spawn")
+        ctx = _context()
         self._inbox, self._outbox = ctx.Queue(maxsize=_QUEUE_MAX), ctx.Queue()
         self._failure = None
+        child_end, self._alive = ctx.Pipe(duplex=False)
         self._process = ctx.Process(
             target=_serve,
-            args=(self.cfg, self.render, self._inbox, self._outbox, os.getpid()),
+            args=(self.cfg, self.render, self._inbox, self._outbox, child_end, dict(os.environ)),
             name="legible-il-recorder",
             daemon=False,  # a daemon would be killed at exit before finalising
         )
         self._process.start()
+        child_end.close()  # the child's now: it ends when this process does
         # At exit, after multiprocessing has joined its children and before it joins the
         # queue's feeder thread (exit priority -5): see _let_go_if_dead.
         multiprocessing.util.Finalize(
@@ -293,6 +319,9 @@ class ProcessRecorder:
         must not wait at exit for the queue's feeder thread to deliver it."""
         if self._inbox is not None:
             self._inbox.cancel_join_thread()
+        if self._alive is not None:
+            self._alive.close()
+            self._alive = None
         self._process = None
 
     def _abandon(self) -> None:
