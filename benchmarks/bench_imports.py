@@ -1,11 +1,15 @@
-"""Start-up cost of a command: a fresh interpreter importing a module, with legible_il's two
-import guards (diffusers told not to load flax, qpsolvers' failing jaxopt probe skipped)
-beside the same import without them, in one run.
+"""What a command pays before and after its work, in one run:
+
+- start: a fresh interpreter importing a module, with legible_il's two import guards
+  (diffusers told not to load flax, qpsolvers' failing jaxopt probe skipped) beside the same
+  import without them;
+- exit: the same interpreter's exit after importing what ``legible-il eval`` imports, with the
+  objects frozen out of the garbage collector first (what ``legible-il`` does) and without.
 
     uv run python benchmarks/bench_imports.py [--repeat 3]
 
-Every ``legible-il`` command, LeRobot plugin and test subprocess pays this once per process;
-JAX is needed only by sbx's RL algorithms (``legible_il.rl``), which still load it.
+Every ``legible-il`` command, LeRobot plugin and test subprocess pays the start once per
+process; JAX is needed only by sbx's RL algorithms (``legible_il.rl``), which still load it.
 """
 
 from __future__ import annotations
@@ -26,6 +30,11 @@ WITHOUT = (
     "print('jax' in sys.modules)"
 )
 WITH = "import legible_il, sys; import {module}; print('jax' in sys.modules)"
+# The time from the end of the imports to the end of the process: the exit.
+EXIT = (
+    "import sys, time, gc; import legible_il.eval.evaluate; {freeze}"
+    "print(time.time(), file=sys.stderr)"
+)
 
 
 def _seconds(code: str) -> tuple[float, bool]:
@@ -35,6 +44,12 @@ def _seconds(code: str) -> tuple[float, bool]:
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     ).stdout
     return time.perf_counter() - t0, out.strip().endswith("True")
+
+
+def _exit_seconds(freeze: bool) -> float:
+    code = EXIT.format(freeze="gc.freeze(); " if freeze else "")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return time.time() - float(out.stderr.strip().splitlines()[-1])
 
 
 def main() -> None:
@@ -53,6 +68,12 @@ def main() -> None:
             f"{module:32} without guards {base:5.2f} s (JAX {base_jax}), "
             f"with {guarded:5.2f} s (JAX {jax}); ratio with/without {guarded / base:.2f}"
         )
+    thawed = statistics.median(_exit_seconds(False) for _ in range(args.repeat))
+    frozen = statistics.median(_exit_seconds(True) for _ in range(args.repeat))
+    print(
+        f"{'exit after eval imports':32} as is {thawed:5.2f} s, frozen {frozen:5.2f} s; "
+        f"ratio frozen/as is {frozen / thawed:.2f}"
+    )
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ imports MuJoCo, torch or LeRobot when it runs.
 
 from __future__ import annotations
 
+import gc
 import json
 import os
 import signal
@@ -42,7 +43,7 @@ from legible_il.study.config import (
 )
 from legible_il.teleop.config import RecordConfig
 
-__all__ = ["COMMANDS", "GROUPS", "Entry", "command_type", "main"]
+__all__ = ["COMMANDS", "GROUPS", "Entry", "command_type", "entry", "main"]
 
 
 def json_safe(value: Any) -> Any:
@@ -216,5 +217,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
+def entry() -> None:
+    """The ``legible-il`` program: :func:`main`, then the process's exit with its code."""
+    code = main()
+    # The interpreter's last garbage collections would walk every object that LeRobot, torch
+    # and MuJoCo made (half a million): 1.5 s of a command's exit (benchmarks/bench_imports.py).
+    # Frozen, they are left to the exit: atexit handlers and the modules' teardown run as
+    # before; only garbage in reference cycles is not collected first.
+    gc.freeze()
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()
