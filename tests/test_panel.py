@@ -52,6 +52,14 @@ document.addEventListener("DOMContentLoaded", () => {
 """
 
 
+def plain_lighting(panel: Panel) -> None:
+    """No image-based lighting and no shadows in the panel's 3D view, for every tab that
+    connects after. Software WebGL (no GPU here) spent 15 s of CPU on viser's default
+    environment map in each new tab, and 3 s more on shadows; lighting is not under test."""
+    panel.server.scene.configure_environment_map(None)
+    panel.server.scene.configure_default_lights(enabled=True, cast_shadow=False)
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -94,6 +102,7 @@ def panel(tmp_path: Path, request: pytest.FixtureRequest) -> Iterator[Panel]:
     )
     p = Panel(cfg)
     p.start()
+    plain_lighting(p)
     try:
         yield p
     finally:

@@ -23,6 +23,7 @@ from test_panel import (
     free_port,
     launch,
     open_tab,
+    plain_lighting,
 )
 
 from legible_il.errors import UserError
@@ -52,6 +53,7 @@ def make_panel(tmp_path: Path, name: str, arm: EmulatedArm | None, **overrides: 
     )
     panel = Panel(cfg)
     panel.start()
+    plain_lighting(panel)
     return panel
 
 
