@@ -9,6 +9,7 @@ import os
 from pathlib import Path
 
 import pytest
+from helpers.renames import Killed, dies_after_renaming, no_exchange
 
 from legible_il import durable
 
@@ -23,11 +24,6 @@ def _folder(path: Path, text: str) -> Path:
 
 def _which(path: Path) -> str:
     return (path / "meta" / "info.json").read_text()
-
-
-def _no_exchange(a: Path, b: Path) -> None:
-    """A file system without RENAME_EXCHANGE (NFS, some overlays), as the kernel answers."""
-    raise OSError(errno.EINVAL, "RENAME_EXCHANGE is not supported here", str(b))
 
 
 def test_fsync_tree_syncs_every_file_and_directory_and_counts_them(tmp_path: Path) -> None:
@@ -118,7 +114,7 @@ def test_swap_in_raises_a_failure_that_is_not_a_missing_exchange(tmp_path: Path)
 def test_without_exchange_swap_in_moves_the_old_copy_aside_and_replaces_a_stale_one(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    monkeypatch.setattr(durable, "exchange", _no_exchange)
+    monkeypatch.setattr(durable, "exchange", no_exchange)
     new = _folder(tmp_path / ".new", "new")
     target = _folder(tmp_path / "target", "old")
     aside = _folder(tmp_path / ".aside", "older")  # left by an earlier crash: stale
@@ -127,7 +123,7 @@ def test_without_exchange_swap_in_moves_the_old_copy_aside_and_replaces_a_stale_
 
 
 @pytest.mark.parametrize("errno_", [errno.EINVAL, errno.ENOSYS, errno.EOPNOTSUPP])
-def test_every_way_the_kernel_says_no_exchange_falls_back(
+def test_every_way_the_kernel_saysno_exchange_falls_back(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, errno_: int
 ) -> None:
     def refuse(a: Path, b: Path) -> None:
@@ -193,23 +189,13 @@ def test_the_fallback_swap_interrupted_at_each_step_is_recovered_to_a_whole_copy
 ) -> None:
     """The fallback run for real, stopped after its first rename (as a kill there would), then
     recovered; and run whole, then recovered: one whole copy at ``target`` either way."""
-    monkeypatch.setattr(durable, "exchange", _no_exchange)
+    monkeypatch.setattr(durable, "exchange", no_exchange)
     target, aside = tmp_path / "target", tmp_path / ".aside"
-
-    class Killed(Exception):
-        pass
-
-    rename = os.rename
-
-    def rename_then_die(a: str | Path, b: str | Path) -> None:
-        rename(a, b)
-        if Path(a) == target:
-            raise Killed
 
     _folder(target, "old")
     new = _folder(tmp_path / ".new", "new")
     with monkeypatch.context() as m:
-        m.setattr(os, "rename", rename_then_die)
+        m.setattr(os, "rename", dies_after_renaming(target))
         with pytest.raises(Killed):
             durable.swap_in(new, target, aside)
     assert not target.exists() and _which(aside) == "old"

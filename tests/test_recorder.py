@@ -1,7 +1,6 @@
 """The durable recorder on real LeRobotDataset files, and its faults caused for real: a full
 file system, a second writer, a merged dataset resumed, a crash inside the fallback swap."""
 
-import errno
 import hashlib
 import json
 import os
@@ -12,6 +11,7 @@ import textwrap
 
 import numpy as np
 import pytest
+from helpers.renames import no_exchange
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from legible_il import durable
@@ -391,10 +391,6 @@ def test_a_symlink_to_a_dataset_is_the_dataset_for_its_lock_and_its_episodes(tmp
     assert sorted(p.name for p in tmp_path.iterdir()) == ["linkdata", "realdata"]
 
 
-def _no_exchange(a, b):
-    raise OSError(errno.EINVAL, "RENAME_EXCHANGE is not supported here", str(b))
-
-
 def test_without_rename_exchange_every_moment_has_a_whole_copy(tmp_path, monkeypatch):
     """The fallback swap, forced: after every rename, the dataset folder or the copy set
     aside is a whole dataset; at the end nothing is left aside."""
@@ -408,7 +404,7 @@ def test_without_rename_exchange_every_moment_has_a_whole_copy(tmp_path, monkeyp
         seen.append(os.path.lexists(aside))
         assert (root / "meta" / "info.json").is_file() or (aside / "meta" / "info.json").is_file()
 
-    monkeypatch.setattr(durable, "exchange", _no_exchange)
+    monkeypatch.setattr(durable, "exchange", no_exchange)
     monkeypatch.setattr(os, "rename", checked)
     with Recorder(RecorderConfig(root=root)) as rec:
         for k in range(3):

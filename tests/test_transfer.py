@@ -4,12 +4,12 @@ pulled into, and the durable publish of a finished download with its crash recov
 
 from __future__ import annotations
 
-import errno
 import json
 import os
 from pathlib import Path
 
 import pytest
+from helpers.renames import Killed, dies_after_renaming, no_exchange
 
 from legible_il import durable
 from legible_il.errors import UserError
@@ -155,31 +155,17 @@ def test_publish_swaps_the_download_in_and_removes_the_old_copy(tmp_path: Path) 
     assert _commit(tmp_path / "fresh") == "first"
 
 
-def _no_exchange(a: Path, b: Path) -> None:
-    raise OSError(errno.EINVAL, "RENAME_EXCHANGE is not supported here", str(b))
-
-
 def test_a_pull_killed_mid_fallback_swap_is_put_back(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """Where names cannot be exchanged (NFS): killed after the old copy went aside, before
     the new one came in; the next pull's recovery puts the old copy back."""
-    monkeypatch.setattr(durable, "exchange", _no_exchange)
+    monkeypatch.setattr(durable, "exchange", no_exchange)
     target = _pulled(tmp_path / "demos", commit="old")
     staging = _pulled(tmp_path / ".demos.pull", commit="new")
 
-    class Killed(Exception):
-        pass
-
-    rename = os.rename
-
-    def rename_then_die(a: str | Path, b: str | Path) -> None:
-        rename(a, b)
-        if Path(a) == target:
-            raise Killed
-
     with monkeypatch.context() as m:
-        m.setattr(os, "rename", rename_then_die)
+        m.setattr(os, "rename", dies_after_renaming(target))
         with pytest.raises(Killed):
             transfer._publish(staging, target)
     assert not target.exists() and (tmp_path / ".demos.old").is_dir()

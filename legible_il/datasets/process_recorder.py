@@ -278,7 +278,7 @@ class ProcessRecorder:
             daemon=False,  # a daemon would be killed at exit before finalising
         )
         self._process.start()
-        child_end.close()  # the child's now: it ends when this process does
+        child_end.close()  # the child reads it; our end, _alive, closes when this process ends
         # At exit, after multiprocessing has joined its children and before it joins the
         # queue's feeder thread (exit priority -5): see _let_go_if_dead.
         multiprocessing.util.Finalize(
