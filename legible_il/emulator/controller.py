@@ -72,6 +72,8 @@ ALL_JOINTS = 0x3F
 CONTROLLER_PRIORITY = CONTROL_PRIORITY + 2
 """SCHED_FIFO priority of the emulated controller's threads: above a client's control loop
 and stream (10 and 11), as a controller of its own would never wait for them."""
+IDLE_WAIT = 0.05
+"""Longest rest of the cycle while the arm is at rest and nothing commands it, s."""
 
 
 def joint_limits(sn: str, arm_type: int) -> NDArray[np.float64]:
@@ -183,6 +185,7 @@ class Controller:
         self.sim: Simulation | None = None
         self._thread: threading.Thread | None = None
         self._stop = threading.Event()
+        self._wake = threading.Event()
         self.snapshot = Snapshot()
         self.servo_log: deque[tuple[float, tuple[float, ...]]] = deque(maxlen=200_000)
         """(``time.perf_counter()``, the six joint targets) of each ``set_servo_angle_j`` as it
@@ -243,6 +246,7 @@ class Controller:
 
     def stop(self) -> None:
         self._stop.set()
+        self._wake.set()
         if self._thread is not None:
             self._thread.join()
             self._thread = None
@@ -271,6 +275,7 @@ class Controller:
             self.servo_log.clear()
             self.servo_count = 0
             self._publish()
+            self._wake.set()
 
     # -- the cycle -----------------------------------------------------------------------
 
@@ -282,11 +287,14 @@ class Controller:
         while not self._stop.is_set():
             try:
                 with self.lock:
-                    self._cycle(period)
+                    settled = self._cycle(period)
             except Exception as err:  # a dead cycle must not look like a still arm
                 log.exception("the controller cycle failed; the emulator stops")
                 self.crashed = f"{type(err).__name__}: {err}"
                 return
+            if settled:
+                next_t = self._rest(period)
+                continue
             next_t += period
             pause = next_t - time.perf_counter()
             if pause > 0:
@@ -297,7 +305,21 @@ class Controller:
                 self.late_cycles += 1
                 next_t = time.perf_counter()  # held up: go on from now, do not race
 
-    def _cycle(self, dt: float) -> None:
+    def _rest(self, period: float) -> float:
+        """Wait, with the arm at rest, until a command or a reset changes something (or
+        IDLE_WAIT passes); count the cycles that passed meanwhile; return the next cycle's
+        time. A cycle at rest changes nothing, and 250 wake-ups a second cost an idle
+        emulator about 5% of a core here."""
+        start = time.perf_counter()
+        self._wake.wait(IDLE_WAIT)
+        self._wake.clear()
+        now = time.perf_counter()
+        with self.lock:
+            self._cycles += int((now - start) / period)
+        return now
+
+    def _cycle(self, dt: float) -> bool:
+        """One servo cycle; True if the arm is at rest on its servos, so nothing was stepped."""
         assert self.sim is not None
         busy = False
         before = self._q_cmd
@@ -326,11 +348,12 @@ class Controller:
             and self.sim.data.ncon == 0
         )
         if settled:  # at rest on its servos: stepping would change nothing, spare the CPU (the
-            return  # commands publish what they change themselves)
+            return True  # commands publish what they change themselves)
         self.sim.step(command)
         self._stepped = command
         self._check_contacts()
         self._publish()
+        return False
 
     def _check_contacts(self) -> None:
         import mujoco
@@ -390,6 +413,7 @@ class Controller:
                 yield
             finally:
                 self._publish()
+                self._wake.set()
 
     def _may_move(self) -> bool:
         return self._enabled == ALL_JOINTS and self._error == 0 and self._state in (1, 2)
