@@ -119,6 +119,8 @@ if __name__ == "__main__":
     rec.save_episode(success=True, wait=True)
     _frames(rec, Viewpoint.side(), 40)  # never saved
     print(rec._process.pid, flush=True)
+    if sys.argv[1:] == ["raise"]:
+        raise RuntimeError("the script fails without closing its recorder")
     time.sleep(600)
 """
 
@@ -132,16 +134,31 @@ def _alive(pid: int) -> bool:
         return False
 
 
-def test_a_parent_killed_with_sigkill_leaves_every_saved_episode(tmp_path):
+@pytest.mark.parametrize("end", ["sigkill", "raise"])
+def test_a_parent_that_ends_without_closing_leaves_every_saved_episode(tmp_path, end):
+    """Killed, or raising and exiting without close(): caused, the interpreter's exit
+    waited forever (multiprocessing joined the child, which waited for its parent's end)."""
     root = tmp_path / "demos"
     script = tmp_path / "victim.py"
     tests = os.path.dirname(__file__)
     script.write_text(textwrap.dedent(_VICTIM.format(tests=tests, root=str(root))))
-    victim = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    victim = subprocess.Popen(
+        [sys.executable, str(script), end], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        text=True,
+    )  # fmt: skip
     assert victim.stdout is not None
     child = int(victim.stdout.readline())
-    victim.send_signal(signal.SIGKILL)
-    victim.wait()
+    if end == "sigkill":
+        victim.send_signal(signal.SIGKILL)
+        victim.wait()
+    else:
+        try:
+            _, err = victim.communicate(timeout=60)
+        except subprocess.TimeoutExpired:
+            victim.kill()
+            os.kill(child, signal.SIGKILL)
+            pytest.fail("the script that raised did not exit in a minute")
+        assert victim.returncode == 1 and "the script fails" in err, err[-2000:]
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:  # the orphan notices, finalises and exits
         if not _alive(child):

@@ -243,6 +243,7 @@ class ProcessRecorder:
         self.features = dataset_features(cfg.image_size)
         self._process: Any = None
         self._alive: multiprocessing.connection.Connection | None = None
+        self._lifeline_at_exit: multiprocessing.util.Finalize | None = None
         self._inbox: Any = None
         self._outbox: Any = None
         self._reader: threading.Thread | None = None
@@ -270,7 +271,8 @@ class ProcessRecorder:
         ctx = _context()
         self._inbox, self._outbox = ctx.Queue(maxsize=_QUEUE_MAX), ctx.Queue()
         self._failure = None
-        child_end, self._alive = ctx.Pipe(duplex=False)
+        child_end, alive = ctx.Pipe(duplex=False)
+        self._alive = alive
         self._process = ctx.Process(
             target=_serve,
             args=(self.cfg, self.render, self._inbox, self._outbox, child_end, dict(os.environ)),
@@ -283,6 +285,12 @@ class ProcessRecorder:
         # queue's feeder thread (exit priority -5): see _let_go_if_dead.
         multiprocessing.util.Finalize(
             None, _let_go_if_dead, args=(self._process, self._inbox), exitpriority=-1
+        )
+        # At exit, before multiprocessing joins its children (a caller that never closed,
+        # such as a script that raised): the lifeline ends, so the child finalises as if this
+        # process had died; else the join would wait for a child that waits for this process.
+        self._lifeline_at_exit = multiprocessing.util.Finalize(
+            None, alive.close, exitpriority=10
         )
         deadline = time.monotonic() + _START_TIMEOUT_S
         while True:
@@ -322,6 +330,9 @@ class ProcessRecorder:
         if self._alive is not None:
             self._alive.close()
             self._alive = None
+        if self._lifeline_at_exit is not None:
+            self._lifeline_at_exit.cancel()
+            self._lifeline_at_exit = None
         self._process = None
 
     def _abandon(self) -> None:
