@@ -10,6 +10,7 @@ from typing import Annotated, Literal
 
 import tyro
 
+from legible_il.legibility.flags import ObserverFileArg
 from legible_il.task.views import (
     ABOVE_THE_TABLE,
     TOP_AND_SIDE,
@@ -82,9 +83,7 @@ class EvalConfig:
     for every view of a set, the motion made for the set (the demonstrator plans for it; a
     policy conditioned on observer sets is told it) is scored by each observer, beside the
     motion made for each observer alone on the same scenes (eval.json `observer_sets`)."""
-    observer: Path | None = None
-    """JSON file of the automatic observer's parameters (beta, threshold, reaction_time),
-    as ``legible-il study fit`` writes; default: the built-in observer."""
+    observer: ObserverFileArg = None
     overwrite: bool = False
     """Write into an output folder that already holds files (an earlier evaluation's)."""
     progress: bool = True
@@ -130,6 +129,4 @@ class ScoreConfig:
     repeat ``--viewpoint`` for several. None given: top and side."""
     fps: float = 30.0
     """Samples per second of a ``.npy`` trajectory (a ``.csv`` gives its own times in column t)."""
-    observer: pathlib.Path | None = None
-    """JSON file of the automatic observer's parameters (beta, threshold, reaction_time), as
-    ``legible-il study fit`` writes; default: the built-in observer."""
+    observer: ObserverFileArg = None

@@ -10,6 +10,8 @@ from typing import Annotated
 
 import tyro
 
+from legible_il.legibility.flags import ObserverFileArg
+
 __all__ = [
     "DatasetPullConfig",
     "DatasetPushConfig",
@@ -68,9 +70,7 @@ class InfoConfig:
     """For a repo id: branch, tag or commit (default: LeRobot's newest compatible version)."""
     legibility: bool = True
     """Score each episode's legibility from its own viewpoint."""
-    observer: Path | None = None
-    """JSON file of the automatic observer's parameters (beta, threshold, reaction_time);
-    default: the built-in observer."""
+    observer: ObserverFileArg = None
     progress: bool = True
     """Show download progress bars when pulling."""
 

@@ -3,11 +3,13 @@ so ``legible-il --help`` stays instant."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Literal
 
 import tyro
+
+from legible_il.study.model import NoisyObserver
 
 __all__ = [
     "CreateConfig",
@@ -82,18 +84,8 @@ class SimulateConfig:
     """The participant URL `legible-il study serve` printed."""
     participants: int = 10
     """Simulated participants, all at once (one browser context each)."""
-    beta: float = 20.0
-    """Their rationality, per metre of image-plane path (as the automatic observer's)."""
-    threshold: float = 0.8
-    """Belief at which they are sure and pause; they then name that object with this
-    probability (a calibrated observer), the other otherwise."""
-    reaction_time: float = 0.35
-    """Mean seconds from being sure to the press."""
-    reaction_sd: float = 0.05
-    """Standard deviation of the reaction time, s."""
-    noise: float = 0.01
-    """Perception noise: standard deviation, in metres, of each frame's misjudgement of how
-    much nearer the hand has come to one object than to the other."""
+    observer: tyro.conf.OmitArgPrefixes[NoisyObserver] = field(default_factory=NoisyObserver)
+    """What every simulated participant is: the automatic observer with a person's noise."""
     seed: int = 0
     """Seed of the simulated participants (participant i draws from (seed, i))."""
     browser: Path = Path("/usr/bin/chromium")

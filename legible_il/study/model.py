@@ -52,13 +52,21 @@ none): robustness, not a parameter."""
 
 @dataclass(frozen=True)
 class NoisyObserver:
-    """A simulated participant's parameters (see the module docstring)."""
+    """A simulated participant's parameters (see the module docstring); ``study simulate``
+    takes them as its flags."""
 
     beta: float = 20.0
+    """Rationality, per metre of image-plane path (as the automatic observer's)."""
     threshold: float = 0.8
+    """Belief at which it is sure and pauses; it then names that object with this
+    probability (a calibrated observer), the other otherwise."""
     reaction_time: float = 0.35
+    """Mean seconds from being sure to the press."""
     reaction_sd: float = 0.05
+    """Standard deviation of the reaction time, s."""
     noise: float = 0.01
+    """Perception noise: standard deviation, in metres, of each frame's misjudgement of how
+    much nearer the hand has come to one object than to the other."""
 
     def validate(self) -> NoisyObserver:
         if not (math.isfinite(self.beta) and self.beta > 0):

@@ -195,13 +195,7 @@ def simulate(cfg: SimulateConfig) -> dict[str, Any]:
     if not cfg.url.startswith(("http://", "https://")) or "/s/" not in cfg.url:
         raise UserError(f"--url {cfg.url}: give the participant URL legible-il study serve printed")
     try:
-        observer = NoisyObserver(
-            beta=cfg.beta,
-            threshold=cfg.threshold,
-            reaction_time=cfg.reaction_time,
-            reaction_sd=cfg.reaction_sd,
-            noise=cfg.noise,
-        ).validate()
+        observer = cfg.observer.validate()
     except ValueError as err:
         raise UserError(f"simulated observer: {err}") from None
     t0 = time.monotonic()

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Literal
 
 from legible_il.errors import UserError
+from legible_il.legibility.flags import ObserverFileArg
 from legible_il.robots.settings import validate_real_arm
 from legible_il.task.views import TOP, ViewpointArg
 
@@ -60,9 +61,7 @@ class RecordConfig:
     """Observer video height, pixels."""
     fps: int = 30
     """Control and recording rate."""
-    observer: Path | None = None
-    """JSON file of the automatic observer whose pause and guess the panel shows (beta,
-    threshold, reaction_time; as ``legible-il study fit`` writes); default: the built-in one."""
+    observer: ObserverFileArg = None  # the observer whose pause and guess the panel shows
     realtime: bool = True
     """Run the control loop at real-time priority (SCHED_FIFO) when the OS allows it (root,
     CAP_SYS_NICE or an rtprio limit), so a busy machine cannot make it wait; otherwise it

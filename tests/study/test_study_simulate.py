@@ -22,6 +22,7 @@ from legible_il.legibility.observer import load_observer
 from legible_il.study.config import ExportConfig, FitConfig, ReportConfig, SimulateConfig
 from legible_il.study.export import export
 from legible_il.study.fit import fit
+from legible_il.study.model import NoisyObserver
 from legible_il.study.report import report
 from legible_il.study.simulate import simulate
 
@@ -60,11 +61,7 @@ def piloted(study_template: Path, tmp_path_factory: pytest.TempPathFactory):
                     study=root,
                     url=server.participant_url,
                     participants=10,
-                    beta=TRUE["beta"],
-                    threshold=TRUE["threshold"],
-                    reaction_time=TRUE["reaction_time"],
-                    reaction_sd=TRUE["reaction_sd"],
-                    noise=TRUE["noise"],
+                    observer=NoisyObserver(**TRUE),
                     seed=0,
                     timeout=400,
                 )
