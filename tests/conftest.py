@@ -20,6 +20,20 @@ import pytest
 from helpers.once import built_once
 
 
+@pytest.fixture(scope="session", autouse=True)
+def sb3_logs(tmp_path_factory):
+    """Stable-Baselines3 models that learn without a logger of their own (the tests' small
+    ones) log into SB3_LOGDIR, else into a new folder in /tmp each time: here, the run's."""
+    folder = tmp_path_factory.mktemp("sb3")
+    before = os.environ.get("SB3_LOGDIR")
+    os.environ["SB3_LOGDIR"] = str(folder)
+    yield folder
+    if before is None:
+        os.environ.pop("SB3_LOGDIR", None)
+    else:
+        os.environ["SB3_LOGDIR"] = before
+
+
 @pytest.fixture(scope="session")
 def demos_60(tmp_path_factory):
     """60 scripted demonstrations over top and side (the paper's dataset size), no video;

@@ -269,23 +269,16 @@ def test_the_baseline_is_refused_with_another_source(tmp_path):
         evaluate(EvalConfig(output=tmp_path / "o", demonstrator=True, baseline="straight"))
 
 
-def test_eval_of_a_dataset_holding_nan_exits_2_and_writes_nothing(demos_with_nan, tmp_path):
+def test_eval_of_a_dataset_holding_nan_exits_2_and_writes_nothing(demos_with_nan, tmp_path, capsys):
     """Caused: ``ValueError: Out of range float values are not JSON compliant`` and a partial
-    output folder."""
-    import subprocess
-    import sys
+    output folder. The command's own entry point, in this process: what a user's process
+    prints and returns (test_cli runs that as a program of its own)."""
+    from legible_il.cli import main
 
     out = tmp_path / "ev"
     args = ["eval", "--dataset", str(demos_with_nan), "--output", str(out), "--no-progress"]
-    run = subprocess.run(
-        [sys.executable, "-m", "legible_il.cli", *args],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    assert run.returncode == 2, run.stderr
-    assert "Traceback" not in run.stderr
-    assert (
-        "observation.state: 1 frame(s) hold NaN or infinite values, in episode(s) 5" in run.stderr
-    )
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    assert "observation.state: 1 frame(s) hold NaN or infinite values, in episode(s) 5" in err
     assert not out.exists()

@@ -272,30 +272,34 @@ def test_pull_refuses_a_dataset_that_is_not_legible_il(hub, small, tmp_path):
     assert not (tmp_path / "f").exists()
 
 
-def _cli(*args, env=None):
+def _cli(*args):
     return subprocess.run(
         [sys.executable, "-m", "legible_il.cli", *args],
         capture_output=True,
         text=True,
         timeout=180,
-        env={**os.environ, **(env or {})},
     )
 
 
-def test_cli_push_pull_and_failures(hub, small, tmp_path):
+def test_cli_push_pull_and_failures(hub, small, tmp_path, monkeypatch, capsys):
+    from legible_il.cli import main
+
     out = _cli("dataset", "push", str(small), "alice/cli", "--private", "--no-progress")
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["tag"] == "v3.0"
     # The card was validated at HF_ENDPOINT, not at huggingface.co.
     assert ("POST", "/api/validate-yaml") in hub.requests
-    for args, env, message in [
-        (["dataset", "pull", "alice/cli", str(tmp_path / "a")], {"HF_TOKEN": ""}, "private"),
-        (["dataset", "pull", "not a repo"], {}, "namespace/name"),
+    # The failures through the command's entry point in this process (each a program of its
+    # own would only import the same modules again to print the same line).
+    for args, token, message in [
+        (["dataset", "pull", "alice/cli", str(tmp_path / "a")], "", "private"),
+        (["dataset", "pull", "not a repo"], ALICE, "namespace/name"),
     ]:
-        bad = _cli(*args, env=env)
-        assert bad.returncode == 2, bad.stderr
-        assert message in bad.stderr and "Traceback" not in bad.stderr
-        assert len(bad.stderr.strip().splitlines()) == 1
+        monkeypatch.setenv("HF_TOKEN", token)
+        assert main(args) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and message in err[0], err
+    assert not (tmp_path / "a").exists()
     good = _cli("dataset", "pull", "alice/cli", str(tmp_path / "c"), "--no-progress")
     assert good.returncode == 0, good.stderr
     assert _files(tmp_path / "c") == _files(small)

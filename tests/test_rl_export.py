@@ -2,8 +2,6 @@
 
 import json
 import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -99,16 +97,12 @@ def test_export_run_picks_the_newest_checkpoint(model, tmp_path):
         )
 
 
-def test_cli_export_reports_a_missing_run_in_one_line(tmp_path):
-    out = subprocess.run(
-        [sys.executable, "-m", "legible_il.cli", "rl", "export", "--run", str(tmp_path)],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        env={**os.environ, "MUJOCO_GL": "egl"},
-    )
-    assert out.returncode == 2
-    assert "no checkpoint there" in out.stderr and "Traceback" not in out.stderr
+def test_cli_export_reports_a_missing_run_in_one_line(tmp_path, capsys):
+    from legible_il.cli import main
+
+    assert main(["rl", "export", "--run", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no checkpoint there" in err[0], err
 
 
 class _Payload:
