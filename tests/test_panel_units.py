@@ -269,10 +269,13 @@ def test_the_panel_says_saved_only_once_durable_and_stops_when_the_recorder_dies
         assert not panel.saving
 
         os.kill(panel.recorder._process.pid, signal.SIGKILL)
-        assert panel.wait_until(lambda: "Recording stopped" in panel.status_text, 20)
+        # The reader thread says it on the pages first, then ends the session (so that the
+        # command's exit cannot come before the word): wait for both.
+        assert panel.wait_until(
+            lambda: "Recording stopped" in panel.status_text and panel.finished, 20
+        )
         assert "was killed (SIGKILL)" in panel.status_text
         assert "1 episode(s) saved" in panel.status_text
-        assert panel.finished
         panel.submit(panel.start_episode).result(20)  # the control loop lives on
         assert not panel.recorder.recording
         assert panel.submit(panel.save_episode).result(20) is None
