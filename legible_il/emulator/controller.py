@@ -34,12 +34,11 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
-import sys
 import threading
 import time
 from collections import deque
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -47,6 +46,8 @@ from numpy.typing import NDArray
 
 from legible_il.arm.limits import XARM6_LIMITS
 from legible_il.emulator.config import EmulatorConfig
+from legible_il.emulator.kinematics import joint_limits, rotation_vector, tcp_pose
+from legible_il.emulator.moves import JointMove
 from legible_il.emulator.protocol import Flag
 from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
 from legible_il.task.simulation import Simulation, SimulationConfig
@@ -54,11 +55,7 @@ from legible_il.task.simulation import Simulation, SimulationConfig
 if TYPE_CHECKING:
     from legible_il.task.simulation import Simulation
 
-# The SDK prints its version on import; stdout is for our JSON results.
-with contextlib.redirect_stdout(sys.stderr):
-    from xarm.core.config.x_config import XCONF
-
-__all__ = ["Controller", "Snapshot", "joint_limits", "rotation_vector", "tcp_pose"]
+__all__ = ["Controller", "Snapshot"]
 
 log = logging.getLogger("legible_il.emulator")
 
@@ -74,40 +71,6 @@ CONTROLLER_PRIORITY = CONTROL_PRIORITY + 2
 and stream (10 and 11), as a controller of its own would never wait for them."""
 IDLE_WAIT = 0.05
 """Longest rest of the cycle while the arm is at rest and nothing commands it, s."""
-
-
-def joint_limits(sn: str, arm_type: int) -> NDArray[np.float64]:
-    """(6, 2) joint range of the arm with serial number ``sn`` and device type ``arm_type``,
-    picked as the SDK picks it (revision 1305 up to 8500 has tighter joints 2 and 3)."""
-    device = arm_type
-    if sn[2:6].isdigit() and 1305 <= int(sn[2:6]) < 8500:
-        device = int(f"6{1305}")
-    table = XCONF.Robot.JOINT_LIMITS[6]
-    return np.array(table.get(device, table[XCONF.Robot.Type.XARM6_X4]), dtype=float)
-
-
-def tcp_pose(pos: NDArray[np.float64], rot: NDArray[np.float64]) -> list[float]:
-    """[x, y, z] in mm and [roll, pitch, yaw] in rad (fixed XYZ angles, UFACTORY's
-    convention: R = Rz(yaw) Ry(pitch) Rx(roll)) of a frame in the base frame."""
-    pitch = math.asin(max(-1.0, min(1.0, -rot[2, 0])))
-    roll = math.atan2(rot[2, 1], rot[2, 2])
-    yaw = math.atan2(rot[1, 0], rot[0, 0])
-    return [*(float(v) * 1000.0 for v in pos), roll, pitch, yaw]
-
-
-def rotation_vector(rot: NDArray[np.float64]) -> list[float]:
-    """The axis-angle vector (axis times angle, rad) of rotation matrix ``rot``."""
-    import mujoco
-
-    quat = np.empty(4)
-    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(rot, dtype=float).reshape(-1))
-    if quat[0] < 0:
-        quat = -quat
-    sin = float(np.linalg.norm(quat[1:]))
-    if sin < 1e-12:
-        return [0.0, 0.0, 0.0]
-    angle = 2.0 * math.atan2(sin, float(quat[0]))
-    return [float(v) * angle / sin for v in quat[1:]]
 
 
 @dataclass(frozen=True)
@@ -131,47 +94,6 @@ class Snapshot:
     collision_sens: int = 3
     teach_sens: int = 3
     cycles: int = 0
-
-
-@dataclass
-class _Move:
-    """A queued position-mode joint move: a trapezoidal speed profile, joints in step."""
-
-    start: NDArray[np.float64]
-    goal: NDArray[np.float64]
-    speed: float
-    acc: float
-    t: float = 0.0
-    _d: float = field(init=False)
-    _t_acc: float = field(init=False)
-    _t_total: float = field(init=False)
-
-    def __post_init__(self) -> None:
-        self._d = float(np.abs(self.goal - self.start).max())
-        v, a = self.speed, self.acc
-        if self._d < 1e-9:
-            self._t_acc = self._t_total = 0.0
-        elif v * v / a > self._d:  # triangular: never reaches the speed
-            self._t_acc = math.sqrt(self._d / a)
-            self._t_total = 2 * self._t_acc
-        else:
-            self._t_acc = v / a
-            self._t_total = self._d / v + self._t_acc
-
-    def advance(self, dt: float) -> tuple[NDArray[np.float64], bool]:
-        self.t = min(self.t + dt, self._t_total)
-        if self._t_total == 0.0:
-            return self.goal.copy(), True
-        a, ta, tt, t = self.acc, self._t_acc, self._t_total, self.t
-        v = a * ta
-        if t < ta:
-            s = 0.5 * a * t * t
-        elif t < tt - ta:
-            s = 0.5 * a * ta * ta + v * (t - ta)
-        else:
-            s = self._d - 0.5 * a * (tt - t) ** 2
-        frac = min(1.0, s / self._d)
-        return self.start + frac * (self.goal - self.start), self.t >= tt
 
 
 class Controller:
@@ -216,7 +138,7 @@ class Controller:
         self._estop = False
         self._collision_sens = 3
         self._teach_sens = 3
-        self._queue: deque[_Move] = deque()
+        self._queue: deque[JointMove] = deque()
         self._noted: set[str] = set()
         self._commanding = False
         self._cycles = 0
@@ -579,7 +501,7 @@ class Controller:
             speed = min(max(float(speed), 1e-4), SPEED_CAP)
             acc = min(max(float(acc), 0.01), 20.0)
             goal = np.clip(q, self.limits[:, 0], self.limits[:, 1])
-            self._queue.append(_Move(start.copy(), goal, speed, acc))
+            self._queue.append(JointMove(start.copy(), goal, speed, acc))
             if self._state == 2:
                 self._state = 1
             return Flag.NONE, len(self._queue)
