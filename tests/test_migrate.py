@@ -11,16 +11,14 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from legible_il.datasets.migrate import MigrateConfig, migrate
-from legible_il.datasets.schema import ENVIRONMENT_STATE, OBSERVER_IMAGE
-from legible_il.datasets.validate import (
+from legible_il.datasets.layout import (
     LAYOUT_CURRENT,
     LAYOUT_LEROBOT_RECORD,
-    ValidateConfig,
-    find_faults,
     lerobot_record_state_names,
-    validate,
 )
+from legible_il.datasets.migrate import MigrateConfig, migrate
+from legible_il.datasets.schema import ENVIRONMENT_STATE, OBSERVER_IMAGE
+from legible_il.datasets.validate import ValidateConfig, find_faults, validate
 from legible_il.errors import UserError
 
 

@@ -1,6 +1,6 @@
 """``legible-il dataset migrate``: a copy of an older dataset in the current legible-il layout.
 
-Two kinds of source (:func:`legible_il.datasets.validate.dataset_layout`):
+Two kinds of source (:func:`legible_il.datasets.layout.dataset_layout`):
 
 - a dataset of an older legible-il, without ``observation.environment_state``: the copy adds
   it (goal, distractor, viewpoint encoding); every other value is copied unchanged;
@@ -23,6 +23,12 @@ from typing import Any
 import numpy as np
 
 from legible_il.datasets.config import MigrateConfig
+from legible_il.datasets.layout import (
+    LAYOUT_CURRENT,
+    LAYOUT_LEROBOT_RECORD,
+    LAYOUT_OLDER,
+    dataset_layout,
+)
 from legible_il.datasets.recorder import Recorder, RecorderConfig
 from legible_il.datasets.schema import (
     ENVIRONMENT_STATE,
@@ -32,13 +38,7 @@ from legible_il.datasets.schema import (
     as_point,
     environment_state,
 )
-from legible_il.datasets.validate import (
-    LAYOUT_CURRENT,
-    LAYOUT_LEROBOT_RECORD,
-    LAYOUT_OLDER,
-    dataset_layout,
-    find_faults,
-)
+from legible_il.datasets.validate import find_faults
 from legible_il.errors import UserError
 from legible_il.task.reward import success as reached
 from legible_il.task.sampling import TaskConfig

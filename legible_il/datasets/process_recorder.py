@@ -289,9 +289,7 @@ class ProcessRecorder:
         # At exit, before multiprocessing joins its children (a caller that never closed,
         # such as a script that raised): the lifeline ends, so the child finalises as if this
         # process had died; else the join would wait for a child that waits for this process.
-        self._lifeline_at_exit = multiprocessing.util.Finalize(
-            None, alive.close, exitpriority=10
-        )
+        self._lifeline_at_exit = multiprocessing.util.Finalize(None, alive.close, exitpriority=10)
         deadline = time.monotonic() + _START_TIMEOUT_S
         while True:
             try:

@@ -41,6 +41,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from legible_il import durable
+from legible_il.datasets.layout import template_faults
 from legible_il.datasets.schema import (
     DEFAULT_FPS,
     OBSERVER_IMAGE,
@@ -52,7 +53,6 @@ from legible_il.datasets.schema import (
     frame_values,
     task_string,
 )
-from legible_il.datasets.validate import template_faults
 from legible_il.datasets.writer_lock import WriterLock
 from legible_il.errors import UserError
 

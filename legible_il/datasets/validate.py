@@ -15,20 +15,16 @@ contiguous and as long as the episode; ``meta/tasks.parquet`` readable, its task
 equal to the goal, the distractor and the viewpoint encoding. Reads parquet with pyarrow and
 videos with PyAV: no torch.
 
-Three layouts are told apart (``layout`` in the report): ``legible-il`` (the current schema);
-``legible-il, older`` (without ``observation.environment_state``, a ``migrate`` fault: LeRobot's
-stock policies cannot see the task in it; ``legible-il dataset migrate`` writes a current
-copy); and ``lerobot-record`` (recorded by LeRobot's own ``lerobot-record`` with the simulated
-xArm6 and ``--robot.auto_scene=true``: everything the robot observes in
-``observation.state``). The last is a sound dataset: the report says so, and that
-``legible-il dataset migrate`` makes a copy legible-il's tools and stock policies train on.
+The three layouts told apart (``layout`` in the report) are
+:mod:`legible_il.datasets.layout`'s; the videos' checks are
+:mod:`legible_il.datasets.video_checks`'s.
 """
 
 from __future__ import annotations
 
 import json
 import os
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -36,7 +32,17 @@ import numpy as np
 
 from legible_il.arm.xarm6 import JOINT_NAMES
 from legible_il.datasets.config import ValidateConfig
+from legible_il.datasets.fault import Fault
 from legible_il.datasets.finite import non_finite
+from legible_il.datasets.layout import (
+    LAYOUT_CURRENT,
+    LAYOUT_LEROBOT_RECORD,
+    LAYOUT_OLDER,
+    LEROBOT_COLUMNS,
+    dataset_layout,
+    lerobot_record_state_names,
+    template_faults,
+)
 from legible_il.datasets.schema import (
     ENVIRONMENT_STATE,
     ENVIRONMENT_STATE_PARTS,
@@ -45,71 +51,13 @@ from legible_il.datasets.schema import (
     dataset_features,
     features_mismatch,
 )
+from legible_il.datasets.video_checks import check_videos
 from legible_il.errors import UserError
 
-__all__ = [
-    "LAYOUT_CURRENT",
-    "LAYOUT_LEROBOT_RECORD",
-    "LAYOUT_OLDER",
-    "Fault",
-    "ValidateConfig",
-    "dataset_layout",
-    "find_faults",
-    "lerobot_record_state_names",
-    "require_sound",
-    "template_faults",
-    "validate",
-]
+__all__ = ["Fault", "ValidateConfig", "find_faults", "require_sound", "validate"]
 
-_LEROBOT_COLUMNS = ("timestamp", "frame_index", "episode_index", "index", "task_index")
-LAYOUT_CURRENT = "legible-il"
-LAYOUT_OLDER = "legible-il, older"
-LAYOUT_LEROBOT_RECORD = "lerobot-record"
 _HOME_TOLERANCE = 1e-3
 """rad: an automatic scene starts with the arm exactly at home."""
-
-
-def lerobot_record_state_names() -> list[str]:
-    """``observation.state`` of a lerobot-record dataset of the simulated xArm6 with
-    ``auto_scene``: its observation features, in order."""
-    return [
-        *(f"{j}.pos" for j in JOINT_NAMES),
-        *(f"{j}.vel" for j in JOINT_NAMES),
-        "ee.x",
-        "ee.y",
-        "ee.z",
-        *(f"goal.{a}" for a in "xyz"),
-        *(f"distractor.{a}" for a in "xyz"),
-        *(f"to_observer.{a}" for a in "xyz"),
-        "viewpoint.azimuth_deg",
-        "viewpoint.elevation_deg",
-    ]
-
-
-def dataset_layout(features: dict[str, Any]) -> str | None:
-    """Which layout a dataset's features (info.json) are in; None for none of them."""
-    if ENVIRONMENT_STATE in features:
-        return LAYOUT_CURRENT
-    if all(k in features for k in ENVIRONMENT_STATE_PARTS):
-        return LAYOUT_OLDER
-    state = features.get("observation.state", {})
-    extra = set(features) - {"observation.state", "action", OBSERVER_IMAGE, *_LEROBOT_COLUMNS}
-    if list(state.get("names") or []) == lerobot_record_state_names() and not extra:
-        return LAYOUT_LEROBOT_RECORD
-    return None
-
-
-@dataclass(frozen=True)
-class Fault:
-    """One thing wrong with a dataset."""
-
-    kind: str
-    """Which check failed: info, schema, paths, data-file, episodes-file, episode-index,
-    dataset-index, frame-index, index, row-count, values, video-missing, video-unreadable,
-    video-frames, video-timestamps, stats, tasks."""
-    where: str
-    """The file (relative to the dataset) or episode concerned."""
-    message: str
 
 
 def _read_parquet(root: Path, pattern: str, kind: str, faults: list[Fault]) -> Any:
@@ -155,53 +103,6 @@ def _gaps(indices: np.ndarray, n: int) -> str:
     if extra:
         parts.append(f"unexpected {extra[:10]}{' ...' if len(extra) > 10 else ''}")
     return ", ".join(parts)
-
-
-def _video_frames(path: Path) -> int:
-    """Frames in a video file: the container's count, or a decode when it has none."""
-    import av
-
-    container = av.open(str(path))
-    try:
-        stream = container.streams.video[0]
-        if stream.frames:
-            return int(stream.frames)
-        return sum(1 for _ in container.decode(stream))
-    finally:
-        container.close()
-
-
-def template_faults(info: dict[str, Any]) -> list[str]:
-    """What is wrong with ``info.json``'s path templates: each must name a file inside the
-    dataset (relative, without ``..``), for every chunk, file and video key."""
-    from pathlib import PurePosixPath, PureWindowsPath
-
-    video_keys = [k for k, f in info.get("features", {}).items() if f.get("dtype") == "video"]
-    problems = []
-    for key, required in (("data_path", True), ("video_path", bool(video_keys))):
-        template = info.get(key)
-        if template is None and not required:
-            continue
-        if not isinstance(template, str) or not template:
-            problems.append(f"{key} is {template!r}, not a path template")
-            continue
-        try:
-            paths = [
-                template.format(chunk_index=0, file_index=0, video_key=v)
-                for v in (video_keys or ["observation.images.x"])
-            ]
-        except (KeyError, IndexError, ValueError) as err:
-            problems.append(f"{key} {template!r} is not a LeRobot path template ({err!r})")
-            continue
-        for path in paths:
-            posix = PurePosixPath(path)
-            if posix.is_absolute() or PureWindowsPath(path).drive or path.startswith("\\"):
-                problems.append(f"{key} {template!r} is an absolute path: it must stay inside")
-                break
-            if ".." in posix.parts or ".." in PureWindowsPath(path).parts:
-                problems.append(f"{key} {template!r} climbs out of the dataset with '..'")
-                break
-    return problems
 
 
 def _check_info(root: Path, faults: list[Fault]) -> dict[str, Any] | None:
@@ -371,7 +272,7 @@ def _find_faults_once(root: Path) -> list[Fault]:
 
     if data is not None:
         names = data.column_names
-        absent = [c for c in _LEROBOT_COLUMNS if c not in names]
+        absent = [c for c in LEROBOT_COLUMNS if c not in names]
         if absent:
             faults.append(Fault("schema", "data", f"data files lack columns {absent}"))
         else:
@@ -384,7 +285,7 @@ def _find_faults_once(root: Path) -> list[Fault]:
     if episodes is not None:
         for key, spec in info["features"].items():
             if spec.get("dtype") == "video":
-                _check_videos(root, info, episodes, key, fps, lengths, faults)
+                check_videos(root, info, episodes, key, fps, lengths, faults)
     _check_tasks(root, info, data, episodes, faults)
     _check_stats(root, info, faults)
     return faults
@@ -616,89 +517,6 @@ def _check_scenes(data: Any, layout: str | None, faults: list[Fault]) -> None:
             )
 
 
-def _check_videos(
-    root: Path,
-    info: dict[str, Any],
-    episodes: Any,
-    key: str,
-    fps: float,
-    lengths: dict[int, int],
-    faults: list[Fault],
-) -> None:
-    names = ("chunk_index", "file_index", "to_timestamp", "from_timestamp")
-    cols = [f"videos/{key}/{c}" for c in names]
-    if any(c not in episodes.column_names for c in cols):
-        faults.append(Fault("video-missing", "meta/episodes", f"no video columns for {key}"))
-        return
-    template = info.get(
-        "video_path", "videos/{video_key}/chunk-{chunk_index:03d}/file-{file_index:03d}.mp4"
-    )
-    if template_faults(info):
-        return  # named once, under "paths"; nothing outside the dataset is opened
-    rows = episodes.select(["episode_index", *cols]).to_pylist()
-    by_file: dict[str, list[tuple[int, float]]] = {}
-    spans: dict[str, list[tuple[int, float, float]]] = {}
-    for r in rows:
-        rel = template.format(video_key=key, chunk_index=r[cols[0]], file_index=r[cols[1]])
-        by_file.setdefault(rel, []).append((r["episode_index"], float(r[cols[2]])))
-        spans.setdefault(rel, []).append((r["episode_index"], float(r[cols[3]]), float(r[cols[2]])))
-    for rel, eps in sorted(spans.items()):
-        # The episodes of one file follow each other: the first from 0 s, each from where
-        # the one before ends, each as long as its rows (LeRobot seeks by these times).
-        end = 0.0
-        for e, start, stop in sorted(eps, key=lambda x: x[1]):
-            if abs(start - end) > 0.5 / fps:
-                faults.append(
-                    Fault(
-                        "video-timestamps",
-                        f"episode {e}",
-                        f"{key} from_timestamp is {start:.3f} s in {rel}; it should be "
-                        f"{end:.3f} s (where the episode before ends)",
-                    )
-                )
-            if e in lengths and abs((stop - start) * fps - lengths[e]) > 1:
-                faults.append(
-                    Fault(
-                        "video-timestamps",
-                        f"episode {e}",
-                        f"{key} spans {stop - start:.3f} s in {rel}, its {lengths[e]} rows "
-                        f"take {lengths[e] / fps:.3f} s",
-                    )
-                )
-            end = stop
-    for rel, eps in sorted(by_file.items()):
-        path = root / rel
-        if not path.is_file():
-            which = ", ".join(str(e) for e, _ in eps)
-            faults.append(Fault("video-missing", rel, f"missing (episode {which})"))
-            continue
-        try:
-            frames = _video_frames(path)
-        except Exception as err:  # PyAV raises many kinds for a damaged file
-            faults.append(Fault("video-unreadable", rel, f"cannot be decoded ({err})"))
-            continue
-        expected = sum(lengths.get(e, 0) for e, _ in eps)
-        if frames != expected:
-            which = ", ".join(f"{e} ({lengths.get(e, '?')} rows)" for e, _ in eps)
-            faults.append(
-                Fault(
-                    "video-frames",
-                    rel,
-                    f"{frames} frames, but its episode(s) {which} have {expected} data rows",
-                )
-            )
-            continue
-        end = max(t for _, t in eps)
-        if abs(end * fps - frames) > 1:
-            faults.append(
-                Fault(
-                    "video-frames",
-                    rel,
-                    f"{frames} frames at {fps:g} fps, the metadata ends at {end:.3f} s",
-                )
-            )
-
-
 def _check_stats(root: Path, info: dict[str, Any], faults: list[Fault]) -> None:
     path = root / "meta" / "stats.json"
     try:
@@ -710,7 +528,7 @@ def _check_stats(root: Path, info: dict[str, Any], faults: list[Fault]) -> None:
         faults.append(Fault("stats", "meta/stats.json", f"unreadable ({err})"))
         return
     for key, spec in info["features"].items():
-        if key in _LEROBOT_COLUMNS or spec.get("dtype") in ("string",):
+        if key in LEROBOT_COLUMNS or spec.get("dtype") in ("string",):
             continue
         have = stats.get(key)
         if not isinstance(have, dict):
