@@ -242,8 +242,9 @@ def main() -> None:
     )
     args = parser.parse_args()
 
+    from legible_il.study.database import DATABASE_FILE
     from legible_il.study.folder import load_study
-    from legible_il.study.store import DATABASE_FILE, Store
+    from legible_il.study.store import Store
 
     print(f"load average before: {os.getloadavg()}")
     with tempfile.TemporaryDirectory() as tmp, postgres(args.postgres) as pg_url:

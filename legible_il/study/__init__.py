@@ -5,7 +5,8 @@ browser, and the automatic observer calibrated against them.
   self-contained study folder (:mod:`~legible_il.study.folder`, :mod:`~legible_il.study.clips`);
 - :mod:`~legible_il.study.serve`, :mod:`~legible_il.study.app`, :mod:`~legible_il.study.store`:
   the participant web app (FastAPI on uvicorn) and its database (SQLAlchemy: SQLite or
-  PostgreSQL), with counterbalanced orders (:mod:`~legible_il.study.order`);
+  PostgreSQL; :mod:`~legible_il.study.tables`, :mod:`~legible_il.study.database`), with
+  counterbalanced orders (:mod:`~legible_il.study.order`);
 - :mod:`~legible_il.study.simulate`: simulated participants in headless Chromium, each a noisy
   observer (:mod:`~legible_il.study.model`);
 - :mod:`~legible_il.study.analysis`, :mod:`~legible_il.study.report`,

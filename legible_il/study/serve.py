@@ -18,8 +18,9 @@ from typing import Any
 from legible_il.errors import UserError
 from legible_il.study.app import make_app
 from legible_il.study.config import ServeConfig
+from legible_il.study.database import safe_url
 from legible_il.study.folder import Study, load_study
-from legible_il.study.store import Store, safe_url
+from legible_il.study.store import Store
 
 __all__ = ["StudyServer", "is_loopback", "serve"]
 

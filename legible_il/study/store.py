@@ -1,15 +1,11 @@
 """The answers database, through SQLAlchemy: SQLite (WAL) in the study folder by default,
 PostgreSQL (psycopg) by URL for a study many people take online at once.
 
-Three tables: ``study_meta`` (which study the database belongs to, and the two URL tokens,
-so the links survive a restart), ``participants`` (an anonymous random id, the platform ids
-of Prolific if given, whether simulated, the counterbalanced clip order, where they stand)
-and ``answers`` (one row per answer). A participant's clip is answered once: the position of
-an answer is the number of answers before it and ``(participant, position)`` and
-``(participant, clip)`` are unique, so a double submit, even two at once, fails in the
-database itself; every answer is committed before the reply, so a closed tab loses nothing
-already answered. Every check runs before anything is written: a refused request changes
-nothing.
+Its tables are :mod:`legible_il.study.tables`' (a clip answered twice, even by two requests
+at once, fails in the database itself), its URL and SQLite's settings
+:mod:`legible_il.study.database`'s. Every answer is committed before the reply, so a closed
+tab loses nothing already answered. Every check runs before anything is written: a refused
+request changes nothing.
 """
 
 from __future__ import annotations
@@ -27,102 +23,25 @@ from pathlib import Path
 from typing import Any
 
 from sqlalchemy import (
-    Boolean,
-    Float,
-    ForeignKey,
-    Integer,
-    String,
-    Text,
-    UniqueConstraint,
     create_engine,
-    event,
     func,
     inspect,
     select,
 )
 from sqlalchemy.engine import Engine, make_url
 from sqlalchemy.exc import ArgumentError, IntegrityError, NoSuchModuleError, OperationalError
-from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
+from sqlalchemy.orm import Session
 
 from legible_il.errors import LegibleILError, UserError
+from legible_il.study.database import READ_ONLY, database_url, safe_url, sqlite_setup
 from legible_il.study.folder import Study
 from legible_il.study.order import participant_order
+from legible_il.study.tables import Answer, Base, Meta, Participant, add_missing_columns
 
-__all__ = [
-    "DATABASE_FILE",
-    "Store",
-    "StoreError",
-    "database_url",
-    "eq3_score",
-    "safe_url",
-]
+__all__ = ["Store", "StoreError", "eq3_score"]
 
-DATABASE_FILE = "responses.db"
-"""The default database: SQLite in the study folder."""
 PAUSE_TOLERANCE = 0.1
 """Seconds past the video's end a reported pause may lie (the browser's clock granularity)."""
-
-
-class Base(DeclarativeBase):
-    pass
-
-
-class Meta(Base):
-    __tablename__ = "study_meta"
-    key: Mapped[str] = mapped_column(String(64), primary_key=True)
-    value: Mapped[str] = mapped_column(Text)
-
-
-class Participant(Base):
-    __tablename__ = "participants"
-    number: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
-    """1 for the first to consent: the counterbalancing uses ``number - 1``."""
-    id: Mapped[str] = mapped_column(String(32), unique=True, index=True)
-    created_at: Mapped[float] = mapped_column(Float)
-    simulated: Mapped[bool] = mapped_column(Boolean, default=False)
-    simulator: Mapped[str | None] = mapped_column(Text, nullable=True)
-    """JSON of a simulated participant's observer parameters."""
-    prolific_pid: Mapped[str | None] = mapped_column(String(128), nullable=True, index=True)
-    prolific_study_id: Mapped[str | None] = mapped_column(String(128), nullable=True)
-    prolific_session_id: Mapped[str | None] = mapped_column(String(128), nullable=True)
-    user_agent: Mapped[str | None] = mapped_column(String(512), nullable=True)
-    latin_row: Mapped[int] = mapped_column(Integer, default=0)
-    order_json: Mapped[str] = mapped_column(Text, default="[]")
-    started_position: Mapped[int | None] = mapped_column(Integer, nullable=True)
-    """Position of the clip whose video was started and not yet answered."""
-    started_at: Mapped[float | None] = mapped_column(Float, nullable=True)
-    """When that clip's start reached the server, by the server's clock (time.time())."""
-    completed_at: Mapped[float | None] = mapped_column(Float, nullable=True)
-
-
-class Answer(Base):
-    __tablename__ = "answers"
-    __table_args__ = (
-        UniqueConstraint("participant_number", "position", name="one_answer_per_position"),
-        UniqueConstraint("participant_number", "clip_id", name="one_answer_per_clip"),
-    )
-    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
-    participant_number: Mapped[int] = mapped_column(ForeignKey("participants.number"), index=True)
-    position: Mapped[int] = mapped_column(Integer)
-    clip_id: Mapped[str] = mapped_column(String(32))
-    practice: Mapped[bool] = mapped_column(Boolean)
-    t_pause: Mapped[float | None] = mapped_column(Float, nullable=True)
-    """The video's currentTime at the press, s; None: no pause ("not sure")."""
-    guess: Mapped[str | None] = mapped_column(String(16), nullable=True)
-    """``goal``, ``distractor`` or None."""
-    letter: Mapped[str | None] = mapped_column(String(4), nullable=True)
-    click_x: Mapped[float | None] = mapped_column(Float, nullable=True)
-    click_y: Mapped[float | None] = mapped_column(Float, nullable=True)
-    correct: Mapped[bool] = mapped_column(Boolean)
-    score: Mapped[float] = mapped_column(Float)
-    interrupted: Mapped[bool] = mapped_column(Boolean, default=False)
-    """The page was left or reloaded while the clip played: not shown again, not analysed."""
-    elapsed: Mapped[float | None] = mapped_column(Float, nullable=True)
-    """Seconds from the clip's start to its answer, by the server's clock."""
-    too_soon: Mapped[bool | None] = mapped_column(Boolean, nullable=True)
-    """The answer came back sooner than its pause (or, for "not sure", the clip) lasts: it
-    cannot have been watched. Kept and exported, never analysed."""
-    answered_at: Mapped[float] = mapped_column(Float)
 
 
 class StoreError(LegibleILError):
@@ -141,74 +60,12 @@ def eq3_score(t_pause: float | None, guess: str | None, t_video: float) -> float
     return min(1.0, max(0.0, (t_video - t_pause) / t_video))
 
 
-def database_url(study_root: Path, url: str | None) -> str:
-    """The SQLAlchemy URL: the study folder's SQLite by default; ``postgresql://`` via psycopg."""
-    if url is None:
-        return f"sqlite:///{(study_root / DATABASE_FILE).resolve()}"
-    for plain in ("postgresql://", "postgres://"):
-        if url.startswith(plain):
-            return "postgresql+psycopg://" + url[len(plain) :]
-    return url
-
-
-def safe_url(url: str) -> str:
-    """The URL with any password hidden, for messages."""
-    try:
-        return make_url(url).render_as_string(hide_password=True)
-    except ArgumentError:
-        return "<unparsable URL>"
-
-
-_READ_ONLY = "legible_il_read_only"
-
-
-def _sqlite_setup(engine: Engine) -> None:
-    @event.listens_for(engine, "connect")
-    def _connect(dbapi_connection: Any, _record: Any) -> None:
-        # SQLAlchemy opens the transactions (below), not the driver.
-        dbapi_connection.isolation_level = None
-        cursor = dbapi_connection.cursor()
-        cursor.execute("PRAGMA journal_mode=WAL")
-        cursor.execute("PRAGMA synchronous=FULL")  # an answered clip survives a power cut
-        cursor.execute("PRAGMA foreign_keys=ON")
-        cursor.execute("PRAGMA busy_timeout=30000")  # another process writing (report, fit)
-        cursor.close()
-
-    @event.listens_for(engine, "begin")
-    def _begin(conn: Any) -> None:
-        # A writing transaction takes the write lock at its start (IMMEDIATE): a
-        # read-then-write one never fails to upgrade its lock while another one writes. A
-        # reading one is deferred: in WAL mode it waits for nobody.
-        reading = conn.get_execution_options().get(_READ_ONLY, False)
-        conn.exec_driver_sql("BEGIN" if reading else "BEGIN IMMEDIATE")
-
-
 @dataclass
 class _Now:
     """The participant's place in their order."""
 
     order: list[str]
     answered: int
-
-
-def _add_missing_columns(engine: Engine) -> None:
-    """Bring a database made by an earlier legible-il up to the tables here: ``create_all``
-    makes missing tables but never adds a column to one that exists. Every column added
-    since is nullable, so the rows already there keep their values and read as unknown."""
-    have = inspect(engine)
-    for table in Base.metadata.sorted_tables:
-        if not have.has_table(table.name):
-            continue
-        present = {c["name"] for c in have.get_columns(table.name)}
-        for column in table.columns:
-            if column.name in present:
-                continue
-            assert column.nullable, f"{table.name}.{column.name} must be nullable to be added"
-            kind = column.type.compile(dialect=engine.dialect)
-            with engine.begin() as conn:
-                conn.exec_driver_sql(
-                    f'ALTER TABLE "{table.name}" ADD COLUMN "{column.name}" {kind}'
-                )
 
 
 class Store:
@@ -246,7 +103,7 @@ class Store:
                 )
             if sqlite:
                 engine = create_engine(self.url, connect_args={"check_same_thread": False})
-                _sqlite_setup(engine)
+                sqlite_setup(engine)
             else:
                 engine = create_engine(
                     self.url,
@@ -265,7 +122,7 @@ class Store:
         try:
             if self.create:
                 Base.metadata.create_all(engine)
-                _add_missing_columns(engine)
+                add_missing_columns(engine)
             elif not inspect(engine).has_table(Answer.__tablename__):
                 raise UserError(
                     f"--database {shown} holds no study answers (no {Answer.__tablename__} "
@@ -290,7 +147,7 @@ class Store:
             engine.dispose()
             raise
         self._engine = engine
-        self._reader = engine.execution_options(**{_READ_ONLY: True})
+        self._reader = engine.execution_options(**{READ_ONLY: True})
         self._write_lock = threading.Lock() if sqlite else None
         return self
 

@@ -14,7 +14,8 @@ from sqlalchemy import select
 
 from legible_il.study.folder import STUDY_FILE, Study, load_study
 from legible_il.study.order import balanced_latin_square
-from legible_il.study.store import Participant, eq3_score
+from legible_il.study.store import eq3_score
+from legible_il.study.tables import Participant
 
 TIMEOUT = 60_000  # ms: a page on a loaded two-core machine
 

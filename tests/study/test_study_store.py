@@ -9,7 +9,8 @@ import threading
 import pytest
 
 from legible_il.errors import UserError
-from legible_il.study.store import DATABASE_FILE, Store, StoreError, eq3_score
+from legible_il.study.database import DATABASE_FILE
+from legible_il.study.store import Store, StoreError, eq3_score
 
 
 @pytest.fixture(params=["sqlite", "postgresql"])
