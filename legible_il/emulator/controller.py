@@ -39,7 +39,6 @@ import time
 from collections import deque
 from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -51,9 +50,6 @@ from legible_il.emulator.moves import JointMove
 from legible_il.emulator.protocol import Flag
 from legible_il.realtime import CONTROL_PRIORITY, promote_current_thread
 from legible_il.task.simulation import Simulation, SimulationConfig
-
-if TYPE_CHECKING:
-    from legible_il.task.simulation import Simulation
 
 __all__ = ["Controller", "Snapshot"]
 
