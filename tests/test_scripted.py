@@ -85,8 +85,6 @@ def test_demonstrator_contract(tmp_path):
 
 
 def test_demonstrator_follows_the_scenes_of_an_auto_scene_robot(tmp_path):
-    import time
-
     robot = XArm6Sim(XArm6SimConfig(auto_scene=True, calibration_dir=tmp_path))
     teleop = ScriptedDemonstrator(ScriptedDemonstratorConfig(calibration_dir=tmp_path))
     teleop.connect()
@@ -94,16 +92,17 @@ def test_demonstrator_follows_the_scenes_of_an_auto_scene_robot(tmp_path):
         teleop.get_action()  # no such robot connected yet
     robot.connect()
     try:
-        for k in range(2):
+        for k in range(3):
             for _ in range(400):  # LeRobot's record loop: observation, action, send
                 robot.get_observation()
                 robot.send_action(teleop.get_action())
                 if teleop.done:
                     break
             index, scene = robot.scene
-            assert index == k and scene is not None and teleop.done
+            assert index == min(k, 1) and scene is not None and teleop.done
             assert success(robot.sim.ee_pos, scene.goal, TaskConfig().success_radius)
-            time.sleep(robot.config.new_scene_after_s + 0.05)
+            # Scene 1, then scene 1 again (a re-recorded episode): the arm home, a new plan.
+            robot.start_scene(1)
     finally:
         robot.disconnect()
         teleop.disconnect()

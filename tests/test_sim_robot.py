@@ -60,39 +60,66 @@ def test_scene_sampling_is_seeded(tmp_path):
     np.testing.assert_array_equal(*scenes)
 
 
-def test_auto_scene_starts_a_scene_after_each_pause_and_reports_it(tmp_path):
-    import time
+def test_auto_scene_starts_scene_k_when_lerobot_announces_episode_k(tmp_path, caplog):
+    import logging
+
+    from lerobot.utils.utils import log_say
 
     from legible_il.robots.sim import SCENE_FEATURES
     from legible_il.task.sampling import TaskConfig, episode_plan, sample_scene
 
+    caplog.set_level(logging.INFO)  # lerobot-record's init_logging lets INFO through
     cams = {"observer": SimCameraConfig(viewpoint="scene", width=32, height=24)}
-    cfg = XArm6SimConfig(
-        auto_scene=True, new_scene_after_s=0.2, cameras=cams, calibration_dir=tmp_path
-    )
-    robot = XArm6Sim(cfg)
+    robot = XArm6Sim(XArm6SimConfig(auto_scene=True, cameras=cams, calibration_dir=tmp_path))
     assert list(robot.observation_features)[15 : 15 + len(SCENE_FEATURES)] == SCENE_FEATURES
     robot.connect()
     try:
         views = [Viewpoint.top(), Viewpoint.side()]
+        target = {f"joint{i}.pos": 0.0 for i in range(1, 7)} | {"joint1.pos": 0.3}
         for k in range(2):
+            # What lerobot-record does before each episode; no pause after the last action:
+            # without a camera, LeRobot saves an episode in 0.05 s.
+            log_say(f"Recording episode {k}", play_sounds=False)
             obs = robot.get_observation()
             # Scene k of seed 0, as legible-il generate draws it; the arm at home.
             expected = sample_scene(TaskConfig(), *episode_plan(0, k, views))
             index, scene = robot.scene
-            assert index == k and scene is not None
+            assert index == k and scene is not None and robot.scene_starts == k + 1
             np.testing.assert_allclose(robot.sim.goal, expected.goal)
             assert [obs["goal.x"], obs["goal.y"]] == pytest.approx(expected.goal[:2])
             assert obs["viewpoint.elevation_deg"] == (90.0 if k == 0 else 0.0)
             assert all(obs[f"joint{i}.pos"] == 0.0 for i in range(1, 7))
             assert obs["observer"].shape == (24, 32, 3)
-            target = {f"joint{i}.pos": 0.0 for i in range(1, 7)} | {"joint1.pos": 0.3}
-            for _ in range(10):  # the control loop: no pause, the same scene
+            for _ in range(10):  # the control loop, then LeRobot's other words: one scene
                 robot.send_action(target)
                 robot.get_observation()
-            assert robot.scene[0] == k and robot.sim.qpos[0] > 0.05
-            robot.send_action(target)
-            time.sleep(0.25)  # LeRobot saving the episode
+            log_say("Reset the environment", play_sounds=False)
+            logging.getLogger("elsewhere").info("Recording episode 7")  # not LeRobot's loop
+            robot.get_observation()
+            assert robot.scene == (k, scene) and robot.sim.qpos[0] > 0.05
+        # A re-recorded episode starts its scene again, under the same index.
+        log_say("Recording episode 1", play_sounds=False)
+        robot.get_observation()
+        assert robot.scene[0] == 1 and robot.scene_starts == 3 and robot.sim.qpos[0] == 0.0
+        # A resumed recording goes on from the dataset's episode count.
+        log_say("Recording episode 5", play_sounds=False)
+        robot.get_observation()
+        expected = sample_scene(TaskConfig(), *episode_plan(0, 5, views))
+        np.testing.assert_allclose(robot.sim.goal, expected.goal)
+        # A loop of one's own starts the next scene itself.
+        assert robot.start_scene() is robot.scene[1] and robot.scene[0] == 6
+    finally:
+        robot.disconnect()
+    # Disconnected, it no longer listens.
+    assert not any(isinstance(h, type(robot._listener)) for h in logging.getLogger().handlers)
+
+
+def test_a_robot_without_auto_scene_starts_no_scene(tmp_path):
+    robot = XArm6Sim(XArm6SimConfig(calibration_dir=tmp_path))
+    robot.connect()
+    try:
+        with pytest.raises(RuntimeError, match="auto_scene=True"):
+            robot.start_scene()
     finally:
         robot.disconnect()
 

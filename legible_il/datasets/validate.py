@@ -488,8 +488,7 @@ def _check_scenes(data: Any, layout: str | None, faults: list[Fault]) -> None:
                     "scene",
                     f"episode {e}",
                     f"the goal, distractor or viewpoint changes at frame {int(changed[0])}: "
-                    "an episode holds one scene (under lerobot-record: the host stalled for "
-                    "--robot.new_scene_after_s or more mid-episode; raise it)",
+                    "an episode holds one scene",
                 )
             )
         if joints is None:
@@ -501,8 +500,9 @@ def _check_scenes(data: Any, layout: str | None, faults: list[Fault]) -> None:
                     "scene",
                     f"episode {e}",
                     "does not start at the home pose: the simulated arm started no scene "
-                    "before it (LeRobot's pause between episodes was shorter than "
-                    "--robot.new_scene_after_s; lower it)",
+                    "before it (it starts one when LeRobot's recording loop announces an "
+                    "episode, 'Recording episode N' at log level INFO: record with "
+                    "lerobot-record, or call XArm6Sim.start_scene in a loop of one's own)",
                 )
             )
         back = np.flatnonzero(~away & (np.cumsum(away) > 0))

@@ -88,7 +88,7 @@ class ScriptedDemonstrator(Teleoperator):
         self._ik: IKFollower | None = None
         self.path: LegiblePath | None = None
         self._index = 0
-        self._following: int | None = None  # the followed robot's scene index
+        self._following: int | None = None  # the followed robot's scene starts
 
     @property
     def action_features(self) -> dict[str, type]:
@@ -149,14 +149,14 @@ class ScriptedDemonstrator(Teleoperator):
     def _follow(self) -> None:
         """Plan for the auto-scene robot's current scene when it has started a new one."""
         robot = auto_scene_robot()
-        index, scene = robot.scene
+        _, scene = robot.scene
         if scene is None:
             raise RuntimeError(
                 "the simulated xArm6 has placed no scene yet: read an observation first"
             )
-        if index != self._following:
+        if robot.scene_starts != self._following:
             self.start(scene, robot.sim.qpos)
-            self._following = index
+            self._following = robot.scene_starts
 
     def get_action(self) -> dict[str, Any]:
         if self._ik is None:

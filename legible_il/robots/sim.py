@@ -7,12 +7,16 @@ own observation holds only what the robot senses (joints, end effector, cameras)
 Under LeRobot's own recording loop (``lerobot-record``) nobody calls ``set_scene``: with
 ``auto_scene`` the robot places its own scenes, one per LeRobot episode, and reports each in
 its observation (see :class:`XArm6SimConfig`). LeRobot 0.6 gives a robot no episode hooks;
-the one sign of a new episode it does give is the pause in which it saves the last one.
+what it does give is its announcement of each episode, ``log_say("Recording episode N")``
+(logged whether or not it speaks), just before that episode's control loop starts. The robot
+listens for it on the root logger. A pause in the loop is no sign: LeRobot saves an episode
+without a camera in 0.05 s, and a loaded host stalls as long mid-episode.
 """
 
 from __future__ import annotations
 
-import time
+import logging
+import re
 import weakref
 from dataclasses import dataclass, field
 from typing import Any
@@ -43,6 +47,10 @@ reach points (m), the viewpoint encoding (the unit direction to the observer) an
 viewpoint's angles (degrees; the direction alone loses the azimuth of the top view)."""
 SCENE_CAMERA = "scene"
 """A camera ``viewpoint`` that follows the scene's observer."""
+
+_ANNOUNCEMENT = re.compile(r"Recording episode (\d+)")
+"""What LeRobot's recording loop logs (``lerobot.utils.utils.log_say``) before each episode,
+N its index in the dataset (so a resumed recording goes on from the scenes it has)."""
 
 # The connected auto_scene robots, for a scripted demonstrator that follows their scenes.
 _AUTO_SCENE: weakref.WeakSet[XArm6Sim] = weakref.WeakSet()
@@ -76,18 +84,14 @@ class XArm6SimConfig(RobotConfig):
     """Observer cameras by name; each adds an (height, width, 3) image to the observation
     (``observer`` becomes LeRobot's ``observation.images.observer``, legible-il's video)."""
     auto_scene: bool = False
-    """Place its own scenes, for LeRobot's recording loop: at the first observation, and at
-    the first one after each pause of ``new_scene_after_s`` or more in the control loop
-    (LeRobot saves an episode in that pause), the next scene, the arm back home: scene k of
-    ``seed``, the scenes ``legible-il generate --seed`` records. The observation then
-    reports the scene (:data:`SCENE_FEATURES`). legible-il's own commands leave it off and
-    place scenes with ``set_scene``."""
+    """Place its own scenes, for LeRobot's recording loop: for episode k, scene k of
+    ``seed`` (the scenes ``legible-il generate --seed`` records), the arm back home, at the
+    first observation after LeRobot announces the episode (a re-recorded episode starts its
+    scene again). The observation then reports the scene (:data:`SCENE_FEATURES`).
+    legible-il's own commands leave it off and place scenes with ``set_scene``; a loop of
+    one's own calls :meth:`XArm6Sim.start_scene`."""
     viewpoints: list[str] = field(default_factory=lambda: ["top", "side"])
     """Observers of the automatic scenes, round robin: each 'top', 'side' or 'AZ,EL'."""
-    new_scene_after_s: float = 0.25
-    """Least pause between a ``send_action`` and the next observation that starts a new
-    automatic scene, s: LeRobot's control loop pauses 1/fps at most, saving an episode
-    takes longer (0.7 s measured on a loaded 2-core machine)."""
 
 
 class XArm6Sim(Robot):
@@ -116,7 +120,9 @@ class XArm6Sim(Robot):
             raise ValueError("auto_scene needs at least one of viewpoints ('top', 'side', 'AZ,EL')")
         self._scene: Scene | None = None
         self._scene_index = -1
-        self._last_action_t: float | None = None
+        self._scene_starts = 0
+        self._announced: int | None = None
+        self._listener = _Announcements(self)
 
     @property
     def cameras(self) -> dict[str, SimCameraConfig]:
@@ -164,11 +170,13 @@ class XArm6Sim(Robot):
         )
         if self.config.auto_scene:
             _AUTO_SCENE.add(self)
+            logging.getLogger().addHandler(self._listener)
 
     def disconnect(self) -> None:
         if self._sim is None:
             raise DeviceNotConnectedError(f"{self} is not connected")
         _AUTO_SCENE.discard(self)
+        logging.getLogger().removeHandler(self._listener)
         self._sim.close()
         self._sim = None
 
@@ -195,29 +203,37 @@ class XArm6Sim(Robot):
 
     @property
     def scene(self) -> tuple[int, Scene | None]:
-        """The automatic scene: its index (-1 before the first; a follower plans anew when it
-        changes) and the scene."""
+        """The automatic scene: its index (-1 before the first) and the scene."""
         return self._scene_index, self._scene
 
-    def _maybe_next_scene(self) -> None:
-        """The first automatic scene, or the next one after a pause in the control loop."""
-        paused = (
-            self._last_action_t is not None
-            and time.monotonic() - self._last_action_t >= self.config.new_scene_after_s
-        )
-        if self._scene is not None and not paused:
-            return
-        self._scene_index += 1
+    @property
+    def scene_starts(self) -> int:
+        """How many automatic scenes have started (a re-recorded episode starts its scene
+        again under the same index): a follower plans anew when it changes."""
+        return self._scene_starts
+
+    def start_scene(self, index: int | None = None) -> Scene:
+        """Start automatic scene ``index`` (the next one by default), the arm back home; what
+        LeRobot's announcement of episode ``index`` does (``auto_scene`` only)."""
+        if not self.config.auto_scene:
+            raise RuntimeError(f"{self} places no scenes of its own: give it auto_scene=True")
+        self._scene_index = self._scene_index + 1 if index is None else index
         viewpoint, seed = episode_plan(self.config.seed or 0, self._scene_index, self._viewpoints)
         self._scene = sample_scene(self.sim.cfg.task, viewpoint, seed)
+        self._scene_starts += 1
         self.sim.reset(HOME_QPOS, self._scene.goal, self._scene.distractor)
+        return self._scene
 
     # -- I/O ---------------------------------------------------------------------------
 
     def get_observation(self) -> dict[str, Any]:
         sim = self.sim
         if self.config.auto_scene:
-            self._maybe_next_scene()
+            announced, self._announced = self._announced, None
+            if announced is not None:
+                self.start_scene(announced)
+            elif self._scene is None:
+                self.start_scene()
         q, dq, ee = sim.qpos, sim.qvel, sim.ee_pos
         obs: dict[str, Any] = {f"{j}.pos": float(q[i]) for i, j in enumerate(JOINT_NAMES)}
         obs |= {f"{j}.vel": float(dq[i]) for i, j in enumerate(JOINT_NAMES)}
@@ -246,8 +262,24 @@ class XArm6Sim(Robot):
         if missing:
             raise ValueError(f"action lacks {missing}; expected keys {keys}")
         applied = sim.step([float(action[k]) for k in keys])
-        self._last_action_t = time.monotonic()
         return {k: float(v) for k, v in zip(keys, applied, strict=True)}
+
+
+class _Announcements(logging.Handler):
+    """Hears LeRobot announce an episode; the robot starts its scene at the next observation
+    (in its own thread, not in whichever one logged)."""
+
+    def __init__(self, robot: XArm6Sim) -> None:
+        super().__init__(logging.INFO)
+        self._robot = weakref.ref(robot)
+
+    def emit(self, record: logging.LogRecord) -> None:
+        robot = self._robot()
+        if robot is None or record.funcName != "log_say":
+            return
+        found = _ANNOUNCEMENT.fullmatch(record.getMessage())
+        if found:
+            robot._announced = int(found.group(1))
 
 
 def auto_scene_robot() -> XArm6Sim:
