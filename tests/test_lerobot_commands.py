@@ -88,7 +88,7 @@ def test_lerobot_record_scripted_episodes_validate_and_migrate(home, tmp_path):
             "--dataset.repo_id=local/recorded",
             f"--dataset.root={root}",
             "--dataset.num_episodes=2",
-            "--dataset.episode_time_s=5",
+            "--dataset.episode_time_s=3",
             "--dataset.reset_time_s=0.2",
             "--dataset.single_task=Reach the goal legibly",
             "--dataset.push_to_hub=false",

@@ -1,14 +1,15 @@
 """legible-il rl sweep --address on a real two-node Ray cluster (both nodes on this machine,
 sharing its disk as a cluster shares storage): the trials spread over the nodes, and each
 node's results reach the sweep's summary; and a sweep without --address starts a Ray of its
-own even while that cluster runs."""
+own even while that cluster runs (checked on the Ray that sweep connects to, not by a whole
+sweep: a trial there would only train again what the cluster's trials did)."""
 
 import json
 
 from test_rl_sweep import write_spec
 
 from legible_il.rl.config import RLSweepConfig
-from legible_il.sweep.runner import sweep
+from legible_il.sweep.runner import _ray, sweep
 
 
 def test_a_sweep_on_a_cluster_runs_its_trials_on_both_nodes(tmp_path):
@@ -30,11 +31,12 @@ def test_a_sweep_on_a_cluster_runs_its_trials_on_both_nodes(tmp_path):
                 progress=False,
             )
         )
-        # Left to itself, ray.init() would join the running cluster (and refuse num_cpus).
-        one = write_spec(tmp_path / "one.yaml", variants=[{"name": "alone", "success_bonus": 5}])
-        alone = sweep(RLSweepConfig(spec=one, output=tmp_path / "alone", progress=False))
-        record = json.loads((alone / "trials" / "alone__seed0" / "done.json").read_text())
-        assert record["where"]["ray_node"] not in {n.node_id for n in cluster.list_all_nodes()}
+        # Without --address: left to itself, ray.init() would join the running cluster (and
+        # refuse num_cpus there).
+        with _ray(None, 1) as ray:
+            alone = ray.get_runtime_context().get_node_id()
+            assert ray.cluster_resources()["CPU"] == 1
+        assert alone not in {n.node_id for n in cluster.list_all_nodes()}
     finally:
         cluster.shutdown()
     trials = sorted((out / "trials").iterdir())
