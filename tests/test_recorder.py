@@ -233,13 +233,32 @@ def test_a_full_disk_fails_one_save_and_the_next_records_once_space_is_back(smal
     assert [int(seeds[i]) for i in (59, 60, 85)] == [0, 8, 9]
 
 
-def test_a_disk_filling_up_under_the_video_encoder_is_told_as_a_full_disk(small_filesystem):
+def test_a_disk_filling_up_under_the_video_encoder_is_told_as_a_full_disk(
+    small_filesystem, monkeypatch
+):
     """Caused: room left for the episode's data but not its video. LeRobot's encoder thread
     hands its ENOSPC on as a RuntimeError with the message only, which was raised as it
-    came (a traceback from ``generate``, exit 1); it is the same full disk as any other."""
+    came (a traceback from ``generate``, exit 1); it is the same full disk as any other.
+
+    The disk fills the moment LeRobot has written the episode's data, so the encoder's
+    thread is the one to meet it, writing the frames it still holds. (Filled before the
+    episode, the encoder thread, when it ran ahead, took the last bytes first, and the
+    data's write was the one refused.)"""
+    from lerobot.datasets.dataset_writer import DatasetWriter
+
     fs = small_filesystem
     root = fs.path / "demos"
     rng = np.random.default_rng(0)  # noise: a video too big for what is left
+    data_saved = DatasetWriter._save_episode_data
+    fill_after_data = False
+
+    def save_data_then_fill(self, episode_buffer):
+        out = data_saved(self, episode_buffer)
+        if fill_after_data:
+            fs.fill()
+        return out
+
+    monkeypatch.setattr(DatasetWriter, "_save_episode_data", save_data_then_fill)
     with Recorder(RecorderConfig(root=root, image_size=(240, 320))) as rec:
 
         def record(seed: int) -> int:
@@ -256,13 +275,14 @@ def test_a_disk_filling_up_under_the_video_encoder_is_told_as_a_full_disk(small_
 
         assert record(0) == 0
         before = _digest(root)
-        fs.fill(leave=64 << 10)
+        fill_after_data = True
         with pytest.raises(
             SaveError,
             match=r"episode 1 was not saved: No space left on device \(.*\.mp4\)\. The dataset "
             r".* keeps the 1 episode\(s\) saved before, intact; free some space",
         ):
             record(1)
+        fill_after_data = False
         assert rec.num_episodes == 1 and _digest(root) == before and find_faults(root) == []
         fs.free()
         assert record(2) == 1
