@@ -34,6 +34,8 @@ def hub(monkeypatch, tmp_path):
     point_client_at(fake, monkeypatch, ALICE, tmp_path / "lerobot-home")
     yield fake
     fake.stop()
+    # Shown only when the test failed (pytest keeps a passing test's output to itself).
+    print("FakeHub's connections, last 200 events:", *fake.connection_log[-200:], sep="\n")
 
 
 @pytest.fixture(scope="module")

@@ -126,6 +126,10 @@ class FakeHub:
         self._thread: threading.Thread | None = None
         self._connections: set[Any] = set()
         """Open client connections: closed on stop, so none outlives its server."""
+        self.connection_log: list[str] = []
+        """The server's side of every connection (opened, each request and its status,
+        closed and by whom), for a test's report: a rare "Server disconnected without
+        sending a response" in the client is still unexplained."""
 
     # -- lifecycle --------------------------------------------------------------------------
 
@@ -211,11 +215,33 @@ class _Handler(BaseHTTPRequestHandler):
         super().setup()
         with self.fake._lock:
             self.fake._connections.add(self.connection)
+        self._note("opened")
 
     def finish(self) -> None:
         with self.fake._lock:
             self.fake._connections.discard(self.connection)
+        self._note("closed")
         super().finish()
+
+    def handle_one_request(self) -> None:
+        super().handle_one_request()
+        line = getattr(self, "raw_requestline", b"")  # typeshed does not declare it
+        if not line:
+            self._note("the client closed it")
+        elif self.close_connection:
+            # The server's own decision: the drop path, or http.server giving up on a
+            # request line (an empty one, say, which it closes on without an answer).
+            self._note(f"closing it after the request line {line[:80]!r}")
+
+    def send_response(self, code: int, message: str | None = None) -> None:
+        self._note(f"{self.command} {self.path[:120]} -> {code}")
+        super().send_response(code, message)
+
+    def _note(self, event: str) -> None:
+        self.fake.connection_log.append(
+            f"{time.monotonic():.3f} port {self.client_address[1]} "
+            f"{threading.current_thread().name}: {event}"
+        )
 
     # -- plumbing ---------------------------------------------------------------------------
 
