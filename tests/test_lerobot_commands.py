@@ -229,6 +229,9 @@ def test_lerobot_eval_runs_legible_mlp_in_the_legible_reach_env(demos4, home, tm
             "--env.observation_height=48",
             "--eval.n_episodes=2",
             "--eval.batch_size=2",
+            # Both copies in this process: LeRobot's default forkserver children cost 20 to
+            # 30 s more on a loaded machine; test_plugin_env checks them in-process.
+            "--eval.use_async_envs=false",
             f"--output_dir={out}",
         ],
         home,

@@ -61,6 +61,33 @@ def test_lerobot_observation_is_the_dataset_features():
         vec.close()
 
 
+def test_lerobots_async_copies_are_the_same_environment_in_processes_of_their_own():
+    """What lerobot-eval makes by default for --eval.batch_size above 1: each copy built in a
+    forkserver's child, which finds the environment by itself (test_lerobot_commands runs
+    lerobot-eval synchronously, to keep its time down)."""
+    cfg = _config(viewpoints=["side"], episode_length=4)
+    sync = make_env(cfg, n_envs=2)[ENV_TYPE][0]
+    copies = make_env(cfg, n_envs=2, use_async_envs=True)[ENV_TYPE][0]
+    assert isinstance(copies, gym.vector.AsyncVectorEnv)
+    try:
+        seeds = [3, 4]
+        here, _ = sync.reset(seed=seeds)  # pyright: ignore[reportArgumentType]
+        there, _ = copies.reset(seed=seeds)  # pyright: ignore[reportArgumentType]
+        action = np.tile(sync.single_action_space.sample(), (2, 1))
+        sync_trunc = async_trunc = None
+        for _ in range(4):
+            for key in ("agent_pos", "environment_state"):
+                np.testing.assert_allclose(there[key], here[key], atol=1e-6)
+            here, _, _, sync_trunc, _ = sync.step(action)
+            there, _, _, async_trunc, _ = copies.step(action)
+        assert async_trunc is not None and sync_trunc is not None
+        assert list(async_trunc) == list(sync_trunc) == [True, True]  # episode_length
+        assert copies.call("render")[0].shape == (24, 32, 3)
+    finally:
+        sync.close()
+        copies.close()
+
+
 def test_same_motion_as_the_flat_environment():
     scene = Scene(
         goal=np.array([0.5, 0.1, 0.05]),
